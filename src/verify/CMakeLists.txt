@@ -1,0 +1,9 @@
+# Owner of this folder: replace the placeholder with the real target when the first source lands.
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(sources)
+  add_library(musco_verify ${sources})
+  target_link_libraries(musco_verify PUBLIC musco_common)
+else()
+  add_library(musco_verify INTERFACE)
+  target_link_libraries(musco_verify INTERFACE musco_common)
+endif()

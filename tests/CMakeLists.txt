@@ -1,0 +1,33 @@
+# One test executable per area: tests/<area>/*.cpp -> test_<area>.
+# Tests read sample data from the project's own data/ and models/ (never ../shared).
+function(musco_add_test_area area)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${area} ${sources})
+  target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(test_${area} PRIVATE
+    MUSCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MUSCO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(test_${area} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    PROPERTIES LABELS ${area} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+musco_add_test_area(common musco_common)
+musco_add_test_area(io musco_io)
+musco_add_test_area(signal musco_signal)
+musco_add_test_area(model musco_model musco_io musco_signal)
+musco_add_test_area(muscle musco_muscle)
+musco_add_test_area(ocp musco_ocp)
+musco_add_test_area(transcription musco_transcription musco_nlp musco_ocp)
+musco_add_test_area(nlp musco_nlp)
+musco_add_test_area(verify musco_verify)
+
+# Command-line tests drive the built executable (tests/cli/*.cmake scripts or a gtest that
+# spawns it): they check exit codes, messages and that no partial output is left behind.
+musco_add_test_area(cli musco_common)
+if(TARGET test_cli)
+  target_compile_definitions(test_cli PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
+  add_dependencies(test_cli musco)
+endif()

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs musco's build and test dependencies from Debian 12's archive.
+# Idempotent: installs only what is missing. Works as root or through sudo.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libsimbody-dev coinor-libipopt-dev libeigen3-dev libsundials-dev
+  libpugixml-dev libcli11-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
+  libgtest-dev googletest
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
+echo "install-deps: installing ${missing[*]}"
+"${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+# --no-install-recommends: libsundials-dev would otherwise pull ~600 MB of MPI/PETSc extras.
+"${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
