@@ -16,7 +16,7 @@ namespace musco {
 
 using Vec3d = std::array<double, 3>;
 
-/// An OpenSim Function. Evaluation lives in model/function_eval (value and derivatives).
+/// An OpenSim Function. Evaluation lives in signal/function_eval (value and derivatives).
 struct FunctionSpec {
   enum class Type {
     Constant,            ///< value
