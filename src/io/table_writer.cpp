@@ -1,0 +1,111 @@
+#include "io/table_writer.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <set>
+
+#include "common/error.hpp"
+
+namespace musco {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void appendNumber(std::string& out, double v) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  MUSCO_ASSERT(ec == std::errc());
+  out.append(buffer, end);
+}
+
+void checkText(const std::string& s, const char* what) {
+  if (s.find_first_of("\t\r\n") != std::string::npos)
+    throw Error(std::string("cannot write table: ") + what + " '" + s +
+                "' contains a tab or line break");
+}
+
+}  // namespace
+
+std::string formatTable(const Table& table) {
+  table.checkConsistent();
+  const std::set<std::string> replaced = {"DataType", "version",   "OpenSimVersion", "inDegrees",
+                                          "nRows",    "nColumns",  "datarows",       "datacolumns",
+                                          "range",    "endheader", "musco_version"};
+  std::string out;
+  checkText(table.name, "table name");
+  if (!table.name.empty() && table.name.find('=') == std::string::npos) out += table.name + "\n";
+  out += "DataType=double\nversion=3\nOpenSimVersion=4.5\n";
+  out += std::string("inDegrees=") + (table.inDegrees ? "yes" : "no") + "\n";
+  for (const auto& [key, value] : table.metadata) {
+    if (replaced.count(key)) continue;
+    checkText(key, "metadata key");
+    checkText(value, "metadata value");
+    if (key.empty() || key.find('=') != std::string::npos)
+      throw Error("cannot write table: invalid metadata key '" + key + "'");
+    out += key + "=" + value + "\n";
+  }
+  out += std::string("musco_version=") + MUSCO_VERSION + "\n";
+  out += "endheader\ntime";
+  for (const std::string& label : table.labels) {
+    checkText(label, "column label");
+    out += "\t" + label;
+  }
+  out += "\n";
+  out.reserve(out.size() + static_cast<size_t>(table.numRows() * (table.numColumns() + 1) * 20));
+  for (Eigen::Index i = 0; i < table.numRows(); ++i) {
+    appendNumber(out, table.time[static_cast<size_t>(i)]);
+    for (Eigen::Index j = 0; j < table.numColumns(); ++j) {
+      out += '\t';
+      appendNumber(out, table.data(i, j));
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void writeTable(const std::string& path, const Table& table) {
+  const std::string text = formatTable(table);
+  const fs::path target(path);
+  fs::path folder = target.parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw InputError(path, 0, "cannot write: the folder '" + folder.string() + "' does not exist");
+  if (fs::is_directory(target, ec))
+    throw InputError(path, 0, "cannot write: expected a file name, found a folder");
+
+  std::string temp = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+  const int fd = mkstemp(temp.data());
+  if (fd < 0)
+    throw Error("cannot create a temporary file in '" + folder.string() +
+                "': " + std::strerror(errno));
+  FILE* file = fdopen(fd, "wb");
+  bool ok = file != nullptr;
+  if (ok) ok = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  if (ok) ok = std::fflush(file) == 0;
+  const int savedErrno = errno;
+  if (file != nullptr) {
+    if (std::fclose(file) != 0) ok = false;
+  } else {
+    ::close(fd);
+  }
+  if (ok) {
+    // mkstemp creates 0600; give the output the permissions an ordinary file would get.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    fs::permissions(temp, static_cast<fs::perms>(0666 & ~mask), ec);
+    fs::rename(temp, target, ec);
+    if (!ec) return;
+  }
+  const std::string reason = ec ? ec.message() : std::strerror(savedErrno);
+  std::remove(temp.c_str());
+  throw Error("cannot write '" + path + "': " + reason);
+}
+
+}  // namespace musco
