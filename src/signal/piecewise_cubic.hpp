@@ -22,6 +22,7 @@ namespace musco {
 struct PiecewiseCubic {
   std::vector<double> x, y, b, c, d;  ///< all size n
 
+  double calcValue(double t) const { return calcDerivative(0, t); }
   /// Derivative `order` (0 = value) at t; orders > 3 are 0. No allocation.
   double calcDerivative(int order, double t) const;
   /// Value and first two derivatives at t with a single search.
