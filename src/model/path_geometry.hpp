@@ -1,0 +1,96 @@
+#pragma once
+// One muscle's OpenSim GeometryPath, built once from its GeometryPathSpec and evaluated at a
+// state given as BodyKinematics (opensim-algorithms.md §1, §3; OpenSim GeometryPath.cpp,
+// MomentArmSolver.cpp).
+//
+//   path      active points (conditional: r0 − 1e-5 ≤ q ≤ r1 + 1e-5; moving: p = f(clamp(q)))
+//             plus the tangent-point pairs inserted by applyWrapObjects (§1.3)
+//   length    L = Σ |p_{i+1} − p_i| over the path, the stored arc for a same-wrap pair (§1.4)
+//   speed     L̇ = Σ (v_i − v_{i+1})·n̂(p_i − p_{i+1}) with v = (∂p/∂q)·q̇ (+ R_GB f'(q) q̇ for
+//             moving points) and tangent points fixed in the wrap body (§1.5); q̇ = u, which
+//             holds for the CustomJoint/PinJoint coordinates of OpenSim models
+//   τ         unit-tension generalized force: Σ over consecutive pairs (a, b) on different bodies
+//             of J_aᵀ ê − J_bᵀ ê, ê = n̂(p_b − p_a), plus ±(R_GB dP/dq)·ê on a moving point's
+//             coordinate; same-body pairs are skipped entirely (an OpenSim omission, reproduced)
+//   r         moment arms r = Cᵀ τ (m, or dimensionless for translations), n = numCoordinates
+//
+// Workspace holds the evaluated path; evaluation allocates only inside BodyKinematics.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "io/model_spec.hpp"
+#include "model/body_kinematics.hpp"
+#include "model/wrap_object.hpp"
+#include "signal/function_eval.hpp"
+
+namespace musco {
+
+class PathGeometry {
+ public:
+  /// One entry of the evaluated path.
+  struct Entry {
+    int point = -1;     ///< index into the path's points; −1 for a tangent point
+    int pathWrap = -1;  ///< tangent point: the PathWrap that inserted it
+    int body = 0;
+    Eigen::Vector3d local = Eigen::Vector3d::Zero();   ///< in the body frame
+    Eigen::Vector3d ground = Eigen::Vector3d::Zero();  ///< in G
+    double arc = 0.0;  ///< second tangent point: the arc from the first
+  };
+  struct Workspace {
+    std::vector<Entry> path;
+    std::vector<int> order;
+    std::vector<WrapCode> codes;
+    Eigen::Matrix3Xd jacobianA, jacobianB;
+  };
+
+  /// `model` supplies wrap objects and coordinate ranges; `name` names the muscle in messages.
+  PathGeometry(const ModelSpec& model, const GeometryPathSpec& path, const std::string& name);
+
+  const std::string& name() const { return name_; }
+  int numCoordinates() const { return numCoordinates_; }
+  Workspace makeWorkspace() const;
+
+  /// Computes the path at the kinematics' state into ws; returns L (m).
+  double calcLength(const BodyKinematics& kin, Workspace& ws) const;
+  /// After calcLength at the same state: L̇ (m/s).
+  double calcLengtheningSpeed(const BodyKinematics& kin, Workspace& ws) const;
+  /// After calcLength at the same state: τ of a unit tension (size numCoordinates).
+  void calcUnitTensionForce(const BodyKinematics& kin, Workspace& ws,
+                            Eigen::Ref<Eigen::VectorXd> tau) const;
+  /// After calcLength: r = Cᵀ τ with C = kin.coordinateCoupling() (or `coupling` if given).
+  void calcMomentArms(const BodyKinematics& kin, Workspace& ws, Eigen::Ref<Eigen::VectorXd> r,
+                      const Eigen::MatrixXd* coupling = nullptr) const;
+
+ private:
+  struct Point {
+    PathPointSpec::Type type;
+    int body = 0;
+    Eigen::Vector3d location = Eigen::Vector3d::Zero();
+    int coordinate = -1;    ///< conditional: the switch; moving: the coordinate of the functions
+    double lo = 0, hi = 0;  ///< conditional range, or the moving coordinate's own range
+    std::array<CompiledFunction, 3> functions;
+    std::array<bool, 3> componentHasCoordinate{false, false, false};
+  };
+  struct Wrap {
+    int object = -1;                   ///< index into objects_
+    int rangeStart = 0, rangeEnd = 0;  ///< 0-based inclusive indices into points_
+  };
+
+  bool isActive(const Point& p, const BodyKinematics& kin) const;
+  Eigen::Vector3d localPosition(const Point& p, const BodyKinematics& kin) const;
+  /// dP/dq of a moving point in its body frame (unclamped q), zero otherwise.
+  Eigen::Vector3d localDerivative(const Point& p, const BodyKinematics& kin) const;
+  void applyWrapObjects(const BodyKinematics& kin, Workspace& ws) const;
+  double pathLength(const Workspace& ws) const;
+  bool sameWrapObject(const Entry& a, const Entry& b) const;
+
+  std::string name_;
+  std::string file_;
+  int numCoordinates_ = 0;
+  std::vector<Point> points_;
+  std::vector<Wrap> wraps_;
+  std::vector<WrapObject> objects_;
+};
+
+}  // namespace musco

@@ -1,0 +1,49 @@
+#include "model/wrap_object.hpp"
+
+#include "common/error.hpp"
+#include "model/wrap_cylinder.hpp"
+#include "model/wrap_sphere.hpp"
+
+namespace musco {
+
+Eigen::Matrix3d bodyFixedXYZ(const Vec3d& a) {
+  using Eigen::AngleAxisd;
+  using Eigen::Vector3d;
+  return (AngleAxisd(a[0], Vector3d::UnitX()) * AngleAxisd(a[1], Vector3d::UnitY()) *
+          AngleAxisd(a[2], Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+WrapObject::WrapObject(const WrapObjectSpec& spec, const std::string& file)
+    : name_(spec.name), type_(spec.type), body_(spec.body), active_(spec.active) {
+  const std::string element = "wrap object '" + spec.name + "'";
+  switch (spec.type) {
+    case WrapObjectSpec::Type::Cylinder:
+      if (!(spec.radius > 0) || !(spec.length > 0))
+        throw InputError(file, element, "expected a WrapCylinder radius and length > 0");
+      break;
+    case WrapObjectSpec::Type::Sphere:
+      if (!(spec.radius > 0)) throw InputError(file, element, "expected a WrapSphere radius > 0");
+      break;
+    case WrapObjectSpec::Type::Ellipsoid:
+      throw InputError(file, element,
+                       "WrapEllipsoid is not supported yet (supported: WrapCylinder, WrapSphere)");
+    case WrapObjectSpec::Type::Torus:
+      throw InputError(file, element,
+                       "WrapTorus is not supported yet (supported: WrapCylinder, WrapSphere)");
+  }
+  radius_ = spec.radius;
+  length_ = spec.length;
+  quadrant_ = parseWrapQuadrant(spec.quadrant, file, element);
+  X_BW_.linear() = bodyFixedXYZ(spec.xyzBodyRotation);
+  X_BW_.translation() =
+      Eigen::Vector3d(spec.translation[0], spec.translation[1], spec.translation[2]);
+}
+
+WrapResult WrapObject::wrapLine(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2,
+                                bool singleWrap) const {
+  if (type_ == WrapObjectSpec::Type::Sphere) return wrapSphere(P1, P2, radius_, quadrant_);
+  return wrapCylinder(P1, P2, radius_, length_, quadrant_, singleWrap);
+}
+
+}  // namespace musco
