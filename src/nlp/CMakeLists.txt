@@ -1,9 +1,4 @@
-# Owner of this folder: replace the placeholder with the real target when the first source lands.
+# Ipopt adapter over a transcribed problem (C++ TNLP API only: platform.md trap 2).
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(sources)
-  add_library(musco_nlp ${sources})
-  target_link_libraries(musco_nlp PUBLIC musco_common)
-else()
-  add_library(musco_nlp INTERFACE)
-  target_link_libraries(musco_nlp INTERFACE musco_common)
-endif()
+add_library(musco_nlp ${sources})
+target_link_libraries(musco_nlp PUBLIC musco_transcription PRIVATE PkgConfig::IPOPT)

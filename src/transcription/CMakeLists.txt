@@ -1,9 +1,4 @@
-# Owner of this folder: replace the placeholder with the real target when the first source lands.
+# Direct-collocation transcriptions of an ocp::OcpProblem into a sparse NLP.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(sources)
-  add_library(musco_transcription ${sources})
-  target_link_libraries(musco_transcription PUBLIC musco_common)
-else()
-  add_library(musco_transcription INTERFACE)
-  target_link_libraries(musco_transcription INTERFACE musco_common)
-endif()
+add_library(musco_transcription ${sources})
+target_link_libraries(musco_transcription PUBLIC musco_ocp)

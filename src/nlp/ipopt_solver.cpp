@@ -1,0 +1,122 @@
+#include "nlp/ipopt_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <chrono>
+
+#include "common/error.hpp"
+#include "nlp/transcription_tnlp.hpp"
+
+namespace musco {
+
+namespace {
+
+std::pair<SolveStatus, const char*> translate(Ipopt::ApplicationReturnStatus status) {
+  using S = SolveStatus;
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return {S::Success, "Solve_Succeeded"};
+    case Ipopt::Solved_To_Acceptable_Level:
+      return {S::AcceptableLevel, "Solved_To_Acceptable_Level"};
+    case Ipopt::Infeasible_Problem_Detected:
+      return {S::Infeasible, "Infeasible_Problem_Detected"};
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return {S::SearchDirectionTooSmall, "Search_Direction_Becomes_Too_Small"};
+    case Ipopt::Diverging_Iterates:
+      return {S::Diverging, "Diverging_Iterates"};
+    case Ipopt::User_Requested_Stop:
+      return {S::UserStop, "User_Requested_Stop"};
+    case Ipopt::Feasible_Point_Found:
+      return {S::Success, "Feasible_Point_Found"};
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return {S::MaximumIterations, "Maximum_Iterations_Exceeded"};
+    case Ipopt::Restoration_Failed:
+      return {S::RestorationFailed, "Restoration_Failed"};
+    case Ipopt::Error_In_Step_Computation:
+      return {S::NumericalFailure, "Error_In_Step_Computation"};
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return {S::MaximumIterations, "Maximum_CpuTime_Exceeded"};
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return {S::InvalidProblem, "Not_Enough_Degrees_Of_Freedom"};
+    case Ipopt::Invalid_Problem_Definition:
+      return {S::InvalidProblem, "Invalid_Problem_Definition"};
+    case Ipopt::Invalid_Option:
+      return {S::InvalidProblem, "Invalid_Option"};
+    case Ipopt::Invalid_Number_Detected:
+      return {S::NumericalFailure, "Invalid_Number_Detected"};
+    case Ipopt::Unrecoverable_Exception:
+      return {S::InternalError, "Unrecoverable_Exception"};
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return {S::InternalError, "NonIpopt_Exception_Thrown"};
+    case Ipopt::Insufficient_Memory:
+      return {S::InternalError, "Insufficient_Memory"};
+    case Ipopt::Internal_Error:
+      return {S::InternalError, "Internal_Error"};
+  }
+  return {S::InternalError, "Unknown_Status"};
+}
+
+void require(bool accepted, const std::string& name) {
+  if (!accepted) throw Error(fmt::format("Ipopt rejected option '{}'", name));
+}
+
+}  // namespace
+
+SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::VectorXd& guess,
+                           const IpoptOptions& options) {
+  if (guess.size() != transcription.numVariables())
+    throw Error(fmt::format("Ipopt: initial guess has {} entries, the NLP has {} variables",
+                            guess.size(), transcription.numVariables()));
+  // Constructed directly, not through IpoptApplicationFactory (a C name libSimTKmath exports).
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication();
+  Ipopt::SmartPtr<Ipopt::OptionsList> o = app->Options();
+  o->SetStringValue("sb", "yes");  // no banner; absent in some builds, so not required
+  require(o->SetNumericValue("tol", options.tolerance), "tol");
+  require(o->SetNumericValue("constr_viol_tol", options.constraintTolerance), "constr_viol_tol");
+  require(o->SetIntegerValue("max_iter", options.maxIterations), "max_iter");
+  require(o->SetIntegerValue("print_level", options.printLevel), "print_level");
+  require(o->SetIntegerValue("mumps_pivot_order", options.mumpsPivotOrder), "mumps_pivot_order");
+  require(o->SetIntegerValue("mumps_mem_percent", options.mumpsMemPercent), "mumps_mem_percent");
+  require(o->SetStringValue("hessian_approximation", options.hessianApproximation),
+          "hessian_approximation");
+  for (const auto& [name, value] : options.stringOptions) {
+    if (name == "linear_solver" && value != "mumps")
+      throw Error(fmt::format("Ipopt: linear_solver '{}' is not available, only mumps", value));
+    require(o->SetStringValue(name, value), name);
+  }
+  for (const auto& [name, value] : options.integerOptions)
+    require(o->SetIntegerValue(name, value), name);
+  for (const auto& [name, value] : options.numericOptions)
+    require(o->SetNumericValue(name, value), name);
+
+  SolveResult result;
+  result.x = guess;
+  const Ipopt::ApplicationReturnStatus init = app->Initialize();
+  if (init != Ipopt::Solve_Succeeded)
+    throw Error(fmt::format("Ipopt failed to initialise ({})", translate(init).second));
+
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp =
+      new internal::TranscriptionTnlp(transcription, guess, options.progress, result);
+  const auto start = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  result.solveTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const auto [code, text] = translate(status);
+  result.status = code;
+  result.statusText = text;
+  result.success = code == SolveStatus::Success || code == SolveStatus::AcceptableLevel;
+  if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
+
+  const auto& costs = transcription.getProblem().getCosts();
+  std::vector<double> terms(costs.size());
+  Transcription::Workspace ws = transcription.createWorkspace();
+  transcription.calcObjectiveTerms(ws, result.x.data(), terms.data());
+  for (size_t c = 0; c < costs.size(); ++c)
+    result.objectiveTerms.emplace_back(costs[c].integrand->getName(), terms[c]);
+  return result;
+}
+
+}  // namespace musco

@@ -1,0 +1,101 @@
+#pragma once
+// An optimal control problem in the form the transcriptions discretise (theory guide,
+// "Optimal control problem", with prescribed kinematics and a fixed time window):
+//   minimise    Σ_j w_j ∫_{t0}^{tf} L_j(z(t); t) dt                          cost terms
+//   subject to  ẋ = f(z; t)                                                  dynamics (n_x rows)
+//               g_L ≤ g_c(z; t) ≤ g_U     at every mesh point (and at midpoints when asked)
+//               V_L ≤ V_e(z(t0), z(tf)) ≤ V_U                                endpoint constraints
+//               z ∈ [z_L, z_U]; z(t0) ∈ [z_0L, z_0U]; z(tf) ∈ [z_fL, z_fU]   (VariableInfo)
+// with z = [x (states) | u (controls) | v (algebraic)]. An implicit-derivative state x_j with
+// derivative variable ζ_j (algebraic) has f_j = ζ_j, and its residual is a path constraint
+// (guide: 0 = f_im(t_i, y_i, ζ_i, …) at i = 0..n).
+//
+// Built once, then immutable: the transcription reads it, the functions are shared and const.
+// Functions that precompute per grid index (kinematics) must have been built on the grid the
+// transcription will use; setGridTimes() records it so the transcription can check.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ocp/ocp_function.hpp"
+#include "ocp/variable.hpp"
+
+namespace musco {
+
+struct PathConstraint {
+  std::shared_ptr<const OcpFunction> function;
+  std::vector<double> lower, upper;  // numOutputs() each
+  bool atMidpoints = false;          // Hermite–Simpson: also enforce at interval midpoints
+};
+
+struct CostTerm {
+  std::shared_ptr<const OcpFunction> integrand;  // scalar L(z; t)
+  double weight = 1.0;
+};
+
+struct EndpointConstraint {
+  std::shared_ptr<const OcpFunction> function;  // V(z_0, z_N), inputs [z_0 | z_N]
+  std::vector<double> lower, upper;
+};
+
+class OcpProblem {
+ public:
+  OcpProblem(double initialTime, double finalTime);
+
+  /// Each returns the component's index within its kind.
+  int addState(VariableInfo info);
+  int addControl(VariableInfo info);
+  int addAlgebraic(VariableInfo info);
+
+  /// f: n_z inputs, n_x outputs (row j = ẋ_j). Required when n_x > 0.
+  void setDynamics(std::shared_ptr<const OcpFunction> dynamics);
+  void addPathConstraint(std::shared_ptr<const OcpFunction> g, std::vector<double> lower,
+                         std::vector<double> upper, bool atMidpoints = false);
+  /// Equality g = 0.
+  void addPathConstraint(std::shared_ptr<const OcpFunction> g, bool atMidpoints = false);
+  void addCost(std::shared_ptr<const OcpFunction> integrand, double weight = 1.0);
+  void addEndpointConstraint(std::shared_ptr<const OcpFunction> v, std::vector<double> lower,
+                             std::vector<double> upper);
+  void addEndpointConstraint(std::shared_ptr<const OcpFunction> v);
+  void setGridTimes(std::vector<double> times) { gridTimes_ = std::move(times); }
+
+  double getInitialTime() const { return t0_; }
+  double getFinalTime() const { return tf_; }
+  int numStates() const { return numOf(VariableKind::State); }
+  int numControls() const { return numOf(VariableKind::Control); }
+  int numAlgebraic() const { return numOf(VariableKind::Algebraic); }
+  int numPointVariables() const { return numStates() + numControls() + numAlgebraic(); }
+  int numOf(VariableKind kind) const {
+    return static_cast<int>(variables_[static_cast<int>(kind)].size());
+  }
+  const std::vector<VariableInfo>& getVariables(VariableKind kind) const {
+    return variables_[static_cast<int>(kind)];
+  }
+  /// Offset of a kind within z: states 0, controls n_x, algebraic n_x + n_u.
+  int offsetOf(VariableKind kind) const;
+
+  const OcpFunction* getDynamics() const { return dynamics_.get(); }
+  const std::vector<PathConstraint>& getPathConstraints() const { return path_; }
+  const std::vector<CostTerm>& getCosts() const { return costs_; }
+  const std::vector<EndpointConstraint>& getEndpointConstraints() const { return endpoint_; }
+  const std::vector<double>& getGridTimes() const { return gridTimes_; }
+
+  /// Every function of the problem (dynamics, path, cost, endpoint), for generic tests.
+  std::vector<const OcpFunction*> functions() const;
+
+  /// Throws musco::Error naming the first inconsistency (sizes, bounds, missing dynamics).
+  void validate() const;
+
+ private:
+  int add(VariableKind kind, VariableInfo info);
+
+  double t0_, tf_;
+  std::vector<VariableInfo> variables_[kNumVariableKinds];
+  std::shared_ptr<const OcpFunction> dynamics_;
+  std::vector<PathConstraint> path_;
+  std::vector<CostTerm> costs_;
+  std::vector<EndpointConstraint> endpoint_;
+  std::vector<double> gridTimes_;
+};
+
+}  // namespace musco
