@@ -23,14 +23,13 @@ void readConstraints(OsimContext& ctx, pugi::xml_node model) {
     const pugi::xml_node indep = c.child("independent_coordinate_names");
     if (!indep) xml.fail(c, "missing <independent_coordinate_names>");
     for (const std::string& name : xml.getNames(c, "independent_coordinate_names"))
-      s.independentCoordinates.push_back(
-          ctx.coordinate(indep, name, "independent_coordinate_names"));
+      s.independentCoordinates.push_back(ctx.coordinate(c, name, "independent_coordinate_names"));
     if (s.independentCoordinates.size() != 1)
       xml.fail(indep, "expected exactly one independent coordinate, found " +
                           std::to_string(s.independentCoordinates.size()));
     const pugi::xml_node dep = c.child("dependent_coordinate_name");
     if (!dep) xml.fail(c, "missing <dependent_coordinate_name>");
-    s.dependentCoordinate = ctx.coordinate(dep, textOf(dep), "dependent_coordinate_name");
+    s.dependentCoordinate = ctx.coordinate(c, textOf(dep), "dependent_coordinate_name");
     if (s.dependentCoordinate < 0) xml.fail(dep, "expected a coordinate name");
     s.scaleFactor = xml.getDouble(c, "scale_factor", 1.0);
     ctx.spec.couplers.push_back(std::move(s));

@@ -30,7 +30,7 @@ int bodyProperty(const OsimContext& ctx, pugi::xml_node a, const std::string& na
   pugi::xml_node n = a.child(("socket_" + name).c_str());
   if (!n) n = a.child(name.c_str());
   if (!n) ctx.xml.fail(a, "missing <" + name + ">");
-  return ctx.body(n, textOf(n), name);
+  return ctx.body(a, textOf(n), name);
 }
 
 CoordinateLimitForceSpec readLimitForce(const OsimContext& ctx, pugi::xml_node f) {
@@ -41,8 +41,8 @@ CoordinateLimitForceSpec readLimitForce(const OsimContext& ctx, pugi::xml_node f
   pugi::xml_node c = f.child("coordinate");
   if (!c) c = f.child("socket_coordinate");
   if (!c) xml.fail(f, "missing <coordinate>");
-  s.coordinate = ctx.coordinate(c, textOf(c), c.name());
-  if (s.coordinate < 0) xml.fail(c, "expected a coordinate name");
+  s.coordinate = ctx.coordinate(f, textOf(c), c.name());
+  if (s.coordinate < 0) xml.fail(f, "<coordinate> is empty: expected a coordinate name");
   s.upperStiffness = xml.getDouble(f, "upper_stiffness", s.upperStiffness);
   s.upperLimit = xml.getDouble(f, "upper_limit", s.upperLimit);
   s.lowerStiffness = xml.getDouble(f, "lower_stiffness", s.lowerStiffness);
@@ -66,8 +66,8 @@ bool readActuator(const OsimContext& ctx, pugi::xml_node a, ActuatorSpec& out) {
     pugi::xml_node c = a.child("coordinate");
     if (!c) c = a.child("socket_coordinate");
     if (!c) xml.fail(a, "missing <coordinate>");
-    s.coordinate = ctx.coordinate(c, textOf(c), c.name());
-    if (s.coordinate < 0) xml.fail(c, "expected a coordinate name");
+    s.coordinate = ctx.coordinate(a, textOf(c), c.name());
+    if (s.coordinate < 0) xml.fail(a, "<coordinate> is empty: expected a coordinate name");
   } else if (tag == "PointActuator") {
     s.type = ActuatorSpec::Type::Point;
     s.body = bodyProperty(ctx, a, "body");

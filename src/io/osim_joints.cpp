@@ -129,11 +129,11 @@ int resolveFrame(const OsimContext& ctx, pugi::xml_node joint, const char* socke
                                "') is not supported");
       offset.translation = xml.getVec3(f, "translation", {0, 0, 0});
       offset.orientation = xml.getVec3(f, "orientation", {0, 0, 0});
-      return ctx.body(parent, parentRef, "socket_parent");
+      return ctx.body(f, parentRef, "socket_parent");
     }
   }
   offset = FrameOffsetSpec{};
-  return ctx.body(s, ref, socket);
+  return ctx.body(joint, ref, socket);
 }
 
 RawJoint readJoint(OsimContext& ctx, pugi::xml_node j, int owningBody) {
@@ -150,8 +150,7 @@ RawJoint readJoint(OsimContext& ctx, pugi::xml_node j, int owningBody) {
 
   if (j.child("parent_body")) {  // 3.x
     if (owningBody < 0) xml.fail(j, "<parent_body> outside a Body");
-    joint.parentBody =
-        ctx.body(j.child("parent_body"), textOf(j.child("parent_body")), "parent_body");
+    joint.parentBody = ctx.body(j, textOf(j.child("parent_body")), "parent_body");
     joint.childBody = owningBody;
     joint.parentOffset.translation = xml.getVec3(j, "location_in_parent", {0, 0, 0});
     joint.parentOffset.orientation = xml.getVec3(j, "orientation_in_parent", {0, 0, 0});

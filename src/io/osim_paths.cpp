@@ -36,16 +36,16 @@ PathPointSpec readPathPoint(const OsimContext& ctx, pugi::xml_node p) {
   }
   const auto [frameNode, frame] = socketOrProperty(p, "parent_frame");
   if (frameNode) {
-    pt.body = ctx.body(frameNode, frame, frameNode.name());
+    pt.body = ctx.body(p, frame, frameNode.name());
   } else if (const pugi::xml_node b = p.child("body")) {
-    pt.body = ctx.body(b, textOf(b), "body");
+    pt.body = ctx.body(p, textOf(b), "body");
   } else {
     xml.fail(p, "missing <socket_parent_frame> (4.x) or <body> (3.x)");
   }
   if (pt.type != PathPointSpec::Type::Moving) pt.location = xml.getVec3(p, "location", {0, 0, 0});
   if (pt.type == PathPointSpec::Type::Conditional) {
     const auto [cNode, c] = socketOrProperty(p, "coordinate");
-    pt.coordinate = cNode ? ctx.coordinate(cNode, c, cNode.name()) : -1;
+    pt.coordinate = cNode ? ctx.coordinate(p, c, cNode.name()) : -1;
     if (const pugi::xml_node r = p.child("range")) {
       const std::vector<double> v = xml.parseDoubles(r, textOf(r));
       if (v.size() != 2)
@@ -58,7 +58,7 @@ PathPointSpec readPathPoint(const OsimContext& ctx, pugi::xml_node p) {
     for (int k = 0; k < 3; ++k) {
       const std::string a = axes[k];
       const auto [cNode, c] = socketOrProperty(p, a + "_coordinate");
-      pt.movingCoordinate[k] = cNode ? ctx.coordinate(cNode, c, cNode.name()) : -1;
+      pt.movingCoordinate[k] = cNode ? ctx.coordinate(p, c, cNode.name()) : -1;
       if (std::optional<FunctionSpec> f = readFunctionProperty(xml, p, (a + "_location").c_str()))
         pt.movingFunction[k] = std::move(*f);
     }
@@ -85,7 +85,7 @@ void readGeometryPath(const OsimContext& ctx, pugi::xml_node path, GeometryPathS
     PathWrapSpec wrap;
     const pugi::xml_node objNode = w.child("wrap_object");
     if (!objNode) xml.fail(w, "missing <wrap_object>");
-    wrap.wrapObject = ctx.wrapObject(objNode, textOf(objNode));
+    wrap.wrapObject = ctx.wrapObject(w, textOf(objNode));
     wrap.method = xml.getString(w, "method", "hybrid");
     if (wrap.method != "hybrid" && wrap.method != "midpoint" && wrap.method != "axial")
       xml.fail(w.child("method"),

@@ -37,8 +37,9 @@ int OsimContext::wrapObject(pugi::xml_node at, const std::string& name) const {
   if (it != wraps.end()) return it->second;
   const auto un = unsupportedWraps.find(name);
   if (un != unsupportedWraps.end())
-    xml.fail(at, "refers to wrap object '" + name + "' of unsupported type " + un->second);
-  xml.fail(at, "refers to wrap object '" + name + "', which does not exist");
+    xml.fail(
+        at, "<wrap_object> refers to wrap object '" + name + "' of unsupported type " + un->second);
+  xml.fail(at, "<wrap_object> refers to wrap object '" + name + "', which does not exist");
 }
 
 bool OsimContext::enabled(pugi::xml_node element, const char* property4) const {
