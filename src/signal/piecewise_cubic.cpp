@@ -58,6 +58,18 @@ void finishCoefficients(PiecewiseCubic& s) {
   d[nm1] = d[nm2];
 }
 
+// Rows first..last of the symmetric tridiagonal system (diagonal b, off-diagonal d, right side
+// c): forward elimination and back substitution as in FMM SPLINE; c becomes σ.
+void solveTridiagonal(PiecewiseCubic& s, int first, int last) {
+  for (int i = first + 1; i <= last; ++i) {
+    const double t = s.d[i - 1] / s.b[i - 1];
+    s.b[i] -= t * s.d[i - 1];
+    s.c[i] -= t * s.c[i - 1];
+  }
+  s.c[last] /= s.b[last];
+  for (int i = last - 1; i >= first; --i) s.c[i] = (s.c[i] - s.d[i] * s.c[i + 1]) / s.b[i];
+}
+
 // Tridiagonal system of FMM SPLINE for the interior rows.
 void setInteriorRows(PiecewiseCubic& s) {
   const int n = static_cast<int>(s.x.size());
@@ -110,14 +122,7 @@ PiecewiseCubic makeSimmSpline(const std::vector<double>& x, const std::vector<do
     s.c[0] = s.c[0] * s.d[0] * s.d[0] / gap(3, 0);
     s.c[nm1] = -s.c[nm1] * s.d[nm2] * s.d[nm2] / gap(nm1, n - 4);
   }
-  // Forward elimination and back substitution of FMM SPLINE; c becomes σ.
-  for (int i = 1; i < n; ++i) {
-    const double t = s.d[i - 1] / s.b[i - 1];
-    s.b[i] -= t * s.d[i - 1];
-    s.c[i] -= t * s.c[i - 1];
-  }
-  s.c[nm1] /= s.b[nm1];
-  for (int i = nm2; i >= 0; --i) s.c[i] = (s.c[i] - s.d[i] * s.c[i + 1]) / s.b[i];
+  solveTridiagonal(s, 0, nm1);
   finishCoefficients(s);
   return s;
 }
@@ -134,14 +139,7 @@ PiecewiseCubic makeNaturalCubicSpline(const std::vector<double>& x, const std::v
   // σ_0 = σ_{n−1} = 0 (S'' = 6σ vanishes at the ends). Interior rows i = 1..n−2:
   // h_{i−1}σ_{i−1} + 2(h_{i−1} + h_i)σ_i + h_iσ_{i+1} = Δ_i − Δ_{i−1}, solved by Thomas'
   // algorithm with the same elimination order as FMM.
-  const int nm2 = n - 2;
-  for (int i = 2; i <= nm2; ++i) {
-    const double t = s.d[i - 1] / s.b[i - 1];
-    s.b[i] -= t * s.d[i - 1];
-    s.c[i] -= t * s.c[i - 1];
-  }
-  s.c[nm2] /= s.b[nm2];
-  for (int i = nm2 - 1; i >= 1; --i) s.c[i] = (s.c[i] - s.d[i] * s.c[i + 1]) / s.b[i];
+  solveTridiagonal(s, 1, n - 2);
   s.c[0] = s.c[n - 1] = 0.0;
   finishCoefficients(s);
   return s;
