@@ -7,6 +7,9 @@
 //      with quintic interpolating GCV splines (resample.hpp): a new time grid;
 //   3. filter every column with the zero-phase 3rd-order Butterworth at step T (butterworth.hpp);
 //   4. keep the padded rows: the result has the padded (or resampled) time grid.
+// Files whose times are written with few digits (gait10dof18musc: 8 decimals at 60 Hz) are
+// non-uniform at 1e-8 and get resampled; padding 2·t_0 − t_k alone moves steps by ~2e-16, right
+// at the threshold, so the arithmetic here follows OpenSim's operation for operation.
 // Divergence: OpenSim's TableUtilities::filterLowpass keeps the pre-resampling row count after
 // resampling (a latent bug that fails or truncates); here every resampled row is filtered.
 #include <Eigen/Core>
