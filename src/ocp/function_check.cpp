@@ -29,6 +29,10 @@ bool allFinite(const std::vector<double>& v) {
 
 }  // namespace
 
+std::string FunctionCheck::describe() const {
+  return fmt::format("[{}] [{}] [{}]", jacobianWorst, hessianWorst, undeclared);
+}
+
 FunctionCheck checkFunction(const OcpFunction& f, const PointContext& ctx,
                             const std::vector<double>& z, const std::vector<double>& weights,
                             double delta, double zeroTolerance) {
@@ -62,15 +66,16 @@ FunctionCheck checkFunction(const OcpFunction& f, const PointContext& ctx,
       if (it == declaredJ.end()) {
         if (std::abs(fd) > zeroTolerance) {
           ++out.undeclaredJacobian;
-          out.worst = fmt::format("{}: Jacobian ({}, {}) = {} not declared", f.getName(), r, j, fd);
+          out.undeclared =
+              fmt::format("{}: Jacobian ({}, {}) = {} not declared", f.getName(), r, j, fd);
         }
         continue;
       }
       const double err = std::abs(it->second - fd) / std::max(1.0, std::abs(fd));
       if (err > out.jacobianError) {
         out.jacobianError = err;
-        out.worst = fmt::format("{}: Jacobian ({}, {}) analytic {} fd {}", f.getName(), r, j,
-                                it->second, fd);
+        out.jacobianWorst = fmt::format("{}: Jacobian ({}, {}) analytic {} fd {}", f.getName(), r,
+                                        j, it->second, fd);
       }
     }
     // Column j of the Hessian of Σ w_r y_r: row k >= j is ∂g_k/∂z_j, g = Jᵀw.
@@ -84,15 +89,16 @@ FunctionCheck checkFunction(const OcpFunction& f, const PointContext& ctx,
       if (it == declaredH.end()) {
         if (std::abs(fd) > zeroTolerance) {
           ++out.undeclaredHessian;
-          out.worst = fmt::format("{}: Hessian ({}, {}) = {} not declared", f.getName(), k, j, fd);
+          out.undeclared =
+              fmt::format("{}: Hessian ({}, {}) = {} not declared", f.getName(), k, j, fd);
         }
         continue;
       }
       const double err = std::abs(it->second - fd) / std::max(1.0, std::abs(fd));
       if (err > out.hessianError) {
         out.hessianError = err;
-        out.worst = fmt::format("{}: Hessian ({}, {}) analytic {} fd {}", f.getName(), k, j,
-                                it->second, fd);
+        out.hessianWorst = fmt::format("{}: Hessian ({}, {}) analytic {} fd {}", f.getName(), k, j,
+                                       it->second, fd);
       }
     }
   }

@@ -19,7 +19,10 @@ struct FunctionCheck {
   double hessianError = 0;
   int undeclaredJacobian = 0;  // nonzeros outside the declared pattern
   int undeclaredHessian = 0;
-  std::string worst;  // description of the worst mismatch, for messages
+  std::string jacobianWorst;  // the worst Jacobian entry, for messages
+  std::string hessianWorst;
+  std::string undeclared;        // the last undeclared entry found
+  std::string describe() const;  // all three
 };
 
 FunctionCheck checkFunction(const OcpFunction& f, const PointContext& ctx,
