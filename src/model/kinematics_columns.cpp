@@ -1,0 +1,63 @@
+#include "model/kinematics_columns.hpp"
+
+#include "common/error.hpp"
+#include "io/labels.hpp"
+#include "model/coupled_coordinates.hpp"
+
+namespace musco {
+
+namespace {
+std::string joinQuoted(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+  return out;
+}
+}  // namespace
+
+CoordinateColumns matchCoordinateColumns(const Table& table, const ModelSpec& spec,
+                                         bool allowExtraColumns) {
+  const CoordinateCouplers couplers(spec);
+  const int n = static_cast<int>(spec.coordinates.size());
+  CoordinateColumns out;
+  out.source.assign(n, CoordinateColumns::Source::Column);
+  out.column.assign(n, -1);
+  std::vector<bool> used(table.labels.size(), false);
+  std::vector<std::string> missing;
+  for (int k = 0; k < n; ++k) {
+    const CoordinateSpec& c = spec.coordinates[k];
+    const auto column = findCoordinateColumn(table, c.name);
+    if (column) used[*column] = true;
+    if (couplers.isDependent(k)) {
+      out.source[k] = CoordinateColumns::Source::Coupler;
+    } else if (column) {
+      out.column[k] = static_cast<int>(*column);
+    } else if (c.locked) {
+      out.source[k] = CoordinateColumns::Source::Default;
+    } else {
+      missing.push_back(c.name);
+    }
+  }
+  if (!missing.empty())
+    throw InputError(table.sourceFile, 0,
+                     "no column for coordinate" + std::string(missing.size() > 1 ? "s " : " ") +
+                         joinQuoted(missing) + " of model '" + spec.name +
+                         "' (expected a column labelled with the coordinate name or "
+                         "/jointset/<joint>/<coordinate>/value)");
+  std::vector<std::string> extra;
+  for (std::size_t j = 0; j < used.size(); ++j)
+    if (!used[j]) extra.push_back(table.labels[j]);
+  for (int k = 0; k < n; ++k)
+    if (out.source[k] == CoordinateColumns::Source::Coupler) {
+      if (const auto column = findCoordinateColumn(table, spec.coordinates[k].name))
+        out.ignored.push_back(table.labels[*column]);
+    }
+  if (!extra.empty() && !allowExtraColumns)
+    throw InputError(table.sourceFile, 0,
+                     std::to_string(extra.size()) + " column" + (extra.size() > 1 ? "s" : "") +
+                         " match no coordinate of model '" + spec.name + "': " + joinQuoted(extra) +
+                         " (use --allow-extra-columns to ignore)");
+  out.ignored.insert(out.ignored.end(), extra.begin(), extra.end());
+  return out;
+}
+
+}  // namespace musco
