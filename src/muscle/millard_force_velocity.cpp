@@ -20,7 +20,15 @@ constexpr const char* kInverse = "ForceVelocityInverseCurve";
   throw Error(fmt::format("{}: {} = {} must be {}", curve, property, value, expected));
 }
 
-void checkCurviness(const char* curve, const ForceVelocityParams& p) {
+// The rules both curves share: isometric slope, eccentric near-vmax slope, curvinesses.
+void checkSharedRules(const char* curve, const ForceVelocityParams& p) {
+  const double fE = p.maxEccentricVelocityForceMultiplier;
+  if (!(p.isometricSlope > 1.0)) fail(curve, "isometric_slope", p.isometricSlope, "> 1");
+  if (!(p.eccentricSlopeNearVmax >= p.eccentricSlopeAtVmax && p.eccentricSlopeNearVmax < fE - 1.0))
+    fail(curve, "eccentric_slope_near_vmax", p.eccentricSlopeNearVmax,
+         fmt::format("in [eccentric_slope_at_vmax, max_eccentric_velocity_force_multiplier - 1) "
+                     "= [{}, {})",
+                     p.eccentricSlopeAtVmax, fE - 1.0));
   if (!(p.concentricCurviness >= 0.0 && p.concentricCurviness <= 1.0))
     fail(curve, "concentric_curviness", p.concentricCurviness, "in [0, 1]");
   if (!(p.eccentricCurviness >= 0.0 && p.eccentricCurviness <= 1.0))
@@ -50,16 +58,10 @@ SmoothSegmentedFunction makeForceVelocityCurve(const ForceVelocityParams& p) {
   if (!(p.concentricSlopeNearVmax > p.concentricSlopeAtVmax && p.concentricSlopeNearVmax <= 1.0))
     fail(kForward, "concentric_slope_near_vmax", p.concentricSlopeNearVmax,
          fmt::format("in (concentric_slope_at_vmax, 1] = ({}, 1]", p.concentricSlopeAtVmax));
-  if (!(p.isometricSlope > 1.0)) fail(kForward, "isometric_slope", p.isometricSlope, "> 1");
   if (!(p.eccentricSlopeAtVmax >= 0.0 && p.eccentricSlopeAtVmax < fE - 1.0))
     fail(kForward, "eccentric_slope_at_vmax", p.eccentricSlopeAtVmax,
          fmt::format("in [0, max_eccentric_velocity_force_multiplier - 1) = [0, {})", fE - 1.0));
-  if (!(p.eccentricSlopeNearVmax >= p.eccentricSlopeAtVmax && p.eccentricSlopeNearVmax < fE - 1.0))
-    fail(kForward, "eccentric_slope_near_vmax", p.eccentricSlopeNearVmax,
-         fmt::format("in [eccentric_slope_at_vmax, max_eccentric_velocity_force_multiplier - 1) "
-                     "= [{}, {})",
-                     p.eccentricSlopeAtVmax, fE - 1.0));
-  checkCurviness(kForward, p);
+  checkSharedRules(kForward, p);
   return SmoothSegmentedFunction(kForward, makeSegments(p, kForward), p.concentricSlopeAtVmax,
                                  p.eccentricSlopeAtVmax);
 }
@@ -72,16 +74,10 @@ SmoothSegmentedFunction makeForceVelocityInverseCurve(const ForceVelocityParams&
   if (!(p.concentricSlopeNearVmax > p.concentricSlopeAtVmax && p.concentricSlopeNearVmax < 1.0))
     fail(kInverse, "concentric_slope_near_vmax", p.concentricSlopeNearVmax,
          fmt::format("in (concentric_slope_at_vmax, 1) = ({}, 1)", p.concentricSlopeAtVmax));
-  if (!(p.isometricSlope > 1.0)) fail(kInverse, "isometric_slope", p.isometricSlope, "> 1");
   if (!(p.eccentricSlopeAtVmax > significantReal && p.eccentricSlopeAtVmax < fE - 1.0))
     fail(kInverse, "eccentric_slope_at_vmax", p.eccentricSlopeAtVmax,
          fmt::format("in (0, max_eccentric_velocity_force_multiplier - 1) = (0, {})", fE - 1.0));
-  if (!(p.eccentricSlopeNearVmax >= p.eccentricSlopeAtVmax && p.eccentricSlopeNearVmax < fE - 1.0))
-    fail(kInverse, "eccentric_slope_near_vmax", p.eccentricSlopeNearVmax,
-         fmt::format("in [eccentric_slope_at_vmax, max_eccentric_velocity_force_multiplier - 1) "
-                     "= [{}, {})",
-                     p.eccentricSlopeAtVmax, fE - 1.0));
-  checkCurviness(kInverse, p);
+  checkSharedRules(kInverse, p);
   std::vector<QuinticBezierSegment> segments = makeSegments(p, kInverse);
   for (QuinticBezierSegment& s : segments) std::swap(s.x, s.y);
   return SmoothSegmentedFunction(kInverse, std::move(segments), 1.0 / p.concentricSlopeAtVmax,
