@@ -1,0 +1,58 @@
+#pragma once
+// Muscle-tendon geometry of every muscle of a model over a set of frames
+// (opensim-algorithms.md §1, §3): for frame i with coordinates q_i and speeds u_i (ModelSpec
+// coordinate order, rad or m; coupler dependents already completed),
+//   length(i, m)      = L_m(q_i)                       (m)
+//   speed(i, m)       = L̇_m(q_i, u_i)                  (m/s)
+//   momentArms[m](i, k) = r_mk(q_i) = −∂L_m/∂q_k along the coupling (m, or 1 for translations)
+// One PathGeometry per muscle is built once (MuscleGeometry) and reused for every frame, so the
+// solver's precompute can call calcFrame directly with its own BodyKinematics.
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "io/model_spec.hpp"
+#include "model/body_kinematics.hpp"
+#include "model/path_geometry.hpp"
+
+namespace musco {
+
+class SimbodyModel;
+
+class MuscleGeometry {
+ public:
+  explicit MuscleGeometry(const ModelSpec& spec);
+
+  int numMuscles() const { return static_cast<int>(paths_.size()); }
+  int numCoordinates() const { return numCoordinates_; }
+  const PathGeometry& path(int muscle) const { return paths_[muscle]; }
+
+  struct Workspace {
+    std::vector<PathGeometry::Workspace> paths;
+    Eigen::VectorXd tau;
+  };
+  Workspace makeWorkspace() const;
+
+  /// At the state of `kin`: lengths and speeds (size numMuscles) and, if momentArms is not
+  /// null, moment arms (numCoordinates × numMuscles, column m = muscle m).
+  void calcFrame(const BodyKinematics& kin, Workspace& ws, Eigen::Ref<Eigen::VectorXd> lengths,
+                 Eigen::Ref<Eigen::VectorXd> speeds, Eigen::MatrixXd* momentArms) const;
+
+ private:
+  int numCoordinates_ = 0;
+  std::vector<PathGeometry> paths_;
+};
+
+struct MuscleGeometryFrames {
+  std::vector<double> time;
+  Eigen::MatrixXd length;                   ///< frames × muscles
+  Eigen::MatrixXd speed;                    ///< frames × muscles
+  std::vector<Eigen::MatrixXd> momentArms;  ///< per muscle: frames × coordinates (if asked)
+};
+
+/// Evaluates every frame (rows of q and u: frames × numCoordinates; u may be empty = 0).
+MuscleGeometryFrames calcMuscleGeometry(const SimbodyModel& model, const MuscleGeometry& geometry,
+                                        const std::vector<double>& time, const Eigen::MatrixXd& q,
+                                        const Eigen::MatrixXd& u, bool withMomentArms);
+
+}  // namespace musco
