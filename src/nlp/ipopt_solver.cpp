@@ -113,6 +113,9 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   const auto& costs = transcription.getProblem().getCosts();
   std::vector<double> terms(costs.size());
   Transcription::Workspace ws = transcription.createWorkspace();
+  // Ipopt projects its last iterate onto the original bounds (honor_original_bounds), so the
+  // objective is re-evaluated where the returned x is.
+  result.objective = transcription.calcObjective(ws, result.x.data());
   transcription.calcObjectiveTerms(ws, result.x.data(), terms.data());
   for (size_t c = 0; c < costs.size(); ++c)
     result.objectiveTerms.emplace_back(costs[c].integrand->getName(), terms[c]);
