@@ -179,10 +179,10 @@ struct MuscleSpec {
   double maxContractionVelocity = 10.0;
   bool ignoreTendonCompliance = false;
   bool ignoreActivationDynamics = false;
-  double defaultActivation = 0.05;
+  double defaultActivation = 0.05;          ///< Millard, Thelen 0.05; DGF 0.5
   double activationTimeConstant = 0.010;    ///< type-specific default (Millard 0.010, Thelen 0.015, DGF 0.015)
   double deactivationTimeConstant = 0.040;  ///< Millard 0.040, Thelen 0.050, DGF 0.060
-  double minimumActivation = 0.01;          ///< Millard, Thelen
+  double minimumActivation = 0.01;          ///< Millard, Thelen (DGF has none: 0)
   double fiberDamping = 0.1;                ///< Millard 0.1, Thelen 0, DGF 0
   double maximumPennationAngle = 1.4706289056333368;  ///< acos(0.1)
   GeometryPathSpec path;
@@ -203,7 +203,7 @@ struct ActuatorSpec {
   int body = 0;
   Vec3d point{0, 0, 0};
   bool pointIsGlobal = false;
-  Vec3d direction{1, 0, 0};
+  Vec3d direction{-1, 0, 0};  ///< OpenSim's PointActuator default is −x
   bool forceIsGlobal = false;
   // Torque: torque about `axis` on bodyA (and −torque on bodyB).
   int bodyA = 0, bodyB = 0;
