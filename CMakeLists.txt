@@ -39,7 +39,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(Threads REQUIRED)
 
 # Every library folder is one CMake target (musco_<folder>); lower layers never link higher ones.
-set(MUSCO_LAYERS common io signal model muscle ocp transcription nlp verify)
+set(MUSCO_LAYERS common io signal model muscle ocp transcription nlp inverse verify)
 foreach(layer ${MUSCO_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()
