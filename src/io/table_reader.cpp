@@ -37,7 +37,7 @@ std::string quoted(std::string_view s) {
 // Reads the header lines [0, endLine) into the table; returns nothing, throws on bad values.
 void parseHeader(const std::vector<std::string_view>& lines, size_t endLine,
                  const std::string& path, Table& table) {
-  bool sawVersion = false, sawSimmKeyword = false, sawInDegrees = false;
+  bool sawVersion = false, sawInDegrees = false;
   bool first = true;
   for (size_t i = 0; i < endLine; ++i) {
     const std::string_view line = trim(lines[i]);
@@ -62,8 +62,7 @@ void parseHeader(const std::vector<std::string_view>& lines, size_t endLine,
       continue;
     }
     const auto words = internal::splitWhitespace(line);
-    if (isSimmKeyword(words[0])) {
-      sawSimmKeyword = true;
+    if (!sawVersion && isSimmKeyword(words[0])) {
       const std::string rest(trim(line.substr(words[0].size())));
       if (words[0] == "name")
         table.name = rest;
@@ -76,7 +75,6 @@ void parseHeader(const std::vector<std::string_view>& lines, size_t endLine,
   }
   if (!sawVersion) table.dialect = TableDialect::Legacy;
   if (!sawInDegrees) table.inDegrees = !sawVersion;
-  (void)sawSimmKeyword;
 }
 
 std::vector<std::string> parseLabels(std::string_view line, const std::string& path,

@@ -21,11 +21,6 @@ struct MuscoRun {
   std::string out, err;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 MuscoRun runMusco(const std::string& arguments) {
   TempDir dir;
   const std::string command = std::string("\"") + MUSCO_EXE + "\" " + arguments + " >\"" +
@@ -33,8 +28,8 @@ MuscoRun runMusco(const std::string& arguments) {
   const int status = std::system(command.c_str());
   MuscoRun run;
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = slurp(dir.file("out"));
-  run.err = slurp(dir.file("err"));
+  run.out = test::slurp(dir.file("out"));
+  run.err = test::slurp(dir.file("err"));
   return run;
 }
 

@@ -42,6 +42,11 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 inline std::string sourcePath(const std::string& relative) {
   return std::string(MUSCO_SOURCE_DIR) + "/" + relative;
 }

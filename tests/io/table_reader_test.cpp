@@ -71,6 +71,18 @@ TEST(TableReader, HeaderDialects) {
   EXPECT_EQ(simm.labels.front(), "ground_force_vx");  // space-padded label line
 }
 
+TEST(TableReader, FreeTextAfterTheVersionLineIsNotAKeyword) {
+  TempDir dir;
+  const Table t = readTable(
+      dir.write("free.sto",
+                "Trial 3\nversion=1\nname of the subject: S1\nrange of motion\nendheader\n"
+                "time\ta\n0\t1\n"));
+  EXPECT_EQ(t.name, "Trial 3");
+  EXPECT_EQ(t.dialect, TableDialect::StorageV1);
+  EXPECT_FALSE(t.metadataValue("range"));
+  EXPECT_FALSE(t.inDegrees);  // a versioned header without inDegrees: radians
+}
+
 TEST(TableReader, CrlfAndBlankLinesAndPaddedValues) {
   TempDir dir;
   const std::string path = dir.write(

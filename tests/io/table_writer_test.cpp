@@ -30,11 +30,6 @@ Table smallTable() {
   return t;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 TEST(TableWriter, RoundTripIsExact) {
   TempDir dir;
   const Table t = smallTable();
@@ -94,7 +89,7 @@ TEST(TableWriter, FailuresLeaveNoPartialOutputAndNeverClobber) {
   Table tabbed = smallTable();
   tabbed.labels[0] = "a\tb";
   EXPECT_THROW(writeTable(existing, tabbed), Error);
-  EXPECT_EQ(slurp(existing), "user data\n");
+  EXPECT_EQ(test::slurp(existing), "user data\n");
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.sto"});
 
   EXPECT_INPUT_ERROR(writeTable(dir.file("missing/out.sto"), smallTable()),
