@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -37,9 +38,15 @@ std::string formatTable(const Table& table) {
   const std::set<std::string> replaced = {"DataType", "version",   "OpenSimVersion", "inDegrees",
                                           "nRows",    "nColumns",  "datarows",       "datacolumns",
                                           "range",    "endheader", "musco_version"};
+  for (size_t i = 0; i < table.time.size(); ++i)
+    if (!std::isfinite(table.time[i]) || (i > 0 && !(table.time[i] > table.time[i - 1])))
+      throw Error("cannot write table '" + table.name + "': time must be finite and strictly " +
+                  "increasing (row " + std::to_string(i + 1) + ")");
   std::string out;
   checkText(table.name, "table name");
-  if (!table.name.empty() && table.name.find('=') == std::string::npos) out += table.name + "\n";
+  // A name that would read back as metadata or as the end of the header is left out.
+  if (!table.name.empty() && table.name.find('=') == std::string::npos && table.name != "endheader")
+    out += table.name + "\n";
   out += "DataType=double\nversion=3\nOpenSimVersion=4.5\n";
   out += std::string("inDegrees=") + (table.inDegrees ? "yes" : "no") + "\n";
   for (const auto& [key, value] : table.metadata) {

@@ -20,7 +20,8 @@
 namespace musco {
 
 /// Throws InputError if the destination folder does not exist, musco::Error on a table
-/// whose sizes disagree, a label containing a tab or line break, or an I/O failure.
+/// whose sizes disagree or whose time is not finite and strictly increasing, a label
+/// containing a tab or line break, or an I/O failure.
 void writeTable(const std::string& path, const Table& table);
 
 /// The text writeTable would write.

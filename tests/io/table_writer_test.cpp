@@ -89,6 +89,9 @@ TEST(TableWriter, FailuresLeaveNoPartialOutputAndNeverClobber) {
   Table tabbed = smallTable();
   tabbed.labels[0] = "a\tb";
   EXPECT_THROW(writeTable(existing, tabbed), Error);
+  Table backwards = smallTable();
+  backwards.time[2] = backwards.time[1];
+  EXPECT_THROW(writeTable(existing, backwards), Error);
   EXPECT_EQ(test::slurp(existing), "user data\n");
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.sto"});
 
