@@ -7,7 +7,8 @@
 // e excitation, a activation (dimensionless), τa, τd time constants (s), b smoothing (−).
 // Each muscle owns its ActivationDynamics: τa, τd and b are never shared between muscles.
 //
-// Derivatives: with respect to the variables (e, a) in that order, exact (Dual2<2>):
+// Derivatives: with respect to the variables (e, a) in that order, exact (by hand in
+// calcDerivativeWithPartials; `calc` is also a template, so Dual2 gives the same numbers):
 //   gradient (∂ȧ/∂e, ∂ȧ/∂a), Hessian [∂²ȧ/∂e², ∂²ȧ/∂e∂a; ∂²ȧ/∂a∂e, ∂²ȧ/∂a²].
 #include <Eigen/Core>
 #include <string>

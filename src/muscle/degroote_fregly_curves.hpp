@@ -51,11 +51,32 @@ struct ActiveForceLengthCurve {
     const T x = (normFiberLength - 1.0) / widthScale + 1.0;
     T sum = 0.0;
     for (const auto& b : kActiveB) {
-      const T num = x - b[1];
-      const T den = b[2] + b[3] * x;
-      sum += b[0] * exp(-0.5 * (num * num) / (den * den));
+      const T q = (x - b[1]) / (b[2] + b[3] * x);
+      sum += b[0] * exp(-0.5 * (q * q));
     }
     return sum;
+  }
+  /// The hot path (value, d/dl̃M, d²/dl̃M² by hand): per Gaussian, with u = x − b2,
+  /// w = b3 + b4·x, q = u/w, E = b1·exp(−q²/2):
+  ///   q' = (b3 + b4·b2)/w², q'' = −2·b4·q'/w, E' = −E·q·q', E'' = E·((q² − 1)·q'² − q·q''),
+  /// and dx/dl̃M = 1/w_scale.
+  Dual2<1> operator()(const Dual2<1>& normFiberLength) const {
+    const double x = (normFiberLength.v - 1.0) / widthScale + 1.0;
+    double f = 0.0, d1 = 0.0, d2 = 0.0;
+    for (const auto& b : kActiveB) {
+      const double w = b[2] + b[3] * x, q = (x - b[1]) / w;
+      const double q1 = (b[2] + b[3] * b[1]) / (w * w), q2 = -2.0 * b[3] * q1 / w;
+      const double E = b[0] * std::exp(-0.5 * (q * q));
+      f += E;
+      d1 -= E * q * q1;
+      d2 += E * ((q * q - 1.0) * q1 * q1 - q * q2);
+    }
+    const double s = 1.0 / widthScale;
+    Dual2<1> r(f);
+    r.g[0] = d1 * s * normFiberLength.g[0];
+    r.h[0] =
+        d1 * s * normFiberLength.h[0] + d2 * s * s * normFiberLength.g[0] * normFiberLength.g[0];
+    return r;
   }
 };
 

@@ -12,7 +12,6 @@ namespace {
 
 using D1 = Dual2<1>;
 using D2 = Dual2<2>;
-using D3 = Dual2<3>;
 
 void require(bool ok, const DeGrooteFregly2016Parameters& p, const char* what, double value) {
   if (!ok) throw InputError(fmt::format("muscle '{}': {} (got {})", p.name, what, value));
@@ -63,20 +62,23 @@ DeGrooteFregly2016Muscle::LengthState<T> DeGrooteFregly2016Muscle::calcLengthSta
 }
 
 template <class T>
-T DeGrooteFregly2016Muscle::calcResidual(double vMT, const T& a, const T& x, const T& zeta,
-                                         const LengthState<T>& s) const {
+DeGrooteFregly2016Muscle::FiberForceTerms<T> DeGrooteFregly2016Muscle::calcFiberForceTerms(
+    double vMT, const T& x, const T& zeta, const T& cosPennation, const T& activeAlongTendon,
+    const T& passiveAlongTendon) const {
   const T tendonVelocity =
       (p_.tendonSlackLength / tendon_.getStiffness()) * zeta / (x + dgf::kTendonC3);
-  const T normFiberVelocity = (vMT - tendonVelocity) * s.cosPennation * invMaxFiberVelocity_;
-  const T fV = dgf::forceVelocity(normFiberVelocity);
-  return x - (a * s.activeForceLength * fV + s.passiveForce + p_.fiberDamping * normFiberVelocity) *
-                 s.cosPennation;
+  const T normFiberVelocity = (vMT - tendonVelocity) * cosPennation * invMaxFiberVelocity_;
+  return {activeAlongTendon * dgf::forceVelocity(normFiberVelocity),
+          passiveAlongTendon + p_.fiberDamping * normFiberVelocity * cosPennation};
 }
 
 double DeGrooteFregly2016Muscle::calcEquilibriumResidual(double lMT, double vMT, double a, double x,
                                                          double zeta) const {
   const LengthState<double> s = calcLengthState(lMT, p_.tendonSlackLength * tendon_.inverse(x));
-  return calcResidual(vMT, a, x, zeta, s);
+  const FiberForceTerms<double> f =
+      calcFiberForceTerms(vMT, x, zeta, s.cosPennation, s.activeForceLength * s.cosPennation,
+                          s.passiveForce * s.cosPennation);
+  return x - a * f.active - f.other;
 }
 
 void DeGrooteFregly2016Muscle::calcEquilibriumResidualWithPartials(double lMT, double vMT, double a,
@@ -84,16 +86,25 @@ void DeGrooteFregly2016Muscle::calcEquilibriumResidualWithPartials(double lMT, d
                                                                    double& residual,
                                                                    Eigen::Vector3d& gradient,
                                                                    Eigen::Matrix3d& hessian) const {
-  // Length quantities depend on x alone: one-variable duals, then lifted into (a, x, ζ).
-  const LengthState<D1> s1 =
+  // R = x − a·W(x, ζ) − V(x, ζ) is affine in a, so W and V need duals in (x, ζ) only, and
+  // the length quantities, functions of x alone, one-variable duals lifted into (x, ζ):
+  //   ∂R/∂a = −W, ∂R/∂(x, ζ) = (1, 0) − a·∇W − ∇V,
+  //   ∂²R/∂a² = 0, ∂²R/∂a∂(x, ζ) = −∇W, ∂²R/∂(x, ζ)² = −a·∇²W − ∇²V.
+  const LengthState<D1> s =
       calcLengthState(lMT, p_.tendonSlackLength * tendon_.inverse(D1::variable(x, 0)));
-  const LengthState<D3> s3{lift<3>(s1.cosPennation, 1), lift<3>(s1.activeForceLength, 1),
-                           lift<3>(s1.passiveForce, 1), lift<3>(s1.fiberLength, 1)};
-  const D3 r = calcResidual(vMT, D3::variable(a, 0), D3::variable(x, 1), D3::variable(zeta, 2), s3);
-  residual = r.v;
-  gradient << r.g[0], r.g[1], r.g[2];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) hessian(i, j) = r.hess(i, j);
+  const FiberForceTerms<D2> f = calcFiberForceTerms(
+      vMT, D2::variable(x, 0), D2::variable(zeta, 1), lift<2>(s.cosPennation, 0),
+      lift<2>(s.activeForceLength * s.cosPennation, 0),
+      lift<2>(s.passiveForce * s.cosPennation, 0));
+  const D2& W = f.active;
+  const D2& V = f.other;
+  residual = x - a * W.v - V.v;
+  gradient << -W.v, 1.0 - a * W.g[0] - V.g[0], -a * W.g[1] - V.g[1];
+  hessian(0, 0) = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    hessian(0, i + 1) = hessian(i + 1, 0) = -W.g[i];
+    for (int j = 0; j < 2; ++j) hessian(i + 1, j + 1) = -a * W.hess(i, j) - V.hess(i, j);
+  }
 }
 
 double DeGrooteFregly2016Muscle::calcEquilibriumNormTendonForce(double lMT, double vMT,

@@ -134,9 +134,16 @@ class DeGrooteFregly2016Muscle {
   };
   template <class T>
   LengthState<T> calcLengthState(double lMT, const T& tendonLength) const;
+  // R = x − a·active − other: active = f_L·cos α·f_V(ṽM), other = (f_PE + β·ṽM)·cos α.
   template <class T>
-  T calcResidual(double vMT, const T& activation, const T& normTendonForce,
-                 const T& normTendonForceDerivative, const LengthState<T>& s) const;
+  struct FiberForceTerms {
+    T active, other;
+  };
+  template <class T>
+  FiberForceTerms<T> calcFiberForceTerms(double vMT, const T& normTendonForce,
+                                         const T& normTendonForceDerivative, const T& cosPennation,
+                                         const T& activeAlongTendon,
+                                         const T& passiveAlongTendon) const;
   double solveExplicitNormFiberVelocity(double activeScale, double target, bool& atBound) const;
   DeGrooteFregly2016Outputs fillOutputs(double lMT, double vMT, double activation,
                                         double tendonLength, double tendonVelocity,

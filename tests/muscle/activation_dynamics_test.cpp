@@ -89,7 +89,14 @@ TEST(ActivationDynamics, DerivativesMatchFiniteDifferences) {
         Eigen::Vector2d g;
         Eigen::Matrix2d H;
         ad.calcDerivativeWithPartials(e, a, v, g, H);
-        EXPECT_DOUBLE_EQ(v, ad.calcDerivative(e, a));
+        EXPECT_NEAR(v, ad.calcDerivative(e, a), 1e-12 * std::abs(v));
+        // The hand-derived partials agree with forward-mode duals of the template.
+        const Dual2<2> dual = ad.calc(Dual2<2>::variable(e, 0), Dual2<2>::variable(a, 1));
+        for (int i = 0; i < 2; ++i) {
+          EXPECT_NEAR(g[i], dual.g[i], 1e-12 * std::max(1.0, std::abs(g[i])));
+          for (int j = 0; j < 2; ++j)
+            EXPECT_NEAR(H(i, j), dual.hess(i, j), 1e-12 * std::max(1.0, std::abs(H(i, j))));
+        }
         auto f = [&](const Eigen::VectorXd& z) { return ad.calcDerivative(z[0], z[1]); };
         auto grad = [&](const Eigen::VectorXd& z) {
           double vv;

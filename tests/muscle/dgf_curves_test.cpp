@@ -39,6 +39,20 @@ TEST(DgfCurves, ActiveForceLengthAtOptimalLength) {
   EXPECT_NEAR(wide(1.0 - 1.5 * 0.4), dgf::ActiveForceLengthCurve{}(0.6), 1e-15);
 }
 
+TEST(DgfCurves, ActiveForceLengthHandDerivativesEqualTheGenericDuals) {
+  // Dual2<1> takes the hand-derived path; Dual2<2> the generic template.
+  for (double w : {1.0, 1.7})
+    for (double l : {0.3, 0.55, 0.9, 1.0, 1.25, 1.6}) {
+      const dgf::ActiveForceLengthCurve fL{w};
+      const Dual2<1> hand = fL(Dual2<1>::variable(l, 0));
+      const Dual2<2> generic = fL(Dual2<2>::variable(l, 1));
+      EXPECT_NEAR(hand.v, generic.v, 1e-15);
+      EXPECT_NEAR(hand.g[0], generic.g[1], 1e-13 * std::max(1.0, std::abs(hand.g[0])));
+      EXPECT_NEAR(hand.h[0], generic.hess(1, 1), 1e-12 * std::max(1.0, std::abs(hand.h[0])));
+      EXPECT_EQ(generic.g[0], 0.0);
+    }
+}
+
 TEST(DgfCurves, PassiveForceLengthPublishedValues) {
   const dgf::PassiveForceLengthCurve fPE(0.6, false);
   EXPECT_NEAR(fPE(1.0), 0.0182288, 5e-8);
