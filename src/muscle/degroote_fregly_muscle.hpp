@@ -18,14 +18,15 @@
 // Rigid tendon: F_T(a) = Fmax·F̃M∥ = (dF_T/da)·a + F_T(0), affine in a, with
 //   dF_T/da = Fmax·f_L·f_V·cos α, F_T(0) = Fmax·(f_PE + β·ṽM)·cos α   (N; kinematics only).
 // Explicit tendon: solve a·f_L·f_V(ṽM) + f_PE + β·ṽM = x/cos α for ṽM (inverse f_V when β = 0
-//   and a·f_L is not tiny, safeguarded Newton–bisection otherwise; ṽM limited to
-//   [−kExplicitVelocityBound, kExplicitVelocityBound]), then
+//   and a·f_L > 1e-3, safeguarded Newton–bisection on the monotone left side otherwise; ṽM
+//   limited to [−kExplicitVelocityBound, kExplicitVelocityBound]), then
 //   dx/dt = kT·(x + c3)·(vMT − vmax·lopt·ṽM/cos α)/lTs   (1/s).
 // Initial equilibrium: R(a, x, 0) = 0 for x on [0, 5] by bisection to a bracket of 1e-10.
 //
-// Derivatives (exact, forward-mode Dual2, no finite differences, no allocation):
+// Derivatives (exact, no finite differences, no allocation; forward-mode Dual2 in x for the
+// length quantities, in (x, ζ) for the velocity terms, by hand in a since R is affine in a):
 //   calcEquilibriumResidualWithPartials: gradient (3) and Hessian (3×3) of R with respect to
-//     the variables (a, x, ζ) in that order; lMT, vMT are constants.
+//     the variables (a, x, ζ) in that order; lMT, vMT are constants. ∂²R/∂a² = 0.
 //   calcExplicitTendonDynamics: ∂(dx/dt)/∂a and ∂(dx/dt)/∂x (first derivatives only, by the
 //     implicit function theorem on the fiber-velocity equation; zero through a bound-limited ṽM).
 // Activation dynamics: getActivationDynamics() (activation_dynamics.hpp), this muscle's own
