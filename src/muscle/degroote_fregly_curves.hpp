@@ -86,7 +86,8 @@ struct PassiveForceLengthCurve {
   PassiveForceLengthCurve() : PassiveForceLengthCurve(0.6, false) {}
   PassiveForceLengthCurve(double strainAtOneNormForce, bool ignore)
       : e0_(strainAtOneNormForce), ignore_(ignore) {
-    offset_ = std::exp(kPassiveStiffness * (kMinNormFiberLength - 1.0) / e0_);
+    // Same operation order as operator(), so that f_PE(l̃min) is exactly 0.
+    offset_ = std::exp((kPassiveStiffness / e0_) * (kMinNormFiberLength - 1.0));
     invDenominator_ = 1.0 / (std::exp(kPassiveStiffness) - offset_);
   }
 

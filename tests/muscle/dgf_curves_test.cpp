@@ -58,6 +58,10 @@ TEST(DgfCurves, PassiveForceLengthPublishedValues) {
   EXPECT_NEAR(fPE(1.0), 0.0182288, 5e-8);
   EXPECT_EQ(fPE(0.2), 0.0);
   EXPECT_NEAR(fPE(1.6), 1.0, 1e-15) << "one normalized force at l̃M = 1 + e0";
+  for (double e0 : {0.35, 0.5, 0.7, 0.93}) {
+    EXPECT_EQ(dgf::PassiveForceLengthCurve(e0, false)(0.2), 0.0) << e0;
+    EXPECT_NEAR(dgf::PassiveForceLengthCurve(e0, false)(1.0 + e0), 1.0, 1e-14) << e0;
+  }
   const dgf::PassiveForceLengthCurve ignored(0.6, true);
   EXPECT_EQ(ignored(1.5), 0.0);
   EXPECT_EQ(calcCurveDerivatives(ignored, 1.5).first, 0.0);
