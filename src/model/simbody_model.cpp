@@ -365,6 +365,7 @@ Eigen::VectorXd SimbodyModel::calcInverseDynamics(Workspace& ws, double t, const
   setState(ws, t, q, u);
   Workspace::Impl& w = *ws.impl_;
   const SimTK::State& s = w.state;
+  if (s.getNU() == 0) return Eigen::VectorXd(0);  // Simbody's residual rejects empty vectors
   impl_->system.realize(s, SimTK::Stage::Dynamics);
   w.bodyForces = impl_->system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
   w.mobilityForces = impl_->system.getMobilityForces(s, SimTK::Stage::Dynamics);
