@@ -1,0 +1,138 @@
+// `musco geometry`: muscle-tendon lengths (and optionally moment arms) of every muscle of a
+// model at the frames of a coordinates table, as OpenSim's GeometryPath computes them
+// (opensim-algorithms.md §1–§3). Coordinates are taken as read (unless --filter), coupler
+// dependents computed from their couplers.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <memory>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "io/table_writer.hpp"
+#include "model/geometry_batch.hpp"
+#include "model/kinematics_prescription.hpp"
+#include "model/simbody_model.hpp"
+
+namespace musco::cli {
+namespace {
+
+struct GeometryOptions {
+  std::string model, kinematics, output, momentArms;
+  double filter = -1.0;
+  bool allowExtraColumns = false, quiet = false;
+};
+
+int runGeometry(const GeometryOptions& o) {
+  setQuiet(o.quiet);
+  if (o.filter <= 0 && o.filter != -1.0)
+    throw InputError(fmt::format(
+        "--filter {}: expected a cut-off frequency > 0 Hz (or -1 for no filter)", o.filter));
+  const auto start = std::chrono::steady_clock::now();
+  const ModelSpec spec = readOsim(o.model);
+  const SimbodyModel model(spec);
+  const MuscleGeometry geometry(spec);
+  if (geometry.numMuscles() == 0)
+    throw InputError(o.model, 0, "the model has no muscles (expected at least one)");
+  KinematicsOptions options;
+  options.lowpassCutoffHz = o.filter;
+  options.allowExtraColumns = o.allowExtraColumns;
+  const Table coordinates = readTable(o.kinematics);
+  const PrescribedKinematics kinematics(coordinates, spec, options);
+  if (!kinematics.columns().ignored.empty()) {
+    std::string list;
+    for (const auto& label : kinematics.columns().ignored)
+      list += (list.empty() ? "" : ", ") + label;
+    warning("{}: ignored {} column(s) (coupler dependents are computed from their couplers): {}",
+            o.kinematics, kinematics.columns().ignored.size(), list);
+  }
+  // The frames of the file as read; q from the interpolating spline (the row values without a
+  // filter), u its derivative.
+  const int nf = static_cast<int>(coordinates.time.size());
+  const int nc = kinematics.numCoordinates();
+  Eigen::MatrixXd q(nf, nc), u(nf, nc);
+  Eigen::VectorXd qi, ui, udot;
+  for (int i = 0; i < nf; ++i) {
+    kinematics.calc(coordinates.time[i], qi, ui, udot);
+    q.row(i) = qi.transpose();
+    u.row(i) = ui.transpose();
+  }
+  progress("muscle geometry: {} frames of {} muscles", nf, geometry.numMuscles());
+  const bool withArms = !o.momentArms.empty();
+  const MuscleGeometryFrames g =
+      calcMuscleGeometry(model, geometry, coordinates.time, q, u, withArms);
+
+  Table lengths;
+  lengths.name = "muscle-tendon lengths";
+  lengths.time = coordinates.time;
+  lengths.data = g.length;
+  for (const MuscleSpec& m : spec.muscles)
+    lengths.labels.push_back("/forceset/" + m.name + "|length");
+  Table arms;
+  if (withArms) {
+    arms.name = "moment arms";
+    arms.time = coordinates.time;
+    arms.data.resize(nf, static_cast<Eigen::Index>(spec.muscles.size()) * nc);
+    for (int m = 0; m < geometry.numMuscles(); ++m)
+      for (int k = 0; k < nc; ++k) {
+        arms.labels.push_back("/forceset/" + spec.muscles[m].name + "|moment_arm_" +
+                              spec.coordinates[k].name);
+        arms.data.col(static_cast<Eigen::Index>(m) * nc + k) = g.momentArms[m].col(k);
+      }
+  }
+  writeTable(o.output, lengths);
+  if (withArms) writeTable(o.momentArms, arms);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  fmt::print("muscle geometry of model '{}' ({} muscles, {} coordinates)\n", spec.name,
+             geometry.numMuscles(), nc);
+  fmt::print(
+      "frames:    {} from {:.8g} to {:.8g} s{}\n", nf, coordinates.time.front(),
+      coordinates.time.back(),
+      o.filter > 0 ? fmt::format(" (coordinates low-pass filtered at {:g} Hz)", o.filter) : "");
+  fmt::print("length range (m):\n");
+  for (int m = 0; m < geometry.numMuscles(); ++m)
+    fmt::print("  {:<24} {:.6f} to {:.6f}\n", spec.muscles[m].name, g.length.col(m).minCoeff(),
+               g.length.col(m).maxCoeff());
+  fmt::print("time:      {:.3f} s\n", seconds);
+  fmt::print("output:    {}\n", o.output);
+  if (withArms) fmt::print("output:    {}\n", o.momentArms);
+  return kSuccess;
+}
+
+void addGeometryCommand(CLI::App& app) {
+  auto o = std::make_shared<GeometryOptions>();
+  CLI::App* command = app.add_subcommand(
+      "geometry",
+      "Muscle-tendon lengths and moment arms (OpenSim GeometryPath, wrapping included) at the "
+      "frames of a coordinates table");
+  command->add_option("--model", o->model, "OpenSim model (.osim)")->required();
+  command
+      ->add_option("--kinematics", o->kinematics,
+                   "Coordinates table (.mot/.sto; bare names or /jointset/... paths)")
+      ->required();
+  command
+      ->add_option("--filter", o->filter,
+                   "Low-pass cut-off (Hz) applied to the whole coordinates table, as OpenSim "
+                   "(padded rows kept); -1: none")
+      ->default_val(-1.0);
+  command->add_flag("--allow-extra-columns", o->allowExtraColumns,
+                    "Ignore table columns that match no coordinate (default: an error)");
+  command->add_option("--output", o->output, "Lengths table (.sto): /forceset/<muscle>|length")
+      ->required();
+  command->add_option("--moment-arms", o->momentArms,
+                      "Moment-arm table (.sto): /forceset/<muscle>|moment_arm_<coordinate>");
+  command->add_flag("--quiet", o->quiet, "No progress messages");
+  command->callback([o] { setExitCode(runGeometry(*o)); });
+}
+
+}  // namespace
+
+MUSCO_REGISTER_COMMAND(25, addGeometryCommand);
+
+}  // namespace musco::cli
