@@ -79,7 +79,7 @@ MuscleRedundancyProblem::MuscleRedundancyProblem(std::vector<DeGrooteFregly2016M
   forceBalance_ = std::make_shared<ForceBalanceFunction>(muscles_, layout_, data_);
   ocp_->addPathConstraint(forceBalance_, /*atMidpoints=*/true);
   auto equilibrium = std::make_shared<TendonEquilibriumFunction>(muscles_, layout_, data_);
-  if (equilibrium->numOutputs() > 0) ocp_->addPathConstraint(equilibrium, /*atMidpoints=*/false);
+  if (equilibrium->numOutputs() > 0) ocp_->addPathConstraint(equilibrium, /*atMidpoints=*/true);
 
   // Costs, one term each so the summary can report them separately.
   std::vector<SquaredTerm> excitations, actuatorTerms, derivatives, activations;

@@ -5,15 +5,17 @@
 //   subject to
 //     ȧ_m = f_act,m(e_m, a_m)                     activation dynamics (state a_m)
 //     dF̃T_m/dt = ζ_m                              implicit tendon dynamics (state F̃T_m)
-//     R_m(a_m, F̃T_m, ζ_m) = 0  at mesh points     tendon equilibrium (compliant tendons)
+//     Fmax·R_m(a_m, F̃T_m, ζ_m) = 0                tendon equilibrium (compliant tendons)
 //     Σ_m r_em F_T,m + Σ_a g_ea x_a = τ_net,e      force balance, every grid point
 //     a_m(t0) − e_m(t0) = 0                        initial activation = initial excitation
 //   bounds: a, e ∈ [min_control, max_control]; F̃T ∈ [0, 5]; ζ ∈ [−1000, 1000];
 //           x_a ∈ the actuator's control limits.
 // Defaults follow MocoInverse: w_e = 1, w_a = 1 (reserves_weight for reserves), w_ζ = 0.01,
-// w_act = 0 (--minimize-activations). The force balance is enforced at every grid point
-// (mesh points and Hermite–Simpson midpoints, as implicit multibody dynamics is in the guide);
-// the tendon equilibrium at mesh points (guide: i = 0..n).
+// w_act = 0 (--minimize-activations). Both the force balance and the tendon equilibrium are
+// enforced at every grid point, Hermite–Simpson midpoints included: the guide enforces implicit
+// multibody dynamics at midpoints, and the midpoint tendon forces enter the midpoint force
+// balance, so they must be physical there too (with the equilibrium at mesh points only, the
+// midpoint tendon forces drifted by up to 200 N from the fiber forces on rajagopal18).
 #include <memory>
 #include <string>
 #include <vector>

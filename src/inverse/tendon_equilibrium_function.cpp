@@ -16,7 +16,7 @@ TendonEquilibriumFunction::TendonEquilibriumFunction(
   for (size_t m = 0; m < muscles.size(); ++m) {
     const MuscleColumns& c = layout.muscles[m];
     if (c.normTendonForce < 0) continue;
-    Row row{&muscles[m], static_cast<int>(m), {c.activation, c.normTendonForce,
+    Row row{&muscles[m], static_cast<int>(m), muscles[m].getMaxIsometricForce(), {c.activation, c.normTendonForce,
                                                  c.tendonForceDerivative}, {}};
     const int r = static_cast<int>(rows_.size());
     for (int i = 0; i < 3; ++i) jacobian.push_back({r, row.cols[i]});
@@ -36,7 +36,7 @@ void TendonEquilibriumFunction::calc(const PointContext& ctx, const double* z,
                                      double* values) const {
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    values[r] = row.muscle->calcEquilibriumResidual(
+    values[r] = row.scale * row.muscle->calcEquilibriumResidual(
         data_.muscleLengths(ctx.grid, row.muscleIndex), data_.muscleSpeeds(ctx.grid, row.muscleIndex),
         z[row.cols[0]], z[row.cols[1]], z[row.cols[2]]);
   }
@@ -52,7 +52,7 @@ void TendonEquilibriumFunction::calcJacobian(const PointContext& ctx, const doub
     row.muscle->calcEquilibriumResidualWithPartials(
         data_.muscleLengths(ctx.grid, row.muscleIndex), data_.muscleSpeeds(ctx.grid, row.muscleIndex),
         z[row.cols[0]], z[row.cols[1]], z[row.cols[2]], residual, gradient, hessian);
-    for (int i = 0; i < 3; ++i) jacobian[3 * r + i] = gradient[i];
+    for (int i = 0; i < 3; ++i) jacobian[3 * r + i] = row.scale * gradient[i];
   }
 }
 
@@ -68,7 +68,7 @@ void TendonEquilibriumFunction::calcHessian(const PointContext& ctx, const doubl
         z[row.cols[0]], z[row.cols[1]], z[row.cols[2]], residual, gradient, hessian);
     double* block = out + 6 * r;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j <= i; ++j) block[row.hessian[i][j]] = weights[r] * hessian(i, j);
+      for (int j = 0; j <= i; ++j) block[row.hessian[i][j]] = row.scale * weights[r] * hessian(i, j);
   }
 }
 

@@ -1,8 +1,12 @@
 #pragma once
 // The implicit tendon-compliance path constraint (muscle-model.md "Forces"), one row per
-// compliant muscle m at mesh point k, with lMT, vMT of that point:
-//   R_m(a_m, F̃T_m, ζ_m; k) = F̃T_m − (a·f_L·f_V + f_PE + β·ṽM)·cos α = 0      (−)
-// Jacobian: ∂R/∂(a, F̃T, ζ); Hessian: the 3×3 block of each R_m in (a, F̃T, ζ), exact
+// compliant muscle m at grid point k, with lMT, vMT of that point, expressed in newtons:
+//   c_m(a_m, F̃T_m, ζ_m; k) = Fmax,m·R_m,
+//   R_m = F̃T_m − (a·f_L·f_V + f_PE + β·ṽM)·cos α                              (−)
+// Why newtons: Ipopt's constraint tolerance then bounds |tendon force − fiber force along the
+// tendon| in N, like the force balance rows (N·m), instead of a normalized residual whose
+// tolerance would allow 1e-4·Fmax ≈ 0.1 N of imbalance.
+// Jacobian: Fmax·∂R/∂(a, F̃T, ζ); Hessian: Fmax times the 3×3 block of each R_m, exact
 // (muscle/degroote_fregly_muscle.hpp, forward-mode duals).
 #include <vector>
 
@@ -27,6 +31,7 @@ class TendonEquilibriumFunction : public OcpFunction {
   struct Row {
     const DeGrooteFregly2016Muscle* muscle;
     int muscleIndex;
+    double scale;      // Fmax (N)
     int cols[3];       // a, F̃T, ζ
     int hessian[3][3];  // position of (i, j) in this row's 6 lower-triangle entries
   };

@@ -79,8 +79,8 @@ TEST_P(MuscleRedundancySolve, ConvergesAndSatisfiesTheForceBalance) {
       double force;
       if (col.normTendonForce >= 0) {
         force = c.muscles[m].calcTendonForce(Z(k, col.normTendonForce));
-        if (!transcription->getLayout().isMidpoint(k))
-          worstEquilibrium = std::max(
+        // Enforced at every grid point, Hermite–Simpson midpoints included.
+        worstEquilibrium = std::max(
               worstEquilibrium, std::abs(c.muscles[m].calcEquilibriumResidual(
                                     lMT, vMT, Z(k, col.activation), Z(k, col.normTendonForce),
                                     Z(k, col.tendonForceDerivative))));

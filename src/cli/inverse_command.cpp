@@ -1,0 +1,208 @@
+// `musco inverse`: the muscle redundancy problem with prescribed kinematics (MocoInverse's
+// problem), solved by direct collocation with exact derivatives. Thin: options → library →
+// tables and summary.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "inverse/inverse_pipeline.hpp"
+#include "inverse/solution_tables.hpp"
+#include "io/table_writer.hpp"
+
+namespace musco::cli {
+namespace {
+
+struct InverseCommandOptions {
+  InverseOptions inverse;
+  std::string transcription = "hermite-simpson", tendon = "model", output, outputs;
+  std::vector<std::string> weld;
+  bool quiet = false;
+};
+
+/// The worst force-balance residuals, by coordinate, for the message of a failed solve.
+std::string describeWorstResiduals(const InverseCase& c, const Eigen::MatrixXd& residuals) {
+  const MuscleRedundancyData& data = c.problem->getData();
+  std::vector<std::pair<double, int>> worst;
+  for (int e = 0; e < residuals.cols(); ++e) {
+    Eigen::Index k;
+    const double r = residuals.col(e).cwiseAbs().maxCoeff(&k);
+    worst.push_back({r, e});
+  }
+  std::sort(worst.rbegin(), worst.rend());
+  std::string text;
+  for (size_t i = 0; i < worst.size() && i < 5 && worst[i].first > c.options.constraintTolerance;
+       ++i) {
+    const int e = worst[i].second;
+    std::vector<double> times;
+    for (int k = 0; k < residuals.rows(); ++k)
+      if (std::abs(residuals(k, e)) > c.options.constraintTolerance) times.push_back(data.times[k]);
+    text += fmt::format("\n  {}: moment not matched by up to {:.4g} (N·m or N) at {} of {} grid "
+                        "times, {:.4f}–{:.4f} s",
+                        data.coordinateNames[e], worst[i].first, times.size(), residuals.rows(),
+                        times.front(), times.back());
+  }
+  return text;
+}
+
+int runInverse(InverseCommandOptions& o) {
+  setQuiet(o.quiet);
+  InverseOptions& in = o.inverse;
+  in.progress = !o.quiet;
+  if (o.output.empty()) throw InputError("--output is required");
+  if (o.transcription == "hermite-simpson")
+    in.scheme = Scheme::HermiteSimpson;
+  else if (o.transcription == "trapezoidal")
+    in.scheme = Scheme::Trapezoidal;
+  else
+    throw InputError("--transcription: expected hermite-simpson or trapezoidal, got '" +
+                     o.transcription + "'");
+  if (o.tendon == "model")
+    in.tendon = TendonChoice::Model;
+  else if (o.tendon == "rigid")
+    in.tendon = TendonChoice::Rigid;
+  else if (o.tendon == "implicit")
+    in.tendon = TendonChoice::Implicit;
+  else
+    throw InputError("--tendon: expected model, rigid or implicit, got '" + o.tendon + "'");
+  in.weld = o.weld;
+  if (in.filterHz <= 0 && in.filterHz != -1.0)
+    throw InputError(fmt::format("--filter {}: expected a cut-off frequency > 0 Hz", in.filterHz));
+
+  const auto inverseCase = prepareInverse(in);
+  const InverseCase& c = *inverseCase;
+  for (const std::string& note : c.notes) progress("{}", note);
+  const Transcription& tr = *c.transcription;
+  progress("{} on {} intervals ({} grid points, {:.4g}–{:.4g} s): {} variables, {} constraints",
+           toString(in.scheme), tr.getMesh().numIntervals, tr.getMesh().numGridPoints(), c.t0,
+           c.t1, tr.numVariables(), tr.numConstraints());
+
+  const InverseSolution solution = solveInverse(c);
+  const auto writeStart = std::chrono::steady_clock::now();
+  writeTable(o.output, makeSolutionTable(c, solution));
+  if (!o.outputs.empty()) writeTable(o.outputs, makeOutputsTable(c, solution));
+  const double writeSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
+
+  const SolveResult& r = solution.result;
+  const MuscleRedundancyData& data = c.problem->getData();
+  fmt::print("musco inverse: model '{}', {} muscles, {} other actuators, {} balanced coordinates\n",
+             c.spec.name, c.problem->getMuscles().size(), c.problem->getActuators().size(),
+             data.numCoordinates());
+  for (const std::string& note : c.notes) fmt::print("  {}\n", note);
+  fmt::print("transcription: {}, {} intervals of {:.4g} s on [{:.4g}, {:.4g}] s\n",
+             toString(in.scheme), tr.getMesh().numIntervals, tr.getMesh().intervalLength(), c.t0,
+             c.t1);
+  fmt::print("ipopt: {} ({}), {} iterations, objective {:.10g}\n", r.statusText,
+             r.success ? "success" : "FAILED", r.iterations, r.objective);
+  for (const auto& [name, value] : r.objectiveTerms)
+    fmt::print("  objective_{:<24} {:.10g}\n", name, value);
+
+  // Largest actuator (reserve) generalized force.
+  const MuscleLayout& layout = c.problem->getLayout();
+  double largest = 0, when = 0;
+  std::string which;
+  for (size_t a = 0; a < c.actuatorIndices.size(); ++a) {
+    const double optimalForce = c.spec.actuators[c.actuatorIndices[a]].optimalForce;
+    for (int k = 0; k < data.numGridPoints(); ++k) {
+      const double v = std::abs(solution.trajectory(k, layout.actuatorColumns[a]) * optimalForce);
+      if (v > largest) {
+        largest = v;
+        when = data.times[k];
+        which = c.problem->getActuators()[a].name;
+      }
+    }
+  }
+  if (!which.empty())
+    fmt::print("largest actuator force: {:.6g} (N·m or N) by {} at {:.4f} s\n", largest, which,
+               when);
+  const Eigen::MatrixXd residuals = calcForceBalanceResiduals(c, solution.trajectory);
+  fmt::print("worst force-balance residual: {:.3g} (N·m or N)\n",
+             residuals.size() ? residuals.cwiseAbs().maxCoeff() : 0.0);
+  fmt::print("time: load {:.3f} s, precompute {:.3f} s, solve {:.3f} s ({:.2f} ms/iteration), "
+             "write {:.3f} s\n",
+             c.loadSeconds, c.precomputeSeconds, solution.solveSeconds,
+             r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0, writeSeconds);
+  fmt::print("output: {}\n", o.output);
+  if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
+  if (!r.success) {
+    std::string message = fmt::format(
+        "the solve did not succeed ({}); the last iterate was written with success=false",
+        r.statusText);
+    const std::string worst = describeWorstResiduals(c, residuals);
+    if (!worst.empty())
+      message += "\ncoordinates whose moments could not be matched (add or strengthen reserves "
+                 "with --reserves, or check the data):" + worst;
+    std::fprintf(stderr, "error: %s\n", message.c_str());
+    return kFailed;
+  }
+  return kSuccess;
+}
+
+void addInverseCommand(CLI::App& app) {
+  auto o = std::make_shared<InverseCommandOptions>();
+  InverseOptions& in = o->inverse;
+  CLI::App* cmd = app.add_subcommand(
+      "inverse",
+      "Muscle redundancy with prescribed kinematics (MocoInverse's problem): excitations, "
+      "activations and tendon forces that reproduce the inverse-dynamics moments with least "
+      "effort, by direct collocation");
+  cmd->add_option("--model", in.model, "OpenSim model (.osim)")->required();
+  cmd->add_option("--kinematics", in.kinematics, "Coordinates table (.mot/.sto)")->required();
+  cmd->add_option("--external-loads", in.externalLoads, "ExternalLoads file (.xml)");
+  cmd->add_option("--actuators", in.actuators, "OpenSim ForceSet file (.xml) of extra actuators");
+  cmd->add_option("--t0", in.t0, "Start time (s; default: the first time of the kinematics)");
+  cmd->add_option("--t1", in.t1, "End time (s; default: the last time of the kinematics)");
+  cmd->add_option("--mesh-interval", in.meshInterval, "Mesh interval (s)")->default_val(0.02);
+  cmd->add_option("--transcription", o->transcription, "hermite-simpson or trapezoidal")
+      ->default_val("hermite-simpson");
+  cmd->add_option("--filter", in.filterHz,
+                  "Low-pass cut-off for the coordinates (Hz), applied to the whole table before "
+                  "the window, as OpenSim; -1: none")
+      ->default_val(-1.0);
+  cmd->add_flag("--allow-extra-columns", in.allowExtraColumns,
+                "Ignore coordinate-table columns that match no coordinate");
+  cmd->add_option("--weld", o->weld, "Joints to replace by welds (comma separated)")
+      ->delimiter(',');
+  cmd->add_option("--tendon", o->tendon,
+                  "model (as the file says; compliant tendons implicit), rigid, or implicit "
+                  "(all compliant)")
+      ->default_val("model");
+  cmd->add_flag("--ignore-passive", in.ignorePassive, "Ignore passive fiber forces");
+  cmd->add_option("--active-width-scale", in.activeWidthScale,
+                  "Active force-length curve width scale (>= 1)");
+  cmd->add_option("--fiber-damping", in.fiberDamping, "Fiber damping of every muscle");
+  cmd->add_option("--reserves", in.reserves,
+                  "Add a reserve actuator of this optimal force to every unlocked, independent "
+                  "coordinate");
+  cmd->add_option("--reserve-bound", in.reserveBound, "Bound |control| of the reserves");
+  cmd->add_option("--reserves-weight", in.reservesWeight, "Effort weight of the reserves")
+      ->default_val(1.0);
+  cmd->add_option("--minimize-activations", in.minimizeActivations,
+                  "Weight of an extra ∫Σa² dt cost term")
+      ->default_val(0.0);
+  cmd->add_option("--tolerance", in.tolerance, "Ipopt convergence tolerance")->default_val(1e-3);
+  cmd->add_option("--constraint-tolerance", in.constraintTolerance,
+                  "Ipopt constraint violation tolerance")
+      ->default_val(1e-3);
+  cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")
+      ->default_val(3000);
+  cmd->add_option("--initial-guess", in.initialGuess,
+                  "bounds (activations 0.5, tendon forces in equilibrium)")
+      ->default_val("bounds");
+  cmd->add_option("--output", o->output, "Solution table (.sto)")->required();
+  cmd->add_option("--outputs", o->outputs, "Table of derived quantities (.sto)");
+  cmd->add_flag("--quiet", o->quiet, "No progress messages");
+  cmd->callback([o] { setExitCode(runInverse(*o)); });
+}
+
+}  // namespace
+
+MUSCO_REGISTER_COMMAND(40, addInverseCommand);
+
+}  // namespace musco::cli

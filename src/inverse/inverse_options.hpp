@@ -1,0 +1,38 @@
+#pragma once
+// Everything `musco inverse` can be told (README "musco inverse"; defaults follow MocoInverse).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "transcription/mesh.hpp"
+
+namespace musco {
+
+/// How tendons are modelled: as the model file says (compliant ones in implicit mode), all
+/// rigid, or all compliant in implicit mode.
+enum class TendonChoice { Model, Rigid, Implicit };
+
+struct InverseOptions {
+  std::string model, kinematics, externalLoads, actuators;
+  std::optional<double> t0, t1;
+  double meshInterval = 0.02;
+  Scheme scheme = Scheme::HermiteSimpson;
+  double filterHz = -1.0;  ///< ≤ 0: off
+  bool allowExtraColumns = false;
+  std::vector<std::string> weld;
+  TendonChoice tendon = TendonChoice::Model;
+  bool ignorePassive = false;
+  std::optional<double> activeWidthScale;
+  std::optional<double> fiberDamping;
+  std::optional<double> reserves;  ///< optimal force of reserve actuators (none if unset)
+  std::optional<double> reserveBound;
+  double reservesWeight = 1.0;
+  double minimizeActivations = 0.0;
+  double tolerance = 1e-3;
+  double constraintTolerance = 1e-3;
+  int maxIterations = 3000;
+  std::string initialGuess = "bounds";  ///< "bounds" (midpoint activation 0.5) or "static-optimization"
+  bool progress = true;
+};
+
+}  // namespace musco

@@ -1,0 +1,177 @@
+#include "inverse/inverse_pipeline.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <set>
+
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "inverse/muscle_redundancy_precompute.hpp"
+#include "io/external_loads.hpp"
+#include "io/model_edits.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "model/applied_loads.hpp"
+#include "model/geometry_batch.hpp"
+#include "model/kinematics_prescription.hpp"
+#include "model/simbody_model.hpp"
+#include "muscle/muscle_conversion.hpp"
+#include "nlp/ipopt_solver.hpp"
+
+namespace musco {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+DeGrooteFregly2016Overrides overridesFrom(const InverseOptions& o) {
+  DeGrooteFregly2016Overrides v;
+  v.activeForceWidthScale = o.activeWidthScale;
+  v.fiberDamping = o.fiberDamping;
+  if (o.ignorePassive) v.ignorePassiveFiberForce = true;
+  // Compliant tendons are always solved in implicit mode (problem.md §1 item 3).
+  v.tendonDynamicsMode = TendonDynamicsMode::Implicit;
+  if (o.tendon == TendonChoice::Rigid) v.ignoreTendonCompliance = true;
+  if (o.tendon == TendonChoice::Implicit) v.ignoreTendonCompliance = false;
+  return v;
+}
+
+}  // namespace
+
+InverseCase::InverseCase() = default;
+InverseCase::~InverseCase() = default;
+
+std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
+  const Clock::time_point loadStart = Clock::now();
+  auto c = std::make_unique<InverseCase>();
+  c->options = o;
+  if (o.model.empty()) throw InputError("--model is required");
+  if (o.kinematics.empty()) throw InputError("--kinematics is required");
+  if (!(o.meshInterval > 0)) throw InputError("--mesh-interval must be positive");
+
+  c->spec = readOsim(o.model);
+  if (!o.weld.empty()) weldJoints(c->spec, o.weld);
+  if (!o.actuators.empty()) appendActuators(c->spec, o.actuators);
+  const size_t modelActuators = c->spec.actuators.size();
+  if (o.reserves) {
+    if (!(*o.reserves > 0)) throw InputError("--reserves must be a positive optimal force");
+    addReserveActuators(c->spec, *o.reserves, o.reserveBound);
+  }
+  const Table table = readTable(o.kinematics);
+  KinematicsOptions kinematicsOptions;
+  kinematicsOptions.lowpassCutoffHz = o.filterHz;
+  kinematicsOptions.allowExtraColumns = o.allowExtraColumns;
+  c->kinematics = std::make_unique<PrescribedKinematics>(table, c->spec, kinematicsOptions);
+  if (!o.externalLoads.empty()) {
+    const ExternalLoads loads = readExternalLoads(o.externalLoads);
+    c->loads = std::make_unique<AppliedLoads>(loads, c->spec);
+  }
+
+  c->t0 = o.t0.value_or(c->kinematics->fileStartTime());
+  c->t1 = o.t1.value_or(c->kinematics->fileEndTime());
+  if (!(c->t1 > c->t0))
+    throw InputError(fmt::format("the time window [{}, {}] s is empty: --t1 must exceed --t0",
+                                 c->t0, c->t1));
+  c->kinematics->selectFrames(c->t0, c->t1);  // throws, naming the file, outside the data
+  if (c->loads && (c->t0 < c->loads->startTime() - 1e-9 || c->t1 > c->loads->endTime() + 1e-9))
+    throw InputError(o.externalLoads, 0,
+                     fmt::format("the ground reaction forces cover [{}, {}] s but the window is "
+                                 "[{}, {}] s",
+                                 c->loads->startTime(), c->loads->endTime(), c->t0, c->t1));
+
+  c->model = std::make_unique<SimbodyModel>(c->spec);
+  c->geometry = std::make_unique<MuscleGeometry>(c->spec);
+  if (!c->spec.limitForces.empty())
+    warning("{} CoordinateLimitForce(s) in the model are not included in the inverse problem",
+            c->spec.limitForces.size());
+
+  std::vector<DeGrooteFregly2016Muscle> muscles;
+  const DeGrooteFregly2016Overrides overrides = overridesFrom(o);
+  int compliant = 0;
+  for (size_t m = 0; m < c->spec.muscles.size(); ++m) {
+    if (!c->spec.muscles[m].appliesForce) continue;
+    c->muscleIndices.push_back(static_cast<int>(m));
+    muscles.emplace_back(convertToDeGrooteFregly2016(c->spec.muscles[m], overrides));
+    if (!muscles.back().isTendonRigid()) ++compliant;
+  }
+  c->notes.push_back(fmt::format(
+      "{} muscles converted to DeGrooteFregly2016 ({} compliant tendons in implicit mode, {} "
+      "rigid){}",
+      muscles.size(), compliant, muscles.size() - compliant,
+      o.ignorePassive ? ", passive fiber forces ignored" : ""));
+
+  std::vector<ActuatorControl> actuators;
+  for (size_t a = 0; a < c->spec.actuators.size(); ++a) {
+    const ActuatorSpec& act = c->spec.actuators[a];
+    if (!act.appliesForce) continue;
+    c->actuatorIndices.push_back(static_cast<int>(a));
+    const bool reserve = a >= modelActuators;
+    actuators.push_back({act.name, act.minControl, act.maxControl,
+                         reserve ? o.reservesWeight : 1.0});
+  }
+  if (o.reserves)
+    c->notes.push_back(fmt::format("{} reserve actuators of optimal force {} added",
+                                   c->spec.actuators.size() - modelActuators, *o.reserves));
+  c->loadSeconds = secondsSince(loadStart);
+
+  const Clock::time_point precomputeStart = Clock::now();
+  c->transcriptionOptions.scheme = o.scheme;
+  c->transcriptionOptions.meshInterval = o.meshInterval;
+  const std::vector<double> times = gridTimes(c->transcriptionOptions, c->t0, c->t1);
+  MuscleRedundancyData data =
+      computeMuscleRedundancyData(*c->model, *c->kinematics, c->loads.get(), *c->geometry,
+                                  c->muscleIndices, c->actuatorIndices, times);
+  for (int m = 0; m < data.numMuscles(); ++m) {
+    bool spans = false;
+    for (int k = 0; k < data.numGridPoints() && !spans; ++k)
+      spans = data.momentArms[k].col(m).cwiseAbs().maxCoeff() > 0;
+    if (!spans)
+      throw InputError(o.model, "muscle '" + muscles[m].getName() + "'",
+                       "spans no prescribed coordinate (its moment arms are zero about every "
+                       "unlocked coordinate over the window): remove it or unlock a coordinate");
+  }
+  MuscleRedundancyOptions problemOptions;
+  problemOptions.activationWeight = o.minimizeActivations;
+  c->problem = std::make_unique<MuscleRedundancyProblem>(std::move(muscles), std::move(actuators),
+                                                         std::move(data), problemOptions);
+  c->transcription = createTranscription(c->problem->getOcp(), c->transcriptionOptions);
+  c->precomputeSeconds = secondsSince(precomputeStart);
+  return c;
+}
+
+InverseSolution solveInverse(const InverseCase& c) {
+  const Clock::time_point start = Clock::now();
+  Eigen::MatrixXd guess;
+  if (c.options.initialGuess == "bounds")
+    guess = c.problem->calcInitialGuess(0.5);
+  else
+    throw InputError("--initial-guess: expected 'bounds', got '" + c.options.initialGuess + "'");
+  IpoptOptions ipopt;
+  ipopt.tolerance = c.options.tolerance;
+  ipopt.constraintTolerance = c.options.constraintTolerance;
+  ipopt.maxIterations = c.options.maxIterations;
+  ipopt.progress = c.options.progress;
+  InverseSolution s;
+  s.result = solveWithIpopt(*c.transcription, c.transcription->packTrajectory(guess), ipopt);
+  s.trajectory = c.transcription->unpackTrajectory(s.result.x.data());
+  s.solveSeconds = secondsSince(start);
+  return s;
+}
+
+Eigen::MatrixXd calcForceBalanceResiduals(const InverseCase& c, const Eigen::MatrixXd& Z) {
+  const OcpFunction& balance = c.problem->getForceBalance();
+  const MuscleRedundancyData& data = c.problem->getData();
+  Eigen::MatrixXd residuals(data.numGridPoints(), balance.numOutputs());
+  Eigen::VectorXd row(balance.numOutputs());
+  for (int k = 0; k < data.numGridPoints(); ++k) {
+    const Eigen::VectorXd z = Z.row(k).transpose();
+    balance.calc({k, data.times[k], false}, z.data(), row.data());
+    residuals.row(k) = row.transpose();
+  }
+  return residuals;
+}
+
+}  // namespace musco

@@ -1,0 +1,123 @@
+#include "inverse/solution_tables.hpp"
+
+#include <fmt/format.h>
+
+#include "model/kinematics_prescription.hpp"
+#include "nlp/solve_result.hpp"
+
+namespace musco {
+namespace {
+
+std::string number(double v) { return fmt::format("{}", v); }
+
+void setTimes(Table& table, const MuscleRedundancyData& data) {
+  table.time = data.times;
+  table.inDegrees = false;
+}
+
+}  // namespace
+
+Table makeSolutionTable(const InverseCase& c, const InverseSolution& s) {
+  const MuscleRedundancyData& data = c.problem->getData();
+  const OcpProblem& ocp = c.problem->getOcp();
+  const ModelSpec& spec = c.spec;
+  const int G = data.numGridPoints(), nc = static_cast<int>(spec.coordinates.size());
+  const int nx = ocp.numStates(), nu = ocp.numControls(), nv = ocp.numAlgebraic();
+
+  Table t;
+  t.name = "musco inverse solution";
+  setTimes(t, data);
+  for (const CoordinateSpec& coord : spec.coordinates) {
+    const std::string path = "/jointset/" + spec.joints[coord.joint].name + "/" + coord.name;
+    t.labels.push_back(path + "/value");
+    t.labels.push_back(path + "/speed");
+  }
+  for (VariableKind kind : {VariableKind::State, VariableKind::Control, VariableKind::Algebraic})
+    for (const VariableInfo& v : ocp.getVariables(kind)) t.labels.push_back(v.name);
+
+  t.data.resize(G, t.labels.size());
+  Eigen::VectorXd q, u, udot;
+  for (int k = 0; k < G; ++k) {
+    c.kinematics->calc(data.times[k], q, u, udot);
+    for (int j = 0; j < nc; ++j) {
+      t.data(k, 2 * j) = q[j];
+      t.data(k, 2 * j + 1) = u[j];
+    }
+    t.data.row(k).tail(nx + nu + nv) = s.trajectory.row(k);
+  }
+
+  const SolveResult& r = s.result;
+  t.metadata = {{"num_states", std::to_string(2 * nc + nx)},
+                {"num_controls", std::to_string(nu)},
+                {"num_multipliers", "0"},
+                {"num_derivatives", std::to_string(nv)},
+                {"num_parameters", "0"},
+                {"success", r.success ? "true" : "false"},
+                {"status", r.statusText},
+                {"objective", number(r.objective)},
+                {"num_iterations", std::to_string(r.iterations)},
+                {"solver_duration", number(r.solveTime)}};
+  for (const auto& [name, value] : r.objectiveTerms)
+    t.metadata.emplace_back("objective_" + name, number(value));
+  return t;
+}
+
+Table makeOutputsTable(const InverseCase& c, const InverseSolution& s) {
+  const MuscleRedundancyData& data = c.problem->getData();
+  const MuscleLayout& layout = c.problem->getLayout();
+  const auto& muscles = c.problem->getMuscles();
+  const auto& actuators = c.problem->getActuators();
+  const int G = data.numGridPoints(), M = static_cast<int>(muscles.size());
+  const int A = static_cast<int>(actuators.size()), E = data.numCoordinates();
+  static const char* kMuscleOutputs[] = {"tendon_force",
+                                         "fiber_length",
+                                         "normalized_fiber_length",
+                                         "fiber_velocity",
+                                         "pennation_angle",
+                                         "active_fiber_force_along_tendon",
+                                         "passive_fiber_force_along_tendon"};
+  constexpr int kPerMuscle = 7;
+  Table t;
+  t.name = "musco inverse outputs";
+  setTimes(t, data);
+  for (const auto& m : muscles)
+    for (const char* o : kMuscleOutputs) t.labels.push_back("/forceset/" + m.getName() + "|" + o);
+  for (const auto& a : actuators) t.labels.push_back("/forceset/" + a.name + "|actuation");
+  for (const std::string& name : data.coordinateNames) {
+    t.labels.push_back(name + "|net_generalized_force");
+    t.labels.push_back(name + "|force_balance_residual");
+  }
+  t.data.resize(G, t.labels.size());
+  const Eigen::MatrixXd residuals = calcForceBalanceResiduals(c, s.trajectory);
+  for (int k = 0; k < G; ++k) {
+    const auto z = s.trajectory.row(k);
+    for (int m = 0; m < M; ++m) {
+      const MuscleColumns& col = layout.muscles[m];
+      const double lMT = data.muscleLengths(k, m), vMT = data.muscleSpeeds(k, m);
+      const DeGrooteFregly2016Outputs o =
+          col.normTendonForce >= 0
+              ? muscles[m].calcOutputs(lMT, vMT, z[col.activation], z[col.normTendonForce],
+                                       z[col.tendonForceDerivative])
+              : muscles[m].calcRigidTendonOutputs(lMT, vMT, z[col.activation]);
+      const double values[kPerMuscle] = {o.tendonForce,
+                                         o.fiberLength,
+                                         o.normFiberLength,
+                                         o.fiberVelocity,
+                                         o.pennationAngle,
+                                         o.activeFiberForceAlongTendon,
+                                         o.passiveFiberForceAlongTendon};
+      for (int j = 0; j < kPerMuscle; ++j) t.data(k, kPerMuscle * m + j) = values[j];
+    }
+    for (int a = 0; a < A; ++a) {
+      const int ai = c.actuatorIndices[a];
+      t.data(k, kPerMuscle * M + a) = z[layout.actuatorColumns[a]] * c.spec.actuators[ai].optimalForce;
+    }
+    for (int e = 0; e < E; ++e) {
+      t.data(k, kPerMuscle * M + A + 2 * e) = data.netForces(k, e);
+      t.data(k, kPerMuscle * M + A + 2 * e + 1) = residuals(k, e);
+    }
+  }
+  return t;
+}
+
+}  // namespace musco
