@@ -54,12 +54,9 @@ std::string fieldText(const std::string& text, const std::string& key) {
 }
 
 TEST(InfoCommand, EverySampleTablePrintsItsRowCount) {
-  int files = 0;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(test::sourcePath("data"))) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".sto" && ext != ".mot") continue;
-    const std::string path = entry.path().string();
+  const std::vector<std::string> files = test::sampleTables();
+  EXPECT_GE(files.size(), 15u);
+  for (const std::string& path : files) {
     SCOPED_TRACE(path);
     const MuscoRun run = runMusco("info \"" + path + "\"");
     const test::RawTableFacts raw = test::rawTableFacts(path);
@@ -70,9 +67,7 @@ TEST(InfoCommand, EverySampleTablePrintsItsRowCount) {
     EXPECT_EQ(fieldValue(run.out, "columns"), raw.labels - 1) << run.out;
     EXPECT_NE(fieldText(run.out, "sampling"), "");
     EXPECT_NE(fieldText(run.out, "units").rfind("inDegrees=", 0), std::string::npos);
-    ++files;
   }
-  EXPECT_GE(files, 15);
 }
 
 TEST(InfoCommand, SamplingAndUnits) {

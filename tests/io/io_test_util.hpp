@@ -3,6 +3,7 @@
 // file's data rows, and a check that a call throws InputError with given message parts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +50,17 @@ inline std::string slurp(const std::string& path) {
 
 inline std::string sourcePath(const std::string& relative) {
   return std::string(MUSCO_SOURCE_DIR) + "/" + relative;
+}
+
+/// Every .sto and .mot file under data/, sorted.
+inline std::vector<std::string> sampleTables() {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(sourcePath("data"))) {
+    const std::string ext = entry.path().extension().string();
+    if (ext == ".sto" || ext == ".mot") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
 }
 
 /// What a table file holds, read by the simplest possible independent parse: the rows are

@@ -15,12 +15,9 @@ using test::TempDir;
 // Every .sto/.mot under data/: the reader's row count, width, time range and last row agree
 // with an independent line count of the file.
 TEST(TableReader, ReadsEverySampleTable) {
-  int files = 0;
-  for (const auto& entry :
-       std::filesystem::recursive_directory_iterator(test::sourcePath("data"))) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".sto" && ext != ".mot") continue;
-    const std::string path = entry.path().string();
+  const std::vector<std::string> files = test::sampleTables();
+  EXPECT_GE(files.size(), 15u);
+  for (const std::string& path : files) {
     SCOPED_TRACE(path);
     const Table table = readTable(path);
     const test::RawTableFacts raw = test::rawTableFacts(path);
@@ -41,9 +38,7 @@ TEST(TableReader, ReadsEverySampleTable) {
       EXPECT_FALSE(label.empty());
       EXPECT_EQ(label.find_first_of(" \t\r"), std::string::npos) << label;
     }
-    ++files;
   }
-  EXPECT_GE(files, 15);
 }
 
 TEST(TableReader, HeaderDialects) {
