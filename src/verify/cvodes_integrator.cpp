@@ -1,0 +1,178 @@
+#include "verify/cvodes_integrator.hpp"
+
+#include <cvodes/cvodes.h>
+#include <fmt/format.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdlib>
+#include <exception>
+
+#include "common/error.hpp"
+
+namespace musco {
+
+struct CvodesIntegrator::Impl {
+  const ExplicitOdeSystem& system;
+  IntegratorTolerances tolerances;
+  int n;
+  SUNContext context = nullptr;
+  N_Vector y = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* memory = nullptr;
+  double time = 0;
+  Eigen::VectorXd state;
+  std::string failure, lastMessage, callbackError;
+  IntegratorStatistics previous;  // counters of earlier initialize() calls
+
+  Impl(const ExplicitOdeSystem& s, const IntegratorTolerances& t)
+      : system(s), tolerances(t), n(s.numStates()) {}
+  ~Impl() { release(); }
+  void release() {
+    if (memory) CVodeFree(&memory);
+    if (solver) SUNLinSolFree(solver);
+    if (matrix) SUNMatDestroy(matrix);
+    if (y) N_VDestroy(y);
+    if (context) SUNContext_Free(&context);
+    memory = nullptr;
+    solver = nullptr;
+    matrix = nullptr;
+    y = nullptr;
+  }
+  IntegratorStatistics current() const {
+    IntegratorStatistics s;
+    if (!memory) return s;
+    long v = 0;
+    CVodeGetNumSteps(memory, &v);
+    s.steps = v;
+    CVodeGetNumRhsEvals(memory, &v);
+    s.functionEvaluations = v;
+    CVodeGetNumJacEvals(memory, &v);
+    s.jacobianEvaluations = v;
+    CVodeGetNumLinRhsEvals(memory, &v);
+    s.finiteDifferenceEvaluations = v;
+    CVodeGetNumErrTestFails(memory, &v);
+    s.errorTestFailures = v;
+    CVodeGetNumNonlinSolvIters(memory, &v);
+    s.nonlinearIterations = v;
+    CVodeGetNumNonlinSolvConvFails(memory, &v);
+    s.nonlinearConvergenceFailures = v;
+    return s;
+  }
+};
+
+namespace {
+
+using Impl = CvodesIntegrator::Impl;
+
+int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
+  auto* impl = static_cast<Impl*>(data);
+  try {
+    Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
+    Eigen::Map<Eigen::VectorXd> dv(N_VGetArrayPointer(ydot), impl->n);
+    if (!impl->system.calcDerivative(t, yv, dv) || !dv.allFinite()) return 1;  // recoverable
+    return 0;
+  } catch (const std::exception& e) {
+    impl->callbackError = e.what();
+    return -1;
+  }
+}
+
+int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector,
+             N_Vector) {
+  auto* impl = static_cast<Impl*>(data);
+  try {
+    Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
+    // SUNDIALS dense matrices are column-major with leading dimension = rows.
+    Eigen::Map<Eigen::MatrixXd> jm(SUNDenseMatrix_Data(J), impl->n, impl->n);
+    jm.setZero();
+    if (!impl->system.calcJacobian(t, yv, jm) || !jm.allFinite()) return 1;
+    return 0;
+  } catch (const std::exception& e) {
+    impl->callbackError = e.what();
+    return -1;
+  }
+}
+
+void errorHandler(int, const char* module, const char* function, char* message, void* data) {
+  static_cast<Impl*>(data)->lastMessage = fmt::format("{}: {}: {}", module, function, message);
+}
+
+void check(int flag, const char* call) {
+  if (flag < 0) throw Error(fmt::format("CVODES: {} failed with flag {}", call, flag));
+}
+
+}  // namespace
+
+CvodesIntegrator::CvodesIntegrator(const ExplicitOdeSystem& system,
+                                   const IntegratorTolerances& tolerances)
+    : impl_(std::make_unique<Impl>(system, tolerances)) {
+  if (impl_->n <= 0) throw Error("CVODES: the system has no states");
+  impl_->state = Eigen::VectorXd::Zero(impl_->n);
+}
+
+CvodesIntegrator::~CvodesIntegrator() = default;
+
+void CvodesIntegrator::initialize(double t0, const Eigen::VectorXd& y0) {
+  Impl& m = *impl_;
+  if (y0.size() != m.n)
+    throw Error(fmt::format("CVODES: initial state has {} entries, the system {}", y0.size(), m.n));
+  m.previous += m.current();
+  m.release();
+  check(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
+  m.y = N_VNew_Serial(m.n, m.context);
+  for (int i = 0; i < m.n; ++i) NV_Ith_S(m.y, i) = y0[i];
+  m.memory = CVodeCreate(CV_BDF, m.context);
+  if (!m.memory) throw Error("CVODES: CVodeCreate failed");
+  check(CVodeSetErrHandlerFn(m.memory, errorHandler, &m), "CVodeSetErrHandlerFn");
+  check(CVodeInit(m.memory, rhs, t0, m.y), "CVodeInit");
+  check(CVodeSetUserData(m.memory, &m), "CVodeSetUserData");
+  check(CVodeSStolerances(m.memory, m.tolerances.relative, m.tolerances.absolute),
+        "CVodeSStolerances");
+  m.matrix = SUNDenseMatrix(m.n, m.n, m.context);
+  m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
+  check(CVodeSetLinearSolver(m.memory, m.solver, m.matrix), "CVodeSetLinearSolver");
+  check(CVodeSetJacFn(m.memory, jacobian), "CVodeSetJacFn");
+  check(CVodeSetMaxNumSteps(m.memory, m.tolerances.maxSteps), "CVodeSetMaxNumSteps");
+  if (m.tolerances.maxStepSize > 0)
+    check(CVodeSetMaxStep(m.memory, m.tolerances.maxStepSize), "CVodeSetMaxStep");
+  m.time = t0;
+  m.state = y0;
+  m.failure.clear();
+}
+
+bool CvodesIntegrator::advanceTo(double t) {
+  Impl& m = *impl_;
+  if (!m.memory) throw Error("CVODES: advanceTo before initialize");
+  if (!(t > m.time)) throw Error(fmt::format("CVODES: output time {} is not after {}", t, m.time));
+  check(CVodeSetStopTime(m.memory, t), "CVodeSetStopTime");
+  sunrealtype reached = m.time;
+  m.callbackError.clear();
+  const int flag = CVode(m.memory, t, m.y, &reached, CV_NORMAL);
+  m.time = reached;
+  for (int i = 0; i < m.n; ++i) m.state[i] = NV_Ith_S(m.y, i);
+  if (flag < 0) {
+    char* name = CVodeGetReturnFlagName(flag);
+    m.failure = fmt::format("CVODES stopped at t = {} with {}{}{}", reached, name,
+                            m.lastMessage.empty() ? "" : ": " + m.lastMessage,
+                            m.callbackError.empty() ? "" : " (" + m.callbackError + ")");
+    std::free(name);
+    return false;
+  }
+  return true;
+}
+
+double CvodesIntegrator::getTime() const { return impl_->time; }
+const Eigen::VectorXd& CvodesIntegrator::getState() const { return impl_->state; }
+const std::string& CvodesIntegrator::getFailure() const { return impl_->failure; }
+
+IntegratorStatistics CvodesIntegrator::getStatistics() const {
+  IntegratorStatistics s = impl_->previous;
+  s += impl_->current();
+  return s;
+}
+
+}  // namespace musco

@@ -1,0 +1,200 @@
+#include "verify/idas_integrator.hpp"
+
+#include <fmt/format.h>
+#include <idas/idas.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdlib>
+#include <exception>
+
+#include "common/error.hpp"
+
+namespace musco {
+
+struct IdasIntegrator::Impl {
+  const ImplicitDaeSystem& system;
+  IntegratorTolerances tolerances;
+  int n;
+  SUNContext context = nullptr;
+  N_Vector y = nullptr, yp = nullptr, id = nullptr;
+  SUNMatrix matrix = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* memory = nullptr;
+  double time = 0;
+  Eigen::VectorXd state, derivative;
+  std::string failure, lastMessage, callbackError;
+  IntegratorStatistics previous;
+
+  Impl(const ImplicitDaeSystem& s, const IntegratorTolerances& t)
+      : system(s), tolerances(t), n(s.numStates()) {}
+  ~Impl() { release(); }
+  void release() {
+    if (memory) IDAFree(&memory);
+    if (solver) SUNLinSolFree(solver);
+    if (matrix) SUNMatDestroy(matrix);
+    for (N_Vector* v : {&y, &yp, &id})
+      if (*v) {
+        N_VDestroy(*v);
+        *v = nullptr;
+      }
+    if (context) SUNContext_Free(&context);
+    memory = nullptr;
+    solver = nullptr;
+    matrix = nullptr;
+  }
+  IntegratorStatistics current() const {
+    IntegratorStatistics s;
+    if (!memory) return s;
+    long v = 0;
+    IDAGetNumSteps(memory, &v);
+    s.steps = v;
+    IDAGetNumResEvals(memory, &v);
+    s.functionEvaluations = v;
+    IDAGetNumJacEvals(memory, &v);
+    s.jacobianEvaluations = v;
+    IDAGetNumLinResEvals(memory, &v);
+    s.finiteDifferenceEvaluations = v;
+    IDAGetNumErrTestFails(memory, &v);
+    s.errorTestFailures = v;
+    IDAGetNumNonlinSolvIters(memory, &v);
+    s.nonlinearIterations = v;
+    IDAGetNumNonlinSolvConvFails(memory, &v);
+    s.nonlinearConvergenceFailures = v;
+    return s;
+  }
+};
+
+namespace {
+
+using Impl = IdasIntegrator::Impl;
+
+int residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* data) {
+  auto* impl = static_cast<Impl*>(data);
+  try {
+    Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
+    Eigen::Map<const Eigen::VectorXd> pv(N_VGetArrayPointer(yp), impl->n);
+    Eigen::Map<Eigen::VectorXd> rv(N_VGetArrayPointer(r), impl->n);
+    if (!impl->system.calcResidual(t, yv, pv, rv) || !rv.allFinite()) return 1;  // recoverable
+    return 0;
+  } catch (const std::exception& e) {
+    impl->callbackError = e.what();
+    return -1;
+  }
+}
+
+int jacobian(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J,
+             void* data, N_Vector, N_Vector, N_Vector) {
+  auto* impl = static_cast<Impl*>(data);
+  try {
+    Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
+    Eigen::Map<const Eigen::VectorXd> pv(N_VGetArrayPointer(yp), impl->n);
+    Eigen::Map<Eigen::MatrixXd> jm(SUNDenseMatrix_Data(J), impl->n, impl->n);
+    jm.setZero();
+    if (!impl->system.calcJacobian(t, cj, yv, pv, jm) || !jm.allFinite()) return 1;
+    return 0;
+  } catch (const std::exception& e) {
+    impl->callbackError = e.what();
+    return -1;
+  }
+}
+
+void errorHandler(int, const char* module, const char* function, char* message, void* data) {
+  static_cast<Impl*>(data)->lastMessage = fmt::format("{}: {}: {}", module, function, message);
+}
+
+void check(int flag, const char* call) {
+  if (flag < 0) throw Error(fmt::format("IDAS: {} failed with flag {}", call, flag));
+}
+
+}  // namespace
+
+IdasIntegrator::IdasIntegrator(const ImplicitDaeSystem& system,
+                               const IntegratorTolerances& tolerances)
+    : impl_(std::make_unique<Impl>(system, tolerances)) {
+  if (impl_->n <= 0) throw Error("IDAS: the system has no states");
+  impl_->state = Eigen::VectorXd::Zero(impl_->n);
+  impl_->derivative = Eigen::VectorXd::Zero(impl_->n);
+}
+
+IdasIntegrator::~IdasIntegrator() = default;
+
+double IdasIntegrator::initialize(double t0, const Eigen::VectorXd& y0,
+                                  const Eigen::VectorXd& ydot0) {
+  Impl& m = *impl_;
+  if (y0.size() != m.n || ydot0.size() != m.n)
+    throw Error(fmt::format("IDAS: initial state has {} and {} entries, the system {}", y0.size(),
+                            ydot0.size(), m.n));
+  Eigen::VectorXd r(m.n);
+  if (!m.system.calcResidual(t0, y0, ydot0, r) || !r.allFinite())
+    throw Error(fmt::format("IDAS: the residual cannot be evaluated at t0 = {}", t0));
+  m.previous += m.current();
+  m.release();
+  check(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
+  m.y = N_VNew_Serial(m.n, m.context);
+  m.yp = N_VNew_Serial(m.n, m.context);
+  m.id = N_VNew_Serial(m.n, m.context);
+  for (int i = 0; i < m.n; ++i) {
+    NV_Ith_S(m.y, i) = y0[i];
+    NV_Ith_S(m.yp, i) = ydot0[i];
+    NV_Ith_S(m.id, i) = 1.0;
+  }
+  m.memory = IDACreate(m.context);
+  if (!m.memory) throw Error("IDAS: IDACreate failed");
+  check(IDASetErrHandlerFn(m.memory, errorHandler, &m), "IDASetErrHandlerFn");
+  check(IDAInit(m.memory, residual, t0, m.y, m.yp), "IDAInit");
+  check(IDASetUserData(m.memory, &m), "IDASetUserData");
+  check(IDASStolerances(m.memory, m.tolerances.relative, m.tolerances.absolute), "IDASStolerances");
+  check(IDASetId(m.memory, m.id), "IDASetId");
+  m.matrix = SUNDenseMatrix(m.n, m.n, m.context);
+  m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
+  check(IDASetLinearSolver(m.memory, m.solver, m.matrix), "IDASetLinearSolver");
+  check(IDASetJacFn(m.memory, jacobian), "IDASetJacFn");
+  check(IDASetMaxNumSteps(m.memory, m.tolerances.maxSteps), "IDASetMaxNumSteps");
+  if (m.tolerances.maxStepSize > 0)
+    check(IDASetMaxStep(m.memory, m.tolerances.maxStepSize), "IDASetMaxStep");
+  m.time = t0;
+  m.state = y0;
+  m.derivative = ydot0;
+  m.failure.clear();
+  return r.lpNorm<Eigen::Infinity>();
+}
+
+bool IdasIntegrator::advanceTo(double t) {
+  Impl& m = *impl_;
+  if (!m.memory) throw Error("IDAS: advanceTo before initialize");
+  if (!(t > m.time)) throw Error(fmt::format("IDAS: output time {} is not after {}", t, m.time));
+  check(IDASetStopTime(m.memory, t), "IDASetStopTime");
+  sunrealtype reached = m.time;
+  m.callbackError.clear();
+  const int flag = IDASolve(m.memory, t, &reached, m.y, m.yp, IDA_NORMAL);
+  m.time = reached;
+  for (int i = 0; i < m.n; ++i) {
+    m.state[i] = NV_Ith_S(m.y, i);
+    m.derivative[i] = NV_Ith_S(m.yp, i);
+  }
+  if (flag < 0) {
+    char* name = IDAGetReturnFlagName(flag);
+    m.failure = fmt::format("IDAS stopped at t = {} with {}{}{}", reached, name,
+                            m.lastMessage.empty() ? "" : ": " + m.lastMessage,
+                            m.callbackError.empty() ? "" : " (" + m.callbackError + ")");
+    std::free(name);
+    return false;
+  }
+  return true;
+}
+
+double IdasIntegrator::getTime() const { return impl_->time; }
+const Eigen::VectorXd& IdasIntegrator::getState() const { return impl_->state; }
+const Eigen::VectorXd& IdasIntegrator::getStateDerivative() const { return impl_->derivative; }
+const std::string& IdasIntegrator::getFailure() const { return impl_->failure; }
+
+IntegratorStatistics IdasIntegrator::getStatistics() const {
+  IntegratorStatistics s = impl_->previous;
+  s += impl_->current();
+  return s;
+}
+
+}  // namespace musco
