@@ -53,7 +53,7 @@ TEST(SimbodyCoexistence, CPodesAndCvodesRunInOneProcess) {
   EXPECT_NEAR(rk.first, cp.first, 1e-5);
   EXPECT_LT(cp.second, 1e-4);
 
-  const SolvedSynthetic s = solveSynthetic(meshOptions(Scheme::Trapezoidal, 10));
+  const SolvedSynthetic s = solveSynthetic(meshOptions(Scheme::HermiteSimpson, 20));
   const VerifyReport r = verifySolution(*s.problem, s.trajectory, s.options);
   std::cout << formatSummary(r);
   EXPECT_TRUE(r.cvodes.succeeded());
