@@ -1,6 +1,6 @@
 #pragma once
-// `musco info MODEL.osim`: the model summary (bodies, joints, coordinates, muscles). Owned by
-// the model reader; a placeholder until it lands.
+// `musco info MODEL.osim`: the model summary (bodies, joints, coordinates, muscles, actuators,
+// constraints, wrap objects and what was skipped).
 #include <string>
 
 namespace musco::cli {

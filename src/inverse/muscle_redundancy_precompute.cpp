@@ -6,7 +6,13 @@
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"
 
+#include <cmath>
+
 namespace musco {
+
+namespace {
+constexpr double kMomentArmFloor = 1e-10;  // m (or dimensionless for translations)
+}  // namespace
 
 std::vector<int> balancedCoordinates(const ModelSpec& spec) {
   std::vector<bool> dependent(spec.coordinates.size(), false);
@@ -67,7 +73,14 @@ MuscleRedundancyData computeMuscleRedundancyData(const SimbodyModel& model,
     for (int e = 0; e < E; ++e) {
       const int c = data.coordinateIndices[e];
       data.netForces(k, e) = projected[c];
-      for (int m = 0; m < M; ++m) data.momentArms[k](e, m) = arms(c, muscles[m]);
+      for (int m = 0; m < M; ++m) {
+        // Round-off floor: a muscle whose every path point moves rigidly with coordinate c
+        // (a pelvis translation for a pelvis-to-femur muscle) has r = 0 exactly but computes
+        // as ~1e-17. Left in, such entries make every force-balance row dense in the muscles
+        // and the KKT factorization ~30 times slower (rajagopal80). 1e-10 m is 0.1 nm.
+        const double r = arms(c, muscles[m]);
+        data.momentArms[k](e, m) = std::abs(r) < kMomentArmFloor ? 0.0 : r;
+      }
       for (int a = 0; a < A; ++a) data.actuatorGains[k](e, a) = gains(c, a);
     }
     for (int m = 0; m < M; ++m) {
