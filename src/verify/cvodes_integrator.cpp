@@ -7,10 +7,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <cstdlib>
-#include <exception>
-
-#include "common/error.hpp"
+#include "verify/sundials_support.hpp"
 
 namespace musco {
 
@@ -70,40 +67,26 @@ using Impl = CvodesIntegrator::Impl;
 
 int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
   auto* impl = static_cast<Impl*>(data);
-  try {
+  return internal::guardedCallback(impl->callbackError, [&] {
     Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
     Eigen::Map<Eigen::VectorXd> dv(N_VGetArrayPointer(ydot), impl->n);
-    if (!impl->system.calcDerivative(t, yv, dv) || !dv.allFinite()) return 1;  // recoverable
-    return 0;
-  } catch (const std::exception& e) {
-    impl->callbackError = e.what();
-    return -1;
-  }
+    return impl->system.calcDerivative(t, yv, dv) && dv.allFinite();
+  });
 }
 
 int jacobian(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector, N_Vector,
              N_Vector) {
   auto* impl = static_cast<Impl*>(data);
-  try {
+  return internal::guardedCallback(impl->callbackError, [&] {
     Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
     // SUNDIALS dense matrices are column-major with leading dimension = rows.
     Eigen::Map<Eigen::MatrixXd> jm(SUNDenseMatrix_Data(J), impl->n, impl->n);
     jm.setZero();
-    if (!impl->system.calcJacobian(t, yv, jm) || !jm.allFinite()) return 1;
-    return 0;
-  } catch (const std::exception& e) {
-    impl->callbackError = e.what();
-    return -1;
-  }
+    return impl->system.calcJacobian(t, yv, jm) && jm.allFinite();
+  });
 }
 
-void errorHandler(int, const char* module, const char* function, char* message, void* data) {
-  static_cast<Impl*>(data)->lastMessage = fmt::format("{}: {}: {}", module, function, message);
-}
-
-void check(int flag, const char* call) {
-  if (flag < 0) throw Error(fmt::format("CVODES: {} failed with flag {}", call, flag));
-}
+void check(int flag, const char* call) { internal::checkFlag("CVODES", flag, call); }
 
 }  // namespace
 
@@ -127,7 +110,8 @@ void CvodesIntegrator::initialize(double t0, const Eigen::VectorXd& y0) {
   for (int i = 0; i < m.n; ++i) NV_Ith_S(m.y, i) = y0[i];
   m.memory = CVodeCreate(CV_BDF, m.context);
   if (!m.memory) throw Error("CVODES: CVodeCreate failed");
-  check(CVodeSetErrHandlerFn(m.memory, errorHandler, &m), "CVodeSetErrHandlerFn");
+  check(CVodeSetErrHandlerFn(m.memory, internal::keepErrorMessage, &m.lastMessage),
+        "CVodeSetErrHandlerFn");
   check(CVodeInit(m.memory, rhs, t0, m.y), "CVodeInit");
   check(CVodeSetUserData(m.memory, &m), "CVodeSetUserData");
   check(CVodeSStolerances(m.memory, m.tolerances.relative, m.tolerances.absolute),
@@ -155,11 +139,8 @@ bool CvodesIntegrator::advanceTo(double t) {
   m.time = reached;
   for (int i = 0; i < m.n; ++i) m.state[i] = NV_Ith_S(m.y, i);
   if (flag < 0) {
-    char* name = CVodeGetReturnFlagName(flag);
-    m.failure = fmt::format("CVODES stopped at t = {} with {}{}{}", reached, name,
-                            m.lastMessage.empty() ? "" : ": " + m.lastMessage,
-                            m.callbackError.empty() ? "" : " (" + m.callbackError + ")");
-    std::free(name);
+    m.failure = internal::describeFailure("CVODES", reached, CVodeGetReturnFlagName(flag),
+                                          m.lastMessage, m.callbackError);
     return false;
   }
   return true;

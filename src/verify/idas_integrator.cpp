@@ -7,10 +7,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <cstdlib>
-#include <exception>
-
-#include "common/error.hpp"
+#include "verify/sundials_support.hpp"
 
 namespace musco {
 
@@ -73,41 +70,27 @@ using Impl = IdasIntegrator::Impl;
 
 int residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* data) {
   auto* impl = static_cast<Impl*>(data);
-  try {
+  return internal::guardedCallback(impl->callbackError, [&] {
     Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
     Eigen::Map<const Eigen::VectorXd> pv(N_VGetArrayPointer(yp), impl->n);
     Eigen::Map<Eigen::VectorXd> rv(N_VGetArrayPointer(r), impl->n);
-    if (!impl->system.calcResidual(t, yv, pv, rv) || !rv.allFinite()) return 1;  // recoverable
-    return 0;
-  } catch (const std::exception& e) {
-    impl->callbackError = e.what();
-    return -1;
-  }
+    return impl->system.calcResidual(t, yv, pv, rv) && rv.allFinite();
+  });
 }
 
 int jacobian(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J,
              void* data, N_Vector, N_Vector, N_Vector) {
   auto* impl = static_cast<Impl*>(data);
-  try {
+  return internal::guardedCallback(impl->callbackError, [&] {
     Eigen::Map<const Eigen::VectorXd> yv(N_VGetArrayPointer(y), impl->n);
     Eigen::Map<const Eigen::VectorXd> pv(N_VGetArrayPointer(yp), impl->n);
     Eigen::Map<Eigen::MatrixXd> jm(SUNDenseMatrix_Data(J), impl->n, impl->n);
     jm.setZero();
-    if (!impl->system.calcJacobian(t, cj, yv, pv, jm) || !jm.allFinite()) return 1;
-    return 0;
-  } catch (const std::exception& e) {
-    impl->callbackError = e.what();
-    return -1;
-  }
+    return impl->system.calcJacobian(t, cj, yv, pv, jm) && jm.allFinite();
+  });
 }
 
-void errorHandler(int, const char* module, const char* function, char* message, void* data) {
-  static_cast<Impl*>(data)->lastMessage = fmt::format("{}: {}: {}", module, function, message);
-}
-
-void check(int flag, const char* call) {
-  if (flag < 0) throw Error(fmt::format("IDAS: {} failed with flag {}", call, flag));
-}
+void check(int flag, const char* call) { internal::checkFlag("IDAS", flag, call); }
 
 }  // namespace
 
@@ -143,7 +126,8 @@ double IdasIntegrator::initialize(double t0, const Eigen::VectorXd& y0,
   }
   m.memory = IDACreate(m.context);
   if (!m.memory) throw Error("IDAS: IDACreate failed");
-  check(IDASetErrHandlerFn(m.memory, errorHandler, &m), "IDASetErrHandlerFn");
+  check(IDASetErrHandlerFn(m.memory, internal::keepErrorMessage, &m.lastMessage),
+        "IDASetErrHandlerFn");
   check(IDAInit(m.memory, residual, t0, m.y, m.yp), "IDAInit");
   check(IDASetUserData(m.memory, &m), "IDASetUserData");
   check(IDASStolerances(m.memory, m.tolerances.relative, m.tolerances.absolute), "IDASStolerances");
@@ -176,11 +160,8 @@ bool IdasIntegrator::advanceTo(double t) {
     m.derivative[i] = NV_Ith_S(m.yp, i);
   }
   if (flag < 0) {
-    char* name = IDAGetReturnFlagName(flag);
-    m.failure = fmt::format("IDAS stopped at t = {} with {}{}{}", reached, name,
-                            m.lastMessage.empty() ? "" : ": " + m.lastMessage,
-                            m.callbackError.empty() ? "" : " (" + m.callbackError + ")");
-    std::free(name);
+    m.failure = internal::describeFailure("IDAS", reached, IDAGetReturnFlagName(flag),
+                                          m.lastMessage, m.callbackError);
     return false;
   }
   return true;

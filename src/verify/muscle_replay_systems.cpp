@@ -3,6 +3,19 @@
 #include <cmath>
 
 namespace musco::internal {
+namespace {
+
+// ∂f_act/∂a at (e(t), a).
+double activationSlope(const MuscleReplayInputs& in, double t, double a) {
+  double value;
+  Eigen::Vector2d gradient;
+  Eigen::Matrix2d hessian;
+  in.muscle->getActivationDynamics().calcDerivativeWithPartials(in.calcExcitation(t), a, value,
+                                                                gradient, hessian);
+  return gradient[1];
+}
+
+}  // namespace
 
 bool MuscleReplayOde::calcDerivative(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
                                      Eigen::Ref<Eigen::VectorXd> ydot) const {
@@ -23,14 +36,7 @@ bool MuscleReplayOde::calcJacobian(double t, const Eigen::Ref<const Eigen::Vecto
                                    Eigen::Ref<Eigen::MatrixXd> J) const {
   const double a = in_.activationOf(t, y);
   const int ia = in_.activationIndex(), ix = in_.tendonIndex();
-  if (in_.hasActivationState) {
-    double value;
-    Eigen::Vector2d gradient;
-    Eigen::Matrix2d hessian;
-    in_.muscle->getActivationDynamics().calcDerivativeWithPartials(in_.calcExcitation(t), a, value,
-                                                                   gradient, hessian);
-    J(ia, ia) = gradient[1];
-  }
+  if (in_.hasActivationState) J(ia, ia) = activationSlope(in_, t, a);
   if (in_.hasTendonState) {
     const double x = y[ix];
     if (!(x > -dgf::kTendonC3)) return false;
@@ -62,14 +68,7 @@ bool MuscleReplayDae::calcJacobian(double t, double cj, const Eigen::Ref<const E
                                    Eigen::Ref<Eigen::MatrixXd> J) const {
   const double a = in_.activationOf(t, y);
   const int ia = in_.activationIndex(), ix = in_.tendonIndex();
-  if (in_.hasActivationState) {
-    double value;
-    Eigen::Vector2d gradient;
-    Eigen::Matrix2d hessian;
-    in_.muscle->getActivationDynamics().calcDerivativeWithPartials(in_.calcExcitation(t), a, value,
-                                                                   gradient, hessian);
-    J(ia, ia) = cj - gradient[1];
-  }
+  if (in_.hasActivationState) J(ia, ia) = cj - activationSlope(in_, t, a);
   if (in_.hasTendonState) {
     if (!(y[ix] > -dgf::kTendonC3)) return false;
     const Eigen::Vector2d kin = in_.calcKinematics(t);

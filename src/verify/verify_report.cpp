@@ -39,20 +39,17 @@ VerifyReport verifySolution(const MuscleRedundancyProblem& problem,
   r.solution = extractMuscleStates(problem, trajectory);
   r.netForceRms = calcNetForceRms(d);
   r.solutionJointMomentRms = calcJointMomentRms(problem, trajectory, r.solution);
-  if (options.runCvodes) {
-    r.ranCvodes = true;
-    r.cvodes = replayMuscles(problem, trajectory, transcription.scheme, ReplayIntegrator::Cvodes,
-                             options.tolerances);
-    r.cvodesErrors = compareMuscleStates(r.cvodes.states, r.solution);
-    r.cvodesJointMomentRms = calcJointMomentRms(problem, trajectory, r.cvodes.states);
-  }
-  if (options.runIdas) {
-    r.ranIdas = true;
-    r.idas = replayMuscles(problem, trajectory, transcription.scheme, ReplayIntegrator::Idas,
-                           options.tolerances);
-    r.idasErrors = compareMuscleStates(r.idas.states, r.solution);
-    r.idasJointMomentRms = calcJointMomentRms(problem, trajectory, r.idas.states);
-  }
+  auto replay = [&](ReplayIntegrator integrator, MuscleReplay& out, ReplayComparison& errors,
+                    Eigen::VectorXd& jointMoments) {
+    out = replayMuscles(problem, trajectory, transcription.scheme, integrator, options.tolerances);
+    errors = compareMuscleStates(out.states, r.solution);
+    jointMoments = calcJointMomentRms(problem, trajectory, out.states);
+  };
+  r.ranCvodes = options.runCvodes;
+  r.ranIdas = options.runIdas;
+  if (r.ranCvodes)
+    replay(ReplayIntegrator::Cvodes, r.cvodes, r.cvodesErrors, r.cvodesJointMomentRms);
+  if (r.ranIdas) replay(ReplayIntegrator::Idas, r.idas, r.idasErrors, r.idasJointMomentRms);
   if (r.ranCvodes && r.ranIdas)
     r.cvodesIdasDifference = compareMuscleStates(r.cvodes.states, r.idas.states);
   evaluateVerdict(r);
