@@ -116,6 +116,31 @@ TEST(VerifySolution, DetectsATamperedExcitationAndNamesTheMuscle) {
                    clean.cvodesErrors.muscles[0].activationRms);
 }
 
+TEST(VerifySolution, MusclesWithoutActivationDynamicsReplayOnlyTheirTendon) {
+  // flexor_a: a = e with a compliant tendon (one state, x); extensor: a = e and a rigid tendon
+  // (nothing to integrate).
+  const TranscriptionOptions options = meshOptions(Scheme::HermiteSimpson, 20);
+  SyntheticCase c = syntheticCase(options);
+  for (int m : {0, 2}) {
+    DeGrooteFregly2016Parameters p = c.muscles[m].getParameters();
+    p.ignoreActivationDynamics = true;
+    c.muscles[m] = DeGrooteFregly2016Muscle(p);
+  }
+  const SolvedSynthetic s = solveCase(c, options);
+  const VerifyReport r = verifySolution(*s.problem, s.trajectory, s.options);
+  std::cout << formatSummary(r);
+  EXPECT_TRUE(r.pass);
+  EXPECT_EQ(r.cvodesErrors.muscles[0].activationMax, 0.0);   // a = e, taken from the solution
+  EXPECT_GT(r.cvodesErrors.muscles[0].tendonForceMax, 0.0);  // x was integrated
+  EXPECT_LT(r.cvodesErrors.muscles[0].tendonForceRms, 1e-3);
+  EXPECT_GT(r.cvodes.statistics[0].steps, 0);
+  EXPECT_EQ(r.cvodes.statistics[2].steps, 0);
+  EXPECT_EQ(r.idas.statistics[2].steps, 0);
+  EXPECT_EQ(r.cvodesErrors.muscles[2].activationMax, 0.0);
+  EXPECT_EQ(r.cvodesErrors.muscles[2].tendonForceMax, 0.0);
+  EXPECT_LT(r.cvodesIdasDifference.overall.tendonForceMax, 1e-5);
+}
+
 TEST(VerifySolution, WritesTheReportAsJson) {
   const SolvedSynthetic s = solveSynthetic(meshOptions(Scheme::Trapezoidal, 10));
   const VerifyReport r = verifySolution(*s.problem, s.trajectory, s.options);

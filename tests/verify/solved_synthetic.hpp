@@ -24,8 +24,8 @@ inline TranscriptionOptions meshOptions(Scheme scheme, int intervals) {
   return o;
 }
 
-inline SolvedSynthetic solveSynthetic(const TranscriptionOptions& options) {
-  SyntheticCase c = syntheticCase(options);
+/// `c` must be built on the grid of `options`.
+inline SolvedSynthetic solveCase(SyntheticCase c, const TranscriptionOptions& options) {
   SolvedSynthetic s;
   s.options = options;
   s.problem = std::make_unique<MuscleRedundancyProblem>(c.muscles, c.actuators, c.data);
@@ -40,6 +40,10 @@ inline SolvedSynthetic solveSynthetic(const TranscriptionOptions& options) {
   s.iterations = result.iterations;
   s.trajectory = transcription->unpackTrajectory(result.x.data());
   return s;
+}
+
+inline SolvedSynthetic solveSynthetic(const TranscriptionOptions& options) {
+  return solveCase(syntheticCase(options), options);
 }
 
 }  // namespace musco::testing
