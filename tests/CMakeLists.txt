@@ -27,7 +27,7 @@ musco_add_test_area(verify musco_verify)
 
 # Command-line tests drive the built executable (tests/cli/*.cmake scripts or a gtest that
 # spawns it): they check exit codes, messages and that no partial output is left behind.
-musco_add_test_area(cli musco_common)
+musco_add_test_area(cli musco_io)
 if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
   add_dependencies(test_cli musco)

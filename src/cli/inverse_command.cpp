@@ -42,10 +42,11 @@ std::string describeWorstResiduals(const InverseCase& c, const Eigen::MatrixXd& 
     std::vector<double> times;
     for (int k = 0; k < residuals.rows(); ++k)
       if (std::abs(residuals(k, e)) > c.options.constraintTolerance) times.push_back(data.times[k]);
-    text += fmt::format("\n  {}: moment not matched by up to {:.4g} (N·m or N) at {} of {} grid "
-                        "times, {:.4f}–{:.4f} s",
-                        data.coordinateNames[e], worst[i].first, times.size(), residuals.rows(),
-                        times.front(), times.back());
+    text += fmt::format(
+        "\n  {}: moment not matched by up to {:.4g} (N·m or N) at {} of {} grid "
+        "times, {:.4f}–{:.4f} s",
+        data.coordinateNames[e], worst[i].first, times.size(), residuals.rows(), times.front(),
+        times.back());
   }
   return text;
 }
@@ -79,8 +80,8 @@ int runInverse(InverseCommandOptions& o) {
   for (const std::string& note : c.notes) progress("{}", note);
   const Transcription& tr = *c.transcription;
   progress("{} on {} intervals ({} grid points, {:.4g}–{:.4g} s): {} variables, {} constraints",
-           toString(in.scheme), tr.getMesh().numIntervals, tr.getMesh().numGridPoints(), c.t0,
-           c.t1, tr.numVariables(), tr.numConstraints());
+           toString(in.scheme), tr.getMesh().numIntervals, tr.getMesh().numGridPoints(), c.t0, c.t1,
+           tr.numVariables(), tr.numConstraints());
 
   const InverseSolution solution = solveInverse(c);
   const auto writeStart = std::chrono::steady_clock::now();
@@ -124,10 +125,11 @@ int runInverse(InverseCommandOptions& o) {
   const Eigen::MatrixXd residuals = calcForceBalanceResiduals(c, solution.trajectory);
   fmt::print("worst force-balance residual: {:.3g} (N·m or N)\n",
              residuals.size() ? residuals.cwiseAbs().maxCoeff() : 0.0);
-  fmt::print("time: load {:.3f} s, precompute {:.3f} s, solve {:.3f} s ({:.2f} ms/iteration), "
-             "write {:.3f} s\n",
-             c.loadSeconds, c.precomputeSeconds, solution.solveSeconds,
-             r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0, writeSeconds);
+  fmt::print(
+      "time: load {:.3f} s, precompute {:.3f} s, solve {:.3f} s ({:.2f} ms/iteration), "
+      "write {:.3f} s\n",
+      c.loadSeconds, c.precomputeSeconds, solution.solveSeconds,
+      r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0, writeSeconds);
   fmt::print("output: {}\n", o.output);
   if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
   if (!r.success) {
@@ -136,8 +138,10 @@ int runInverse(InverseCommandOptions& o) {
         r.statusText);
     const std::string worst = describeWorstResiduals(c, residuals);
     if (!worst.empty())
-      message += "\ncoordinates whose moments could not be matched (add or strengthen reserves "
-                 "with --reserves, or check the data):" + worst;
+      message +=
+          "\ncoordinates whose moments could not be matched (add or strengthen reserves "
+          "with --reserves, or check the data):" +
+          worst;
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }
@@ -190,8 +194,7 @@ void addInverseCommand(CLI::App& app) {
   cmd->add_option("--constraint-tolerance", in.constraintTolerance,
                   "Ipopt constraint violation tolerance")
       ->default_val(1e-3);
-  cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")
-      ->default_val(3000);
+  cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")->default_val(3000);
   cmd->add_option("--initial-guess", in.initialGuess,
                   "bounds (activations 0.5, tendon forces in equilibrium)")
       ->default_val("bounds");

@@ -28,11 +28,10 @@ class ForceBalanceFunction : public OcpFunction {
   void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;
   void calcHessian(const PointContext&, const double*, const double*, double*) const override {}
 
-
  private:
-  std::vector<int> rows_, cols_;        // per Jacobian entry
-  std::vector<double> coefficients_;    // G × entries, row-major by grid point
-  std::vector<double> offsets_;         // G × E: Σ_m r·o_m − τ_net
+  std::vector<int> rows_, cols_;      // per Jacobian entry
+  std::vector<double> coefficients_;  // G × entries, row-major by grid point
+  std::vector<double> offsets_;       // G × E: Σ_m r·o_m − τ_net
   int numEntries_ = 0;
 };
 

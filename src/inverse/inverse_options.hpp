@@ -31,7 +31,8 @@ struct InverseOptions {
   double tolerance = 1e-3;
   double constraintTolerance = 1e-3;
   int maxIterations = 3000;
-  std::string initialGuess = "bounds";  ///< "bounds" (midpoint activation 0.5) or "static-optimization"
+  std::string initialGuess =
+      "bounds";  ///< "bounds" (midpoint activation 0.5) or "static-optimization"
   bool progress = true;
 };
 

@@ -73,8 +73,8 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   c->t0 = o.t0.value_or(c->kinematics->fileStartTime());
   c->t1 = o.t1.value_or(c->kinematics->fileEndTime());
   if (!(c->t1 > c->t0))
-    throw InputError(fmt::format("the time window [{}, {}] s is empty: --t1 must exceed --t0",
-                                 c->t0, c->t1));
+    throw InputError(
+        fmt::format("the time window [{}, {}] s is empty: --t1 must exceed --t0", c->t0, c->t1));
   c->kinematics->selectFrames(c->t0, c->t1);  // throws, naming the file, outside the data
   if (c->loads && (c->t0 < c->loads->startTime() - 1e-9 || c->t1 > c->loads->endTime() + 1e-9))
     throw InputError(o.externalLoads, 0,
@@ -109,8 +109,8 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
     if (!act.appliesForce) continue;
     c->actuatorIndices.push_back(static_cast<int>(a));
     const bool reserve = a >= modelActuators;
-    actuators.push_back({act.name, act.minControl, act.maxControl,
-                         reserve ? o.reservesWeight : 1.0});
+    actuators.push_back(
+        {act.name, act.minControl, act.maxControl, reserve ? o.reservesWeight : 1.0});
   }
   if (o.reserves)
     c->notes.push_back(fmt::format("{} reserve actuators of optimal force {} added",

@@ -25,14 +25,14 @@ struct InverseCase {
   InverseCase();
   ~InverseCase();
   InverseOptions options;
-  ModelSpec spec;                       ///< after the edits (welds, reserves, actuators)
-  std::vector<std::string> notes;       ///< what was converted or assumed, for the summary
+  ModelSpec spec;                  ///< after the edits (welds, reserves, actuators)
+  std::vector<std::string> notes;  ///< what was converted or assumed, for the summary
   std::unique_ptr<SimbodyModel> model;
   std::unique_ptr<PrescribedKinematics> kinematics;
   std::unique_ptr<AppliedLoads> loads;  ///< null without --external-loads
   std::unique_ptr<MuscleGeometry> geometry;
-  std::vector<int> muscleIndices;       ///< ModelSpec muscles in the problem
-  std::vector<int> actuatorIndices;     ///< ModelSpec actuators in the problem
+  std::vector<int> muscleIndices;    ///< ModelSpec muscles in the problem
+  std::vector<int> actuatorIndices;  ///< ModelSpec actuators in the problem
   TranscriptionOptions transcriptionOptions;
   double t0 = 0, t1 = 0;
   std::unique_ptr<MuscleRedundancyProblem> problem;

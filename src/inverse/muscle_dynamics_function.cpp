@@ -2,8 +2,8 @@
 
 namespace musco {
 
-MuscleDynamicsFunction::MuscleDynamicsFunction(
-    const std::vector<DeGrooteFregly2016Muscle>& muscles, const MuscleLayout& layout)
+MuscleDynamicsFunction::MuscleDynamicsFunction(const std::vector<DeGrooteFregly2016Muscle>& muscles,
+                                               const MuscleLayout& layout)
     : OcpFunction("muscle dynamics", layout.numPointVariables(), layout.numStates) {
   SparsityPattern jacobian, hessian;
   for (size_t m = 0; m < muscles.size(); ++m) {

@@ -10,9 +10,9 @@
 namespace musco {
 
 struct MuscleColumns {
-  int activation = -1;        ///< state a, or the excitation column when a = e
-  int normTendonForce = -1;   ///< state F̃T (−1: rigid tendon)
-  int excitation = -1;        ///< control e
+  int activation = -1;             ///< state a, or the excitation column when a = e
+  int normTendonForce = -1;        ///< state F̃T (−1: rigid tendon)
+  int excitation = -1;             ///< control e
   int tendonForceDerivative = -1;  ///< algebraic ζ (−1: rigid tendon)
   bool activationIsState = false;
 };

@@ -14,8 +14,8 @@ void MuscleRedundancyData::validate(int numMuscles, int numActuators) const {
   check(G >= 2, fmt::format("{} grid points, need at least 2", G));
   check(static_cast<int>(coordinateIndices.size()) == E, "coordinate indices and names differ");
   check(netForces.rows() == G && netForces.cols() == E,
-        fmt::format("net forces are {}×{}, expected {}×{}", netForces.rows(), netForces.cols(),
-                    G, E));
+        fmt::format("net forces are {}×{}, expected {}×{}", netForces.rows(), netForces.cols(), G,
+                    E));
   check(muscleLengths.rows() == G && muscleLengths.cols() == numMuscles,
         "muscle lengths have the wrong size");
   check(muscleSpeeds.rows() == G && muscleSpeeds.cols() == numMuscles,

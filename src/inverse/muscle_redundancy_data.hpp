@@ -14,13 +14,13 @@
 namespace musco {
 
 struct MuscleRedundancyData {
-  std::vector<double> times;                 ///< grid times t_k (G)
-  std::vector<std::string> coordinateNames;  ///< balanced coordinates (E), for messages
-  std::vector<int> coordinateIndices;        ///< their ModelSpec coordinate indices (E)
-  Eigen::MatrixXd netForces;                 ///< G × E: τ_net
-  Eigen::MatrixXd muscleLengths;             ///< G × M: lMT (m)
-  Eigen::MatrixXd muscleSpeeds;              ///< G × M: vMT (m/s)
-  std::vector<Eigen::MatrixXd> momentArms;   ///< G entries of E × M (m)
+  std::vector<double> times;                   ///< grid times t_k (G)
+  std::vector<std::string> coordinateNames;    ///< balanced coordinates (E), for messages
+  std::vector<int> coordinateIndices;          ///< their ModelSpec coordinate indices (E)
+  Eigen::MatrixXd netForces;                   ///< G × E: τ_net
+  Eigen::MatrixXd muscleLengths;               ///< G × M: lMT (m)
+  Eigen::MatrixXd muscleSpeeds;                ///< G × M: vMT (m/s)
+  std::vector<Eigen::MatrixXd> momentArms;     ///< G entries of E × M (m)
   std::vector<Eigen::MatrixXd> actuatorGains;  ///< G entries of E × A (N·m or N per unit control)
 
   int numGridPoints() const { return static_cast<int>(times.size()); }

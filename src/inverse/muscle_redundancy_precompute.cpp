@@ -1,12 +1,12 @@
 #include "inverse/muscle_redundancy_precompute.hpp"
 
+#include <cmath>
+
 #include "common/error.hpp"
 #include "model/applied_loads.hpp"
 #include "model/geometry_batch.hpp"
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"
-
-#include <cmath>
 
 namespace musco {
 
@@ -24,13 +24,10 @@ std::vector<int> balancedCoordinates(const ModelSpec& spec) {
   return balanced;
 }
 
-MuscleRedundancyData computeMuscleRedundancyData(const SimbodyModel& model,
-                                                 const PrescribedKinematics& kinematics,
-                                                 const AppliedLoads* loads,
-                                                 const MuscleGeometry& geometry,
-                                                 const std::vector<int>& muscles,
-                                                 const std::vector<int>& actuators,
-                                                 const std::vector<double>& times) {
+MuscleRedundancyData computeMuscleRedundancyData(
+    const SimbodyModel& model, const PrescribedKinematics& kinematics, const AppliedLoads* loads,
+    const MuscleGeometry& geometry, const std::vector<int>& muscles,
+    const std::vector<int>& actuators, const std::vector<double>& times) {
   const ModelSpec& spec = model.spec();
   const int nc = model.numCoordinates();
   const int G = static_cast<int>(times.size());

@@ -23,13 +23,10 @@ class MuscleGeometry;
 /// `muscles` and `actuators` are indices into the model's ModelSpec muscles and actuators, in
 /// the order the problem uses them. Only CoordinateActuators are supported as actuators (a
 /// PointActuator or TorqueActuator is an InputError naming it). `loads` may be null.
-MuscleRedundancyData computeMuscleRedundancyData(const SimbodyModel& model,
-                                                 const PrescribedKinematics& kinematics,
-                                                 const AppliedLoads* loads,
-                                                 const MuscleGeometry& geometry,
-                                                 const std::vector<int>& muscles,
-                                                 const std::vector<int>& actuators,
-                                                 const std::vector<double>& times);
+MuscleRedundancyData computeMuscleRedundancyData(
+    const SimbodyModel& model, const PrescribedKinematics& kinematics, const AppliedLoads* loads,
+    const MuscleGeometry& geometry, const std::vector<int>& muscles,
+    const std::vector<int>& actuators, const std::vector<double>& times);
 
 /// Indices of the coordinates that get a force balance: not locked, not a coupler dependent.
 std::vector<int> balancedCoordinates(const struct ModelSpec& spec);

@@ -27,7 +27,8 @@ MuscleLayout makeLayout(const std::vector<DeGrooteFregly2016Muscle>& muscles, in
   int col = states;
   for (int m = 0; m < M; ++m) {
     layout.muscles[m].excitation = col++;
-    if (!layout.muscles[m].activationIsState) layout.muscles[m].activation = layout.muscles[m].excitation;
+    if (!layout.muscles[m].activationIsState)
+      layout.muscles[m].activation = layout.muscles[m].excitation;
   }
   for (int a = 0; a < numActuators; ++a) layout.actuatorColumns.push_back(col++);
   layout.numControls = col - states;
@@ -124,8 +125,8 @@ Eigen::MatrixXd MuscleRedundancyProblem::calcInitialGuess(double activationGuess
   Eigen::MatrixXd guess = Eigen::MatrixXd::Zero(G, layout_.numPointVariables());
   for (size_t m = 0; m < muscles_.size(); ++m) {
     const MuscleColumns& c = layout_.muscles[m];
-    const double a = std::clamp(activationGuess, muscles_[m].getMinControl(),
-                                muscles_[m].getMaxControl());
+    const double a =
+        std::clamp(activationGuess, muscles_[m].getMinControl(), muscles_[m].getMaxControl());
     for (int k = 0; k < G; ++k) {
       guess(k, c.excitation) = a;
       guess(k, c.activation) = a;

@@ -10,6 +10,17 @@ namespace {
 
 // |x_j| below which W_j is evaluated at this magnitude when p ≠ 2 (W is 0 or ∞ at x = 0).
 constexpr double kWeightFloor = 1e-4;
+// W_j of a variable at a bound, relative to its free value: keeps A W Aᵀ invertible when every
+// variable of a coordinate is clamped (e.g. at the start, λ = 0, x = min_control), so the
+// first steps stay of sensible size; small enough not to slow the final Newton steps.
+constexpr double kClampedWeight = 1e-6;
+// Below this relative equality residual φ changes by less than its rounding, so a step that
+// reduces the residual is accepted without the Armijo test.
+constexpr double kRoundingResidual = 1e-6;
+// Sufficient ascent in the backtracking. Not the usual 1e-4: for p > 2, φ grows like |λ|^{p/(p−1)}
+// near λ = 0 and a Newton step can jump to the mirror point with almost the same φ; a weak
+// test accepts such jumps and the iterates oscillate.
+constexpr double kArmijo = 0.1;
 
 struct Effort {
   double p;
@@ -38,7 +49,9 @@ double evaluateDual(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
     const double xj = std::clamp(free, lower[j], upper[j]);
     x[j] = xj;
     phi += calcEffort(xj, f.p) - s[j] * xj;
-    if (w) (*w)[j] = (free > lower[j] && free < upper[j]) ? f.curvatureInverse(xj) : 0.0;
+    if (w)
+      (*w)[j] = (free > lower[j] && free < upper[j]) ? f.curvatureInverse(xj)
+                                                     : kClampedWeight * f.curvatureInverse(xj);
   }
   return phi;
 }
@@ -51,9 +64,8 @@ double calcEffort(double x, double exponent) {
 
 EffortSolverStatus solveEffortProblem(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                                       const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
-                                      const EffortSolverOptions& options,
-                                      EffortSolverWorkspace& ws, Eigen::VectorXd& x,
-                                      Eigen::VectorXd& lambda) {
+                                      const EffortSolverOptions& options, EffortSolverWorkspace& ws,
+                                      Eigen::VectorXd& x, Eigen::VectorXd& lambda) {
   const Eigen::Index E = A.rows(), n = A.cols();
   if (b.size() != E || lower.size() != n || upper.size() != n)
     throw Error("solveEffortProblem: sizes of A, b and the bounds disagree");
@@ -80,6 +92,7 @@ EffortSolverStatus solveEffortProblem(const Eigen::MatrixXd& A, const Eigen::Vec
   ws.trialX.resize(n);
   const Effort f{options.exponent};
   const double tol = options.tolerance * (1.0 + b.lpNorm<Eigen::Infinity>());
+  const double nearTol = kRoundingResidual * (1.0 + b.lpNorm<Eigen::Infinity>());
   double aScale = 0.0;
   for (Eigen::Index j = 0; j < n; ++j) aScale = std::max(aScale, A.col(j).squaredNorm());
 
@@ -98,8 +111,8 @@ EffortSolverStatus solveEffortProblem(const Eigen::MatrixXd& A, const Eigen::Vec
 
     ws.aw = A * ws.w.asDiagonal();
     ws.hessian.noalias() = ws.aw * A.transpose();
-    const double delta = 1e-10 * (E ? ws.hessian.diagonal().maxCoeff() : 0.0) + 1e-14 * aScale +
-                         1e-300;
+    const double delta =
+        1e-14 * (E ? ws.hessian.diagonal().maxCoeff() : 0.0) + 1e-14 * aScale + 1e-300;
     ws.hessian.diagonal().array() += delta;
     ws.ldlt.compute(ws.hessian);
     ws.step = ws.ldlt.solve(ws.g);
@@ -116,7 +129,8 @@ EffortSolverStatus solveEffortProblem(const Eigen::MatrixXd& A, const Eigen::Vec
       const double trialResidual = (b - ws.ax).lpNorm<Eigen::Infinity>();
       // Armijo on φ; near the optimum φ changes below its rounding, where a smaller equality
       // residual is the better test.
-      if (trialPhi >= phi + 1e-4 * t * slope || trialResidual < (1.0 - 1e-4 * t) * status.residual) {
+      if (trialPhi >= phi + kArmijo * t * slope ||
+          (status.residual <= nearTol && trialResidual < status.residual)) {
         accepted = true;
         break;
       }

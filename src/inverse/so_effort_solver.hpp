@@ -24,8 +24,8 @@
 namespace musco {
 
 struct EffortSolverOptions {
-  double exponent = 2.0;      ///< p > 1
-  double tolerance = 1e-10;   ///< relative equality residual
+  double exponent = 2.0;     ///< p > 1
+  double tolerance = 1e-10;  ///< relative equality residual
   int maxIterations = 200;
 };
 
@@ -50,8 +50,7 @@ double calcEffort(double x, double exponent);
 /// otherwise).
 EffortSolverStatus solveEffortProblem(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                                       const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
-                                      const EffortSolverOptions& options,
-                                      EffortSolverWorkspace& ws, Eigen::VectorXd& x,
-                                      Eigen::VectorXd& lambda);
+                                      const EffortSolverOptions& options, EffortSolverWorkspace& ws,
+                                      Eigen::VectorXd& x, Eigen::VectorXd& lambda);
 
 }  // namespace musco

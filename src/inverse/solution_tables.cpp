@@ -110,7 +110,8 @@ Table makeOutputsTable(const InverseCase& c, const InverseSolution& s) {
     }
     for (int a = 0; a < A; ++a) {
       const int ai = c.actuatorIndices[a];
-      t.data(k, kPerMuscle * M + a) = z[layout.actuatorColumns[a]] * c.spec.actuators[ai].optimalForce;
+      t.data(k, kPerMuscle * M + a) =
+          z[layout.actuatorColumns[a]] * c.spec.actuators[ai].optimalForce;
     }
     for (int e = 0; e < E; ++e) {
       t.data(k, kPerMuscle * M + A + 2 * e) = data.netForces(k, e);

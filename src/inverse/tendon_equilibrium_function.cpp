@@ -16,8 +16,11 @@ TendonEquilibriumFunction::TendonEquilibriumFunction(
   for (size_t m = 0; m < muscles.size(); ++m) {
     const MuscleColumns& c = layout.muscles[m];
     if (c.normTendonForce < 0) continue;
-    Row row{&muscles[m], static_cast<int>(m), muscles[m].getMaxIsometricForce(), {c.activation, c.normTendonForce,
-                                                 c.tendonForceDerivative}, {}};
+    Row row{&muscles[m],
+            static_cast<int>(m),
+            muscles[m].getMaxIsometricForce(),
+            {c.activation, c.normTendonForce, c.tendonForceDerivative},
+            {}};
     const int r = static_cast<int>(rows_.size());
     for (int i = 0; i < 3; ++i) jacobian.push_back({r, row.cols[i]});
     int n = 0;
@@ -36,9 +39,10 @@ void TendonEquilibriumFunction::calc(const PointContext& ctx, const double* z,
                                      double* values) const {
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    values[r] = row.scale * row.muscle->calcEquilibriumResidual(
-        data_.muscleLengths(ctx.grid, row.muscleIndex), data_.muscleSpeeds(ctx.grid, row.muscleIndex),
-        z[row.cols[0]], z[row.cols[1]], z[row.cols[2]]);
+    values[r] = row.scale *
+                row.muscle->calcEquilibriumResidual(data_.muscleLengths(ctx.grid, row.muscleIndex),
+                                                    data_.muscleSpeeds(ctx.grid, row.muscleIndex),
+                                                    z[row.cols[0]], z[row.cols[1]], z[row.cols[2]]);
   }
 }
 
@@ -49,9 +53,10 @@ void TendonEquilibriumFunction::calcJacobian(const PointContext& ctx, const doub
   Eigen::Matrix3d hessian;
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    row.muscle->calcEquilibriumResidualWithPartials(
-        data_.muscleLengths(ctx.grid, row.muscleIndex), data_.muscleSpeeds(ctx.grid, row.muscleIndex),
-        z[row.cols[0]], z[row.cols[1]], z[row.cols[2]], residual, gradient, hessian);
+    row.muscle->calcEquilibriumResidualWithPartials(data_.muscleLengths(ctx.grid, row.muscleIndex),
+                                                    data_.muscleSpeeds(ctx.grid, row.muscleIndex),
+                                                    z[row.cols[0]], z[row.cols[1]], z[row.cols[2]],
+                                                    residual, gradient, hessian);
     for (int i = 0; i < 3; ++i) jacobian[3 * r + i] = row.scale * gradient[i];
   }
 }
@@ -63,12 +68,14 @@ void TendonEquilibriumFunction::calcHessian(const PointContext& ctx, const doubl
   Eigen::Matrix3d hessian;
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    row.muscle->calcEquilibriumResidualWithPartials(
-        data_.muscleLengths(ctx.grid, row.muscleIndex), data_.muscleSpeeds(ctx.grid, row.muscleIndex),
-        z[row.cols[0]], z[row.cols[1]], z[row.cols[2]], residual, gradient, hessian);
+    row.muscle->calcEquilibriumResidualWithPartials(data_.muscleLengths(ctx.grid, row.muscleIndex),
+                                                    data_.muscleSpeeds(ctx.grid, row.muscleIndex),
+                                                    z[row.cols[0]], z[row.cols[1]], z[row.cols[2]],
+                                                    residual, gradient, hessian);
     double* block = out + 6 * r;
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j <= i; ++j) block[row.hessian[i][j]] = row.scale * weights[r] * hessian(i, j);
+      for (int j = 0; j <= i; ++j)
+        block[row.hessian[i][j]] = row.scale * weights[r] * hessian(i, j);
   }
 }
 

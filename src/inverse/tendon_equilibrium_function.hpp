@@ -31,8 +31,8 @@ class TendonEquilibriumFunction : public OcpFunction {
   struct Row {
     const DeGrooteFregly2016Muscle* muscle;
     int muscleIndex;
-    double scale;      // Fmax (N)
-    int cols[3];       // a, F̃T, ζ
+    double scale;       // Fmax (N)
+    int cols[3];        // a, F̃T, ζ
     int hessian[3][3];  // position of (i, j) in this row's 6 lower-triangle entries
   };
   std::vector<Row> rows_;

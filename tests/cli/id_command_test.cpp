@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "../io/io_test_util.hpp"
+#include "run_musco.hpp"
 
 namespace musco {
 namespace {
@@ -15,19 +15,8 @@ namespace {
 using test::sourcePath;
 using test::TempDir;
 
-struct IdRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-IdRun runMusco(const std::string& arguments) {
-  TempDir dir;
-  const std::string command = std::string("\"") + MUSCO_EXE + "\" " + arguments + " >\"" +
-                              dir.file("out") + "\" 2>\"" + dir.file("err") + "\"";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::slurp(dir.file("out")),
-          test::slurp(dir.file("err"))};
-}
+using IdRun = test::MuscoRun;
+using test::runMusco;
 
 std::string gaitArguments() {
   return "id --model " + sourcePath("data/gait10dof18musc/reference/subject01_pipeline.osim") +

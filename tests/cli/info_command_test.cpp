@@ -9,29 +9,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "../io/io_test_util.hpp"
+#include "run_musco.hpp"
 
 namespace musco {
 namespace {
 
 using test::TempDir;
 
-struct MuscoRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-MuscoRun runMusco(const std::string& arguments) {
-  TempDir dir;
-  const std::string command = std::string("\"") + MUSCO_EXE + "\" " + arguments + " >\"" +
-                              dir.file("out") + "\" 2>\"" + dir.file("err") + "\"";
-  const int status = std::system(command.c_str());
-  MuscoRun run;
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = test::slurp(dir.file("out"));
-  run.err = test::slurp(dir.file("err"));
-  return run;
-}
+using test::MuscoRun;
+using test::runMusco;
 
 // The integer after "key:" at the start of a line of `text`, or -1.
 long fieldValue(const std::string& text, const std::string& key) {

@@ -1,11 +1,12 @@
 // The muscle redundancy OCP on a synthetic one-hinge problem: every function's derivatives and
 // sparsity, and a converged solve for both transcriptions that satisfies the force balance and
 // the tendon equilibrium.
+#include "inverse/muscle_redundancy_problem.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "inverse/muscle_redundancy_problem.hpp"
 #include "nlp/ipopt_solver.hpp"
 #include "ocp/function_check.hpp"
 #include "synthetic_problem.hpp"
@@ -80,10 +81,10 @@ TEST_P(MuscleRedundancySolve, ConvergesAndSatisfiesTheForceBalance) {
       if (col.normTendonForce >= 0) {
         force = c.muscles[m].calcTendonForce(Z(k, col.normTendonForce));
         // Enforced at every grid point, Hermite–Simpson midpoints included.
-        worstEquilibrium = std::max(
-              worstEquilibrium, std::abs(c.muscles[m].calcEquilibriumResidual(
-                                    lMT, vMT, Z(k, col.activation), Z(k, col.normTendonForce),
-                                    Z(k, col.tendonForceDerivative))));
+        worstEquilibrium = std::max(worstEquilibrium,
+                                    std::abs(c.muscles[m].calcEquilibriumResidual(
+                                        lMT, vMT, Z(k, col.activation), Z(k, col.normTendonForce),
+                                        Z(k, col.tendonForceDerivative))));
       } else {
         force = c.muscles[m].calcRigidTendonOutputs(lMT, vMT, Z(k, col.activation)).tendonForce;
       }

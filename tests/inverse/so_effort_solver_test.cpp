@@ -1,13 +1,15 @@
 // The static-optimization per-frame solver (so_effort_solver.hpp) against closed forms,
 // active bounds, a brute-force enumeration of active sets (p = 2) and feasible-direction
 // optimality checks (p ≠ 2) on random small problems.
+#include "inverse/so_effort_solver.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 #include <random>
 
-#include "inverse/so_effort_solver.hpp"
+#include "common/error.hpp"
 
 namespace musco {
 namespace {
@@ -43,7 +45,8 @@ TEST(EffortSolver, OneMusclePerCoordinateIsBOverFhat) {
   EXPECT_LT(worst, 1e-12);
 }
 
-// min Σ|x_j|^p s.t. c1 x1 + c2 x2 = b: p x_j^{p−1} = λ c_j → x_j = c_j^{1/(p−1)} b / Σ c_i^{p/(p−1)}.
+// min Σ|x_j|^p s.t. c1 x1 + c2 x2 = b: p x_j^{p−1} = λ c_j → x_j = c_j^{1/(p−1)} b / Σ
+// c_i^{p/(p−1)}.
 void checkTwoMuscles(double p) {
   const double c1 = 0.05 * 1500, c2 = 0.03 * 600, b = 40;
   Eigen::MatrixXd A(1, 2);
@@ -71,10 +74,10 @@ TEST(EffortSolver, UpperBoundActive) {
   Eigen::MatrixXd A(1, 2);
   A << 100, 10;
   const Solved s = solve(A, Eigen::VectorXd::Constant(1, 150), Eigen::Vector2d::Constant(0.01),
-                         Eigen::Vector2d::Constant(1.0));
+                         Eigen::Vector2d(1.0, 10.0));
   ASSERT_TRUE(s.status.converged);
   EXPECT_DOUBLE_EQ(s.x[0], 1.0);
-  EXPECT_NEAR(s.x[1], 5.0 / 10.0 * 10.0 / 10.0, 1e-12);
+  EXPECT_NEAR(s.x[1], 5.0, 1e-9);  // the solver's residual tolerance, 1e-10·(1 + |b|), over 10
 }
 
 TEST(EffortSolver, LowerBoundActive) {
@@ -86,7 +89,7 @@ TEST(EffortSolver, LowerBoundActive) {
                          Eigen::Vector2d::Constant(1.0));
   ASSERT_TRUE(s.status.converged);
   EXPECT_DOUBLE_EQ(s.x[1], 0.01);
-  EXPECT_NEAR(s.x[0], 0.501, 1e-12);
+  EXPECT_NEAR(s.x[0], 0.501, 1e-9);
 }
 
 TEST(EffortSolver, InfeasibleWithinBoundsReportsFailureAndStaysInBounds) {
@@ -132,7 +135,8 @@ RandomProblem randomProblem(std::mt19937& rng, int E, int n) {
     const int kind = static_cast<int>(rng() % 4);  // muscle-like, two-sided, unbounded, one-sided
     P.lo[j] = kind == 0 ? 0.01 : kind == 1 ? -1.0 : kind == 2 ? -kInf : -0.5;
     P.hi[j] = kind == 0 ? 1.0 : kind == 1 ? 1.0 : kind == 2 ? kInf : kInf;
-    const double l = std::isfinite(P.lo[j]) ? P.lo[j] : -2.0, h = std::isfinite(P.hi[j]) ? P.hi[j] : 2.0;
+    const double l = std::isfinite(P.lo[j]) ? P.lo[j] : -2.0,
+                 h = std::isfinite(P.hi[j]) ? P.hi[j] : 2.0;
     feasible[j] = l + (h - l) * (0.5 + 0.45 * u(rng));
   }
   P.b = P.A * feasible;
@@ -153,9 +157,12 @@ double bruteForceOptimum(const RandomProblem& P, Eigen::VectorXd& best) {
     bool ok = true;
     for (int j = 0, code = c; j < n; ++j, code /= 3) {
       const int k = code % 3;
-      if (k == 0) freeVars.push_back(j);
-      else if (k == 1) ok &= std::isfinite(P.lo[j]), x[j] = P.lo[j];
-      else ok &= std::isfinite(P.hi[j]), x[j] = P.hi[j];
+      if (k == 0)
+        freeVars.push_back(j);
+      else if (k == 1)
+        ok &= std::isfinite(P.lo[j]), x[j] = P.lo[j];
+      else
+        ok &= std::isfinite(P.hi[j]), x[j] = P.hi[j];
     }
     if (!ok) continue;
     Eigen::VectorXd r = P.b;
@@ -163,8 +170,11 @@ double bruteForceOptimum(const RandomProblem& P, Eigen::VectorXd& best) {
       if (std::find(freeVars.begin(), freeVars.end(), j) == freeVars.end()) r -= P.A.col(j) * x[j];
     Eigen::MatrixXd AF(P.A.rows(), static_cast<int>(freeVars.size()));
     for (size_t i = 0; i < freeVars.size(); ++i) AF.col(static_cast<int>(i)) = P.A.col(freeVars[i]);
-    Eigen::VectorXd xF = AF.completeOrthogonalDecomposition().solve(r);
-    if ((AF * xF - r).norm() > 1e-9 * (1 + r.norm())) continue;
+    const Eigen::VectorXd xF = freeVars.empty()
+                                   ? Eigen::VectorXd()
+                                   : Eigen::VectorXd(AF.completeOrthogonalDecomposition().solve(r));
+    if (((freeVars.empty() ? -r : Eigen::VectorXd(AF * xF - r))).norm() > 1e-9 * (1 + r.norm()))
+      continue;
     for (size_t i = 0; i < freeVars.size(); ++i) x[freeVars[i]] = xF[static_cast<int>(i)];
     bool inBounds = true;
     for (int j = 0; j < n; ++j) inBounds &= x[j] >= P.lo[j] - 1e-12 && x[j] <= P.hi[j] + 1e-12;
@@ -184,9 +194,12 @@ double kktViolation(const RandomProblem& P, const Solved& s, double p) {
     const double grad = p * std::pow(std::abs(s.x[j]), p - 1) * (s.x[j] < 0 ? -1 : 1);
     const double mu = grad - mult[j];
     const double scale = 1 + std::abs(grad);
-    if (s.x[j] == P.lo[j]) worst = std::max(worst, -mu / scale);
-    else if (s.x[j] == P.hi[j]) worst = std::max(worst, mu / scale);
-    else worst = std::max(worst, std::abs(mu) / scale);
+    if (s.x[j] == P.lo[j])
+      worst = std::max(worst, -mu / scale);
+    else if (s.x[j] == P.hi[j])
+      worst = std::max(worst, mu / scale);
+    else
+      worst = std::max(worst, std::abs(mu) / scale);
   }
   return worst;
 }
@@ -228,7 +241,11 @@ TEST(EffortSolver, RandomProblemsOtherExponentsAreOptimal) {
       const int E = 1 + static_cast<int>(rng() % 3), n = E + 1 + static_cast<int>(rng() % 5);
       const RandomProblem P = randomProblem(rng, E, n);
       const Solved s = solve(P.A, P.b, P.lo, P.hi, p);
-      ASSERT_TRUE(s.status.converged) << "p " << p << " trial " << trial;
+      ASSERT_TRUE(s.status.converged)
+          << "p " << p << " trial " << trial << ": " << s.status.iterations
+          << " iterations, residual " << s.status.residual << "\nA " << P.A << "\nb "
+          << P.b.transpose() << "\nlo " << P.lo.transpose() << "\nhi " << P.hi.transpose() << "\nx "
+          << s.x.transpose();
       worstKkt = std::max(worstKkt, kktViolation(P, s, p));
       maxIterations = std::max(maxIterations, s.status.iterations);
       const Eigen::MatrixXd N = P.A.fullPivLu().kernel();

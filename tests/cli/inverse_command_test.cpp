@@ -1,0 +1,167 @@
+// `musco inverse` end to end on the bundled cases (issue 4 acceptance): the Moco-comparable
+// rajagopal18 preset meets the tendon-equilibrium criterion, the gait10dof18musc gait cycle
+// and the rajagopal80 study converge with both transcriptions, and bad input gets a clear
+// message (exit 2, nothing written) while an infeasible problem names the coordinates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "run_musco.hpp"
+
+namespace musco {
+namespace {
+
+using test::MuscoRun;
+using test::runMusco;
+using test::sourcePath;
+using test::TempDir;
+
+std::string example(const std::string& name) { return sourcePath("examples/" + name); }
+
+TEST(InverseCommand, Rajagopal18PresetMeetsTheTendonEquilibriumCriterion) {
+  TempDir dir;
+  const std::string solution = dir.file("sol.sto"), outputs = dir.file("outputs.sto");
+  const MuscoRun run = runMusco("inverse " + example("rajagopal18_inverse.toml") + " --output " +
+                                solution + " --outputs " + outputs + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("Solve_Succeeded"), std::string::npos) << run.out;
+  std::cout << run.out;
+
+  const Table sol = readTable(solution);
+  EXPECT_EQ(sol.metadataValue("success").value_or(""), "true");
+  EXPECT_EQ(sol.numRows(), 45);  // 22 Hermite–Simpson intervals: mesh points and midpoints
+  EXPECT_TRUE(sol.findColumn("/forceset/soleus_r/activation"));
+  EXPECT_TRUE(sol.findColumn("/forceset/soleus_r/normalized_tendon_force"));
+  EXPECT_TRUE(sol.findColumn("/forceset/soleus_r/implicitderiv_normalized_tendon_force"));
+  EXPECT_TRUE(sol.findColumn("/forceset/soleus_r"));
+
+  // For every muscle: RMS over time of (tendon force − active − passive fiber force along the
+  // tendon) / Fmax below 1e-6.
+  const ModelSpec spec =
+      readOsim(sourcePath("models/rajagopal18/subject_walk_armless_18musc.osim"));
+  const Table out = readTable(outputs);
+  double worst = 0;
+  std::string worstMuscle;
+  for (const MuscleSpec& m : spec.muscles) {
+    const std::string p = "/forceset/" + m.name + "|";
+    const Eigen::VectorXd r = out.column(p + "tendon_force") -
+                              out.column(p + "active_fiber_force_along_tendon") -
+                              out.column(p + "passive_fiber_force_along_tendon");
+    const double rms = std::sqrt(r.squaredNorm() / r.size()) / m.maxIsometricForce;
+    if (rms >= worst) {
+      worst = rms;
+      worstMuscle = m.name;
+    }
+    EXPECT_LT(rms, 1e-6) << m.name;
+  }
+  std::cout << "worst RMS (tendon − fiber force along tendon)/Fmax: " << worst << " ("
+            << worstMuscle << ")\n";
+}
+
+void expectConverges(const std::string& setup, const std::string& transcription,
+                     const std::string& extra = "") {
+  TempDir dir;
+  const MuscoRun run = runMusco("inverse " + example(setup) + " --transcription " + transcription +
+                                " --output " + dir.file("sol.sto") + " --quiet " + extra);
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("Solve_Succeeded"), std::string::npos) << run.out;
+  const std::string line = run.out.substr(run.out.find("ipopt:"));
+  std::cout << setup << ", " << transcription << ": " << line.substr(0, line.find('\n')) << "\n";
+}
+
+TEST(InverseCommand, Rajagopal18TrapezoidalConverges) {
+  expectConverges("rajagopal18_inverse.toml", "trapezoidal");
+}
+TEST(InverseCommand, Gait10dofGaitCycleConvergesHermiteSimpson) {
+  expectConverges("gait10dof18musc_inverse.toml", "hermite-simpson");
+}
+TEST(InverseCommand, Gait10dofGaitCycleConvergesTrapezoidal) {
+  expectConverges("gait10dof18musc_inverse.toml", "trapezoidal");
+}
+TEST(InverseCommand, Rajagopal80StudyConvergesHermiteSimpson) {
+  expectConverges("rajagopal80_inverse.toml", "hermite-simpson");
+}
+TEST(InverseCommand, Rajagopal80StudyConvergesTrapezoidal) {
+  expectConverges("rajagopal80_inverse.toml", "trapezoidal");
+}
+
+std::string gaitArguments() {
+  return "inverse --model " + sourcePath("models/gait10dof18musc/subject01.osim") +
+         " --external-loads " + sourcePath("data/gait10dof18musc/subject01_walk_grf.xml") +
+         " --filter 6 --quiet";
+}
+
+TEST(InverseCommand, MissingCoordinateIsNamed) {
+  TempDir dir;
+  // The IK file without its lumbar_extension column.
+  Table ik = readTable(sourcePath("data/gait10dof18musc/subject01_walk_IK.mot"));
+  std::string text = test::slurp(sourcePath("data/gait10dof18musc/subject01_walk_IK.mot"));
+  const std::string lacking = dir.file("no_lumbar.mot");
+  {
+    std::ofstream f(lacking);
+    std::istringstream lines(text);
+    std::string line;
+    bool data = false;
+    while (std::getline(lines, line)) {
+      if (data) line = line.substr(0, line.rfind('\t'));  // drop the last column
+      if (line.rfind("time\t", 0) == 0) {
+        line = line.substr(0, line.rfind('\t'));
+        data = true;
+      }
+      f << line << "\n";
+    }
+  }
+  const std::string output = dir.file("sol.sto");
+  const MuscoRun run =
+      runMusco(gaitArguments() + " --reserves 10 --kinematics " + lacking + " --output " + output);
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("no_lumbar.mot"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("lumbar_extension"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(output));
+}
+
+TEST(InverseCommand, WindowOutsideTheDataIsRefused) {
+  TempDir dir;
+  const std::string output = dir.file("sol.sto");
+  const MuscoRun run = runMusco(gaitArguments() + " --reserves 10 --kinematics " +
+                                sourcePath("data/gait10dof18musc/subject01_walk_IK.mot") +
+                                " --t0 2.0 --t1 3.0 --output " + output);
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("must lie inside the data"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(output));
+}
+
+TEST(InverseCommand, MuscleSpanningNoCoordinateIsNamed) {
+  TempDir dir;
+  const std::string output = dir.file("sol.sto");
+  // Welding both ankles leaves the soleus muscles (which cross the ankle only) spanning nothing.
+  const MuscoRun run =
+      runMusco(gaitArguments() + " --reserves 10 --weld ankle_r,ankle_l " + "--kinematics " +
+               sourcePath("data/gait10dof18musc/subject01_walk_IK.mot") +
+               " --allow-extra-columns --t0 0.7 --t1 0.9 --output " + output);
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("soleus_r"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("spans no prescribed coordinate"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(output));
+}
+
+TEST(InverseCommand, InfeasibleProblemNamesTheCoordinates) {
+  TempDir dir;
+  const std::string output = dir.file("sol.sto");
+  // No reserves: nothing can produce the pelvis forces, whatever the muscles do.
+  const MuscoRun run = runMusco(gaitArguments() + " --kinematics " +
+                                sourcePath("data/gait10dof18musc/subject01_walk_IK.mot") +
+                                " --t0 0.7 --t1 0.9 --max-iterations 200 --output " + output);
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_NE(run.err.find("could not be matched"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("pelvis_ty"), std::string::npos) << run.err;
+  // The last iterate is written, marked as failed.
+  ASSERT_TRUE(std::filesystem::exists(output));
+  EXPECT_EQ(readTable(output).metadataValue("success").value_or(""), "false");
+}
+
+}  // namespace
+}  // namespace musco

@@ -1,0 +1,30 @@
+#pragma once
+// Runs the built `musco` executable (MUSCO_EXE) with arguments, capturing exit code, stdout and
+// stderr, for the command-line tests.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "../io/io_test_util.hpp"
+
+namespace musco::test {
+
+struct MuscoRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+inline MuscoRun runMusco(const std::string& arguments) {
+  TempDir dir;
+  const std::string command = std::string("\"") + MUSCO_EXE + "\" " + arguments + " >\"" +
+                              dir.file("out") + "\" 2>\"" + dir.file("err") + "\"";
+  const int status = std::system(command.c_str());
+  MuscoRun run;
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = slurp(dir.file("out"));
+  run.err = slurp(dir.file("err"));
+  return run;
+}
+
+}  // namespace musco::test
