@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "model/wrap_cylinder.hpp"
 #include "model/wrap_sphere.hpp"
+#include "model/wrap_torus.hpp"
 
 namespace musco {
 
@@ -26,14 +27,19 @@ WrapObject::WrapObject(const WrapObjectSpec& spec, const std::string& file)
       if (!(spec.radius > 0)) throw InputError(file, element, "expected a WrapSphere radius > 0");
       break;
     case WrapObjectSpec::Type::Ellipsoid:
-      throw InputError(file, element,
-                       "WrapEllipsoid is not supported yet (supported: WrapCylinder, WrapSphere)");
+      if (!(spec.dimensions[0] > 0) || !(spec.dimensions[1] > 0) || !(spec.dimensions[2] > 0))
+        throw InputError(file, element, "expected WrapEllipsoid dimensions > 0");
+      break;
     case WrapObjectSpec::Type::Torus:
-      throw InputError(file, element,
-                       "WrapTorus is not supported yet (supported: WrapCylinder, WrapSphere)");
+      if (!(spec.innerRadius > 0) || !(spec.outerRadius > 0))
+        throw InputError(file, element, "expected a WrapTorus inner_radius and outer_radius > 0");
+      break;
   }
   radius_ = spec.radius;
   length_ = spec.length;
+  dimensions_ = Eigen::Vector3d(spec.dimensions[0], spec.dimensions[1], spec.dimensions[2]);
+  innerRadius_ = spec.innerRadius;
+  outerRadius_ = spec.outerRadius;
   quadrant_ = parseWrapQuadrant(spec.quadrant, file, element);
   X_BW_.linear() = bodyFixedXYZ(spec.xyzBodyRotation);
   X_BW_.translation() =
@@ -41,8 +47,17 @@ WrapObject::WrapObject(const WrapObjectSpec& spec, const std::string& file)
 }
 
 WrapResult WrapObject::wrapLine(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2,
-                                bool singleWrap) const {
-  if (type_ == WrapObjectSpec::Type::Sphere) return wrapSphere(P1, P2, radius_, quadrant_);
+                                bool singleWrap, WrapMethod method) const {
+  switch (type_) {
+    case WrapObjectSpec::Type::Sphere:
+      return wrapSphere(P1, P2, radius_, quadrant_);
+    case WrapObjectSpec::Type::Ellipsoid:
+      return wrapEllipsoid(P1, P2, dimensions_, quadrant_, method);
+    case WrapObjectSpec::Type::Torus:
+      return wrapTorus(P1, P2, innerRadius_, outerRadius_, quadrant_, singleWrap);
+    case WrapObjectSpec::Type::Cylinder:
+      break;
+  }
   return wrapCylinder(P1, P2, radius_, length_, quadrant_, singleWrap);
 }
 
