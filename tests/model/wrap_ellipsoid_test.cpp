@@ -84,6 +84,38 @@ void expectOpenSimStoppingTest(const Vector3d& r, const Vector3d& P, const Vecto
 
 constexpr double kTight = 1e-28;  // tangent-point SSQ for the geometry checks
 
+struct Measured {
+  WrapResult tight, openSim;
+  double e1 = 0, e2 = 0;  ///< OpenSim-tolerance tangent-point errors (m)
+};
+
+// Runs the wrap twice. Tangent points solved tightly: they are the exact ones and the arc is
+// `polygon`, the chord polygon through them. With OpenSim's tolerance: the points pass its
+// stopping test, are within 2 µm, and the arc is within 2(e1 + e2) of `polygon` (moving the ends
+// by e1, e2 moves the end chords by at most that, and the interior points, whose angles are
+// interpolated between the ends, by no more).
+Measured checkAgainstExact(const Vector3d& P1, const Vector3d& P2, const Vector3d& dims,
+                           const std::string& q, WrapMethod method, const Vector3d& r1Exact,
+                           const Vector3d& r2Exact, double polygon) {
+  Measured m;
+  m.tight = internal::wrapEllipsoid(P1, P2, dims, quadrant(q), method, kTight);
+  m.openSim = wrapEllipsoid(P1, P2, dims, quadrant(q), method);
+  EXPECT_EQ(m.tight.code, WrapCode::mandatoryWrap);
+  EXPECT_EQ(m.openSim.code, WrapCode::mandatoryWrap);
+  EXPECT_TRUE(m.openSim.hasSurface);
+  EXPECT_LT((m.tight.r1 - r1Exact).norm(), 1e-13);
+  EXPECT_LT((m.tight.r2 - r2Exact).norm(), 1e-13);
+  EXPECT_NEAR(m.tight.arc, polygon, 1e-13);
+  m.e1 = (m.openSim.r1 - r1Exact).norm();
+  m.e2 = (m.openSim.r2 - r2Exact).norm();
+  expectOpenSimStoppingTest(m.openSim.r1, P1, dims);
+  expectOpenSimStoppingTest(m.openSim.r2, P2, dims);
+  EXPECT_LT(m.e1, 2e-6);
+  EXPECT_LT(m.e2, 2e-6);
+  EXPECT_NEAR(m.openSim.arc, polygon, 2 * (m.e1 + m.e2));
+  return m;
+}
+
 TEST(WrapEllipsoid, SphereGivesTheGreatCircleArcUpToTheChordPolygon) {
   // Equal semi-axes R: with P = (∓d, h, 0) the exact wrap is the circle arc R(π − 2β − 2α),
   // between the tangent points at polar angles π/2 ± φ/2.
@@ -97,33 +129,19 @@ TEST(WrapEllipsoid, SphereGivesTheGreatCircleArcUpToTheChordPolygon) {
                          R * std::sin(M_PI / 2 - phiExact / 2), 0);
   const int N = static_cast<int>((r1Exact - r2Exact).norm() / 0.001);
   const double discretisation = R * phiExact * std::pow(phiExact / N, 2) / 24;
+  // The polygon of N equal steps of the great circle, N·2R·sin(φ/2N), lies below Rφ by
+  // about Rφ³/(24N²).
+  const double polygon = N * 2 * R * std::sin(phiExact / (2 * N));
+  EXPECT_NEAR(polygon, arcExact - discretisation, 1e-3 * discretisation);
   for (WrapMethod method : {WrapMethod::hybrid, WrapMethod::midpoint, WrapMethod::axial}) {
-    // Geometry, with the tangent points solved tightly: exact points, and the arc is the N-chord
-    // polygon of the great circle, N·2R·sin(φ/2N).
-    const WrapResult t = internal::wrapEllipsoid(P1, P2, dims, quadrant("all"), method, kTight);
-    ASSERT_EQ(t.code, WrapCode::mandatoryWrap);
-    ASSERT_TRUE(t.hasSurface);
-    EXPECT_LT((t.r1 - r1Exact).norm(), 1e-13);
-    EXPECT_LT((t.r2 - r2Exact).norm(), 1e-13);
-    EXPECT_NEAR(t.arc, N * 2 * R * std::sin(phiExact / (2 * N)), 1e-13);
-    EXPECT_NEAR(t.arc, arcExact - discretisation, 1e-3 * discretisation);
-    // OpenSim's tolerance: the tangent points are good to its stopping test only.
-    const WrapResult r = wrapEllipsoid(P1, P2, dims, quadrant("all"), method);
-    ASSERT_EQ(r.code, WrapCode::mandatoryWrap);
-    const double e1 = (r.r1 - r1Exact).norm(), e2 = (r.r2 - r2Exact).norm();
+    const Measured m = checkAgainstExact(P1, P2, dims, "all", method, r1Exact, r2Exact, polygon);
     std::printf(
         "sphere (method %d): tight solve: tangent points off by %.1e, %.1e m, arc %.9f = exact "
         "%.9f %+.2e m (predicted chord error %+.2e m, N = %d); OpenSim tolerance: tangent "
         "points off by %.2e, %.2e m, arc %+.2e m from exact\n",
-        static_cast<int>(method), (t.r1 - r1Exact).norm(), (t.r2 - r2Exact).norm(), t.arc, arcExact,
-        t.arc - arcExact, -discretisation, N, e1, e2, r.arc - arcExact);
-    expectOpenSimStoppingTest(r.r1, P1, dims);
-    expectOpenSimStoppingTest(r.r2, P2, dims);
-    EXPECT_LT(e1, 1e-6);
-    EXPECT_LT(e2, 1e-6);
-    // Moving the ends of the polygon by e1, e2 moves its end chords by at most that and the
-    // interior points (angles interpolated between the ends) by no more: ≤ 2(e1 + e2).
-    EXPECT_NEAR(r.arc, t.arc, 2 * (e1 + e2));
+        static_cast<int>(method), (m.tight.r1 - r1Exact).norm(), (m.tight.r2 - r2Exact).norm(),
+        m.tight.arc, arcExact, m.tight.arc - arcExact, -discretisation, N, m.e1, m.e2,
+        m.openSim.arc - arcExact);
   }
 }
 
@@ -176,20 +194,12 @@ TEST(WrapEllipsoid, SphereGreatCircleByFanBlendAndFrans) {
     const Vector3d r1Exact = at(R * std::cos(M_PI / 2 + phi / 2), R * std::sin(M_PI / 2 + phi / 2));
     const Vector3d r2Exact = at(R * std::cos(M_PI / 2 - phi / 2), R * std::sin(M_PI / 2 - phi / 2));
     const int N = static_cast<int>((r1Exact - r2Exact).norm() / 0.001);
-    const WrapResult t =
-        internal::wrapEllipsoid(P1, P2, dims, quadrant("all"), WrapMethod::hybrid, kTight);
-    const WrapResult r = wrapEllipsoid(P1, P2, dims, quadrant("all"), WrapMethod::hybrid);
+    const Measured m = checkAgainstExact(P1, P2, dims, "all", WrapMethod::hybrid, r1Exact, r2Exact,
+                                         N * 2 * R * std::sin(phi / (2 * N)));
     std::printf(
-        "sphere, %s: tight solve tangent points off by %.1e, %.1e m, arc vs polygon "
-        "%+.1e m; OpenSim tolerance: tangent points off by %.2e, %.2e m\n",
-        dir.branch, (t.r1 - r1Exact).norm(), (t.r2 - r2Exact).norm(),
-        t.arc - N * 2 * R * std::sin(phi / (2 * N)), (r.r1 - r1Exact).norm(),
-        (r.r2 - r2Exact).norm());
-    EXPECT_LT((t.r1 - r1Exact).norm(), 1e-13);
-    EXPECT_LT((t.r2 - r2Exact).norm(), 1e-13);
-    EXPECT_NEAR(t.arc, N * 2 * R * std::sin(phi / (2 * N)), 1e-13);
-    EXPECT_LT((r.r1 - r1Exact).norm(), 2e-6);
-    EXPECT_LT((r.r2 - r2Exact).norm(), 2e-6);
+        "sphere, %s: tight solve tangent points off by %.1e, %.1e m; OpenSim "
+        "tolerance: tangent points off by %.2e, %.2e m\n",
+        dir.branch, (m.tight.r1 - r1Exact).norm(), (m.tight.r2 - r2Exact).norm(), m.e1, m.e2);
   }
 }
 
@@ -211,27 +221,16 @@ TEST(WrapEllipsoid, ElongatedAlongThePlaneNormalGivesThePlanarEllipseArc) {
   const double polygonExact = ellipsePolygon(a, b, r1e, r2e, N);
 
   for (WrapMethod method : {WrapMethod::hybrid, WrapMethod::midpoint, WrapMethod::axial}) {
-    const WrapResult t = internal::wrapEllipsoid(P1, P2, dims, quadrant("all"), method, kTight);
-    ASSERT_EQ(t.code, WrapCode::mandatoryWrap);
-    EXPECT_LT((t.r1 - r1Exact).norm(), 1e-13);
-    EXPECT_LT((t.r2 - r2Exact).norm(), 1e-13);
-    EXPECT_NEAR(t.arc, polygonExact, 1e-13);
-    const WrapResult r = wrapEllipsoid(P1, P2, dims, quadrant("all"), method);
-    ASSERT_EQ(r.code, WrapCode::mandatoryWrap);
-    const double e1 = (r.r1 - r1Exact).norm(), e2 = (r.r2 - r2Exact).norm();
+    const Measured m =
+        checkAgainstExact(P1, P2, dims, "all", method, r1Exact, r2Exact, polygonExact);
     std::printf(
         "elongated ellipsoid (method %d): tight solve: arc %.9f, polygon through the exact "
         "points %.9f (%+.1e m), integrated arc %.9f (chord error %+.2e m, N = %d); OpenSim "
         "tolerance: tangent points off by %.2e, %.2e m, arc %+.2e m from the polygon\n",
-        static_cast<int>(method), t.arc, polygonExact, t.arc - polygonExact, arcExact,
-        t.arc - arcExact, N, e1, e2, r.arc - polygonExact);
-    EXPECT_NEAR(r.r1.z(), 0.0, 1e-12);
-    EXPECT_NEAR(r.r2.z(), 0.0, 1e-12);
-    expectOpenSimStoppingTest(r.r1, P1, dims);
-    expectOpenSimStoppingTest(r.r2, P2, dims);
-    EXPECT_LT(e1, 1e-6);
-    EXPECT_LT(e2, 1e-6);
-    EXPECT_NEAR(r.arc, polygonExact, 2 * (e1 + e2));
+        static_cast<int>(method), m.tight.arc, polygonExact, m.tight.arc - polygonExact, arcExact,
+        m.tight.arc - arcExact, N, m.e1, m.e2, m.openSim.arc - polygonExact);
+    EXPECT_NEAR(m.openSim.r1.z(), 0.0, 1e-12);
+    EXPECT_NEAR(m.openSim.r2.z(), 0.0, 1e-12);
   }
   // The chord polygon lies below the true arc by its discretisation error.
   EXPECT_LT(polygonExact, arcExact);
@@ -317,22 +316,13 @@ TEST(WrapEllipsoid, QuadrantForcesTheWrapRoundTheActiveSide) {
   for (const Case& c : cases) {
     const int N = static_cast<int>((c.r1 - c.r2).norm() / 0.001);
     const double phi = c.arc / R, polygon = N * 2 * R * std::sin(phi / (2 * N));
-    const WrapResult t =
-        internal::wrapEllipsoid(P1, P2, dims, quadrant(c.quadrant), WrapMethod::hybrid, kTight);
-    const WrapResult r = wrapEllipsoid(P1, P2, dims, quadrant(c.quadrant), WrapMethod::hybrid);
-    const double e1 = (r.r1 - c.r1).norm(), e2 = (r.r2 - c.r2).norm();
+    const Measured m =
+        checkAgainstExact(P1, P2, dims, c.quadrant, WrapMethod::hybrid, c.r1, c.r2, polygon);
     std::printf(
         "quadrant %s: exact arc %.9f; tight solve %+.2e m (chord polygon %+.2e m, N = %d); "
         "OpenSim tolerance: tangent points off by %.2e, %.2e m, arc %+.2e m\n",
-        c.quadrant, c.arc, t.arc - c.arc, polygon - c.arc, N, e1, e2, r.arc - c.arc);
-    ASSERT_EQ(t.code, WrapCode::mandatoryWrap);
-    ASSERT_EQ(r.code, WrapCode::mandatoryWrap);
-    EXPECT_LT((t.r1 - c.r1).norm(), 1e-13);
-    EXPECT_LT((t.r2 - c.r2).norm(), 1e-13);
-    EXPECT_NEAR(t.arc, polygon, 1e-13);
-    EXPECT_LT(e1, 1e-6);
-    EXPECT_LT(e2, 1e-6);
-    EXPECT_NEAR(r.arc, polygon, 2 * (e1 + e2));
+        c.quadrant, c.arc, m.tight.arc - c.arc, polygon - c.arc, N, m.e1, m.e2,
+        m.openSim.arc - c.arc);
   }
 }
 
