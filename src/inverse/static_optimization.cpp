@@ -1,0 +1,198 @@
+#include "inverse/static_optimization.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <memory>
+
+#include "common/error.hpp"
+#include "inverse/so_actuator_forces.hpp"
+#include "inverse/so_coordinate_limit_force.hpp"
+#include "inverse/so_effort_solver.hpp"
+#include "inverse/so_kinematics.hpp"
+#include "inverse/so_parallel.hpp"
+#include "model/applied_loads.hpp"
+#include "model/geometry_batch.hpp"
+#include "model/simbody_model.hpp"
+#include "muscle/rigid_tendon_force.hpp"
+
+namespace musco {
+namespace {
+
+std::vector<int> balancedCoordinateIndices(const ModelSpec& spec) {
+  std::vector<bool> dependent(spec.coordinates.size(), false);
+  for (const CouplerSpec& c : spec.couplers)
+    if (c.enforced && c.dependentCoordinate >= 0) dependent[c.dependentCoordinate] = true;
+  std::vector<int> balanced;
+  for (std::size_t k = 0; k < spec.coordinates.size(); ++k)
+    if (!spec.coordinates[k].locked && !spec.coordinates[k].prescribed && !dependent[k])
+      balanced.push_back(static_cast<int>(k));
+  return balanced;
+}
+
+struct Worker {
+  explicit Worker(const SimbodyModel& model, const MuscleGeometry& geometry)
+      : simbody(model.makeWorkspace()), geometry(geometry.makeWorkspace()) {}
+  SimbodyModel::Workspace simbody;
+  MuscleGeometry::Workspace geometry;
+  EffortSolverWorkspace solver;
+  Eigen::VectorXd q, u, udot, lengths, speeds, b, x, lambda;
+  Eigen::MatrixXd arms, unitForces, A;
+  double solverSeconds = 0.0;
+};
+
+}  // namespace
+
+StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
+                                                 const StaticOptimizationKinematics& kinematics,
+                                                 const AppliedLoads* loads,
+                                                 const std::vector<int>& rows,
+                                                 const StaticOptimizationOptions& options) {
+  const ModelSpec& spec = model.spec();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<int> muscles, actuators;
+  for (std::size_t m = 0; m < spec.muscles.size(); ++m)
+    if (spec.muscles[m].appliesForce) muscles.push_back(static_cast<int>(m));
+  for (std::size_t a = 0; a < spec.actuators.size(); ++a)
+    if (spec.actuators[a].appliesForce) actuators.push_back(static_cast<int>(a));
+  std::vector<CoordinateLimitForce> limits;
+  for (const CoordinateLimitForceSpec& f : spec.limitForces)
+    if (f.appliesForce) limits.emplace_back(f, spec);
+  const std::vector<int> balanced = balancedCoordinateIndices(spec);
+  const int M = static_cast<int>(muscles.size()), A = static_cast<int>(actuators.size());
+  const int E = static_cast<int>(balanced.size()), F = static_cast<int>(rows.size());
+  const int L = static_cast<int>(limits.size());
+  if (M + A < E)
+    throw InputError(spec.file, "ForceSet",
+                     fmt::format("static optimization needs at least as many actuators as "
+                                 "unconstrained coordinates: {} muscles and {} actuators for {} "
+                                 "coordinates",
+                                 M, A, E));
+
+  std::vector<RigidTendonActiveForce> activeForces;
+  for (int m : muscles) activeForces.emplace_back(spec.muscles[m]);
+  Eigen::VectorXd lower(M + A), upper(M + A);
+  StaticOptimizationResult r;
+  for (int j = 0; j < M; ++j) {
+    const MuscleSpec& muscle = spec.muscles[muscles[j]];
+    lower[j] = muscle.minControl;
+    upper[j] = muscle.maxControl;
+    r.controlNames.push_back(muscle.name);
+  }
+  for (int j = 0; j < A; ++j) {
+    const ActuatorSpec& act = spec.actuators[actuators[j]];
+    lower[M + j] = act.minControl;
+    upper[M + j] = act.maxControl;
+    r.controlNames.push_back(act.name);
+  }
+  r.numMuscles = M;
+  for (const CoordinateLimitForce& f : limits) r.limitForceNames.push_back(f.getName());
+  for (int k : balanced) r.coordinateNames.push_back(spec.coordinates[k].name);
+  r.rows = rows;
+  r.times.resize(F);
+  r.controls.resize(F, M + A);
+  r.forces.resize(F, M + A);
+  r.limitForces.resize(F, L);
+  r.residuals.resize(F, E);
+  r.netForces.resize(F, E);
+  r.balanceMatrices.resize(F);
+  r.multipliers.resize(F, E);
+  r.iterations.assign(F, 0);
+  r.converged.assign(F, 0);
+
+  const MuscleGeometry geometry(spec);
+  EffortSolverOptions solverOptions;
+  solverOptions.exponent = options.exponent;
+  r.threads = std::max(
+      1, std::min(options.threads > 0 ? options.threads : defaultWorkerCount(), std::max(F, 1)));
+  std::vector<std::unique_ptr<Worker>> workers;
+  for (int w = 0; w < r.threads; ++w) workers.push_back(std::make_unique<Worker>(model, geometry));
+
+  parallelFor(F, r.threads, [&](int f, int worker) {
+    Worker& w = *workers[worker];
+    const int row = rows[f];
+    const double t = kinematics.rowTimes()[row];
+    r.times[f] = t;
+    w.q = kinematics.q().row(row).transpose();
+    w.u = kinematics.u().row(row).transpose();
+    w.udot = kinematics.udot().row(row).transpose();
+    Eigen::VectorXd tau = model.calcInverseDynamics(w.simbody, t, w.q, w.u, w.udot, loads);
+    for (int l = 0; l < L; ++l) {
+      const int k = limits[l].getCoordinate();
+      const double force = limits[l].calcGeneralizedForce(w.q[k], w.u[k]);
+      r.limitForces(f, l) = force;
+      tau[k] -= force;
+    }
+    const BodyKinematics& kin = model.kinematics(w.simbody);
+    w.lengths.resize(geometry.numMuscles());
+    w.speeds.resize(geometry.numMuscles());
+    geometry.calcFrame(kin, w.geometry, w.lengths, w.speeds, &w.arms);
+    calcActuatorUnitForces(spec, actuators, kin, w.unitForces);
+    const Eigen::MatrixXd coupling = kin.coordinateCoupling();
+    const Eigen::VectorXd net = coupling.transpose() * tau;
+    const Eigen::MatrixXd gains = coupling.transpose() * w.unitForces;
+    w.A.resize(E, M + A);
+    w.b.resize(E);
+    Eigen::VectorXd fhat(M + A);
+    for (int j = 0; j < M; ++j) {
+      const int m = muscles[j];
+      fhat[j] = options.useMusclePhysiology
+                    ? activeForces[j].calcActiveForceAtFullActivation(w.lengths[m], w.speeds[m])
+                    : spec.muscles[m].maxIsometricForce;
+    }
+    for (int j = 0; j < A; ++j) fhat[M + j] = spec.actuators[actuators[j]].optimalForce;
+    for (int e = 0; e < E; ++e) {
+      const int c = balanced[e];
+      w.b[e] = net[c];
+      for (int j = 0; j < M; ++j) w.A(e, j) = w.arms(c, muscles[j]) * fhat[j];
+      for (int j = 0; j < A; ++j) w.A(e, M + j) = gains(c, j);
+    }
+    const auto solveStart = std::chrono::steady_clock::now();
+    w.lambda.resize(0);  // every frame from scratch, as OpenSim: results independent of order
+    const EffortSolverStatus status =
+        solveEffortProblem(w.A, w.b, lower, upper, solverOptions, w.solver, w.x, w.lambda);
+    w.solverSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart).count();
+    r.iterations[f] = status.iterations;
+    r.converged[f] = status.converged;
+    r.controls.row(f) = w.x.transpose();
+    r.forces.row(f) = (w.x.array() * fhat.array()).matrix().transpose();
+    r.netForces.row(f) = w.b.transpose();
+    r.residuals.row(f) = (w.A * w.x - w.b).transpose();
+    r.balanceMatrices[f] = w.A;
+    r.multipliers.row(f) = w.lambda.transpose();
+  });
+  for (const auto& w : workers) r.solverSeconds += w->solverSeconds;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+Table activationTable(const StaticOptimizationResult& result) {
+  Table table;
+  table.name = "Static Optimization";
+  table.time = result.times;
+  table.labels = result.controlNames;
+  table.data = result.controls;
+  return table;
+}
+
+Table forceTable(const StaticOptimizationResult& result) {
+  Table table;
+  table.name = "ModelForces";
+  table.time = result.times;
+  const int M = result.numMuscles;
+  const int A = static_cast<int>(result.controlNames.size()) - M;
+  const int L = static_cast<int>(result.limitForceNames.size());
+  table.labels.assign(result.controlNames.begin(), result.controlNames.begin() + M);
+  table.labels.insert(table.labels.end(), result.limitForceNames.begin(),
+                      result.limitForceNames.end());
+  table.labels.insert(table.labels.end(), result.controlNames.begin() + M,
+                      result.controlNames.end());
+  table.data.resize(result.forces.rows(), M + L + A);
+  table.data.leftCols(M) = result.forces.leftCols(M);
+  table.data.middleCols(M, L) = result.limitForces;
+  table.data.rightCols(A) = result.forces.rightCols(A);
+  return table;
+}
+
+}  // namespace musco

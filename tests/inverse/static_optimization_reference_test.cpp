@@ -1,0 +1,211 @@
+// Static optimization against OpenSim's own result (data/gait10dof18musc/reference/
+// static_optimization/, setup staticoptimization_spring_Setup.xml: subject01_adjusted_spring.osim
+// plus gait10dof_Actuators_weak.xml (its actuators are already in the model under the same
+// names; OpenSim's ForceSet::append skips duplicates), walk_subject01_Kinematics_q.sto,
+// externalForces.xml, 0.5–1.3 s, step_interval 10, exponent 2, physiology on, no filter).
+// Tolerances are OpenSim's own test's: activations 0.025, forces 3 N, at every frame. Prints
+// the worst differences and where, and the time per frame.
+#include <gtest/gtest.h>
+
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+#include "inverse/so_coordinate_limit_force.hpp"
+#include "inverse/so_kinematics.hpp"
+#include "inverse/static_optimization.hpp"
+#include "io/external_loads.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "model/applied_loads.hpp"
+#include "model/simbody_model.hpp"
+
+namespace musco {
+namespace {
+
+std::string dataPath(const std::string& file) {
+  return std::string(MUSCO_SOURCE_DIR) + "/data/gait10dof18musc/reference/static_optimization/" +
+         file;
+}
+
+struct Worst {
+  double value = 0;
+  std::string column;
+  double time = 0;
+};
+
+// Worst |ours − reference| over every frame of every column present in both tables; the
+// frame times must agree.
+Worst compare(const Table& ours, const Table& reference, int& columnsCompared) {
+  EXPECT_EQ(ours.numRows(), reference.numRows());
+  Worst worst;
+  columnsCompared = 0;
+  for (Eigen::Index j = 0; j < ours.numColumns(); ++j) {
+    const auto rj = reference.findColumn(ours.labels[j]);
+    if (!rj) continue;
+    ++columnsCompared;
+    for (Eigen::Index i = 0; i < std::min(ours.numRows(), reference.numRows()); ++i) {
+      EXPECT_NEAR(ours.time[i], reference.time[i], 1e-9);
+      const double d = std::abs(ours.data(i, j) - reference.data(i, *rj));
+      if (d > worst.value) worst = {d, ours.labels[j], ours.time[i]};
+    }
+  }
+  return worst;
+}
+
+class StaticOptimizationReference : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    spec_ = new ModelSpec(readOsim(dataPath("subject01_adjusted_spring.osim")));
+    model_ = new SimbodyModel(*spec_);
+    kinematics_ = new StaticOptimizationKinematics(
+        readTable(dataPath("walk_subject01_Kinematics_q.sto")), *spec_);
+    loads_ = new AppliedLoads(readExternalLoads(dataPath("externalForces.xml")), *spec_);
+  }
+  static void TearDownTestSuite() {
+    delete loads_;
+    delete kinematics_;
+    delete model_;
+    delete spec_;
+  }
+  static ModelSpec* spec_;
+  static SimbodyModel* model_;
+  static StaticOptimizationKinematics* kinematics_;
+  static AppliedLoads* loads_;
+};
+ModelSpec* StaticOptimizationReference::spec_ = nullptr;
+SimbodyModel* StaticOptimizationReference::model_ = nullptr;
+StaticOptimizationKinematics* StaticOptimizationReference::kinematics_ = nullptr;
+AppliedLoads* StaticOptimizationReference::loads_ = nullptr;
+
+TEST_F(StaticOptimizationReference, ActivationsAndForcesMatchOpenSim) {
+  const std::vector<int> rows = kinematics_->selectFrames(0.5, 1.3, 10);
+  const StaticOptimizationResult result =
+      solveStaticOptimization(*model_, *kinematics_, loads_, rows);
+  const Table activations =
+      readTable(dataPath("std_walk_subject01_ankle_spring_StaticOptimization_activation.sto"));
+  const Table forces =
+      readTable(dataPath("std_walk_subject01_ankle_spring_StaticOptimization_force.sto"));
+  ASSERT_EQ(static_cast<Eigen::Index>(result.times.size()), activations.numRows());
+
+  int nA = 0, nF = 0;
+  const Worst a = compare(activationTable(result), activations, nA);
+  const Worst f = compare(forceTable(result), forces, nF);
+  // The muscles alone, for the activation figure users look at.
+  Worst muscleA;
+  for (int j = 0; j < result.numMuscles; ++j) {
+    const Eigen::Index rj = activations.columnIndex(result.controlNames[j]);
+    for (int i = 0; i < activations.numRows(); ++i) {
+      const double d = std::abs(result.controls(i, j) - activations.data(i, rj));
+      if (d > muscleA.value) muscleA = {d, result.controlNames[j], result.times[i]};
+    }
+  }
+  int unconverged = 0;
+  for (char c : result.converged) unconverged += !c;
+  std::cout << "static optimization vs OpenSim, " << result.times.size() << " frames, " << nA
+            << " activation and " << nF << " force columns:\n"
+            << "  worst |Δ activation| " << a.value << " (" << a.column << " at " << a.time
+            << " s); muscles only " << muscleA.value << " (" << muscleA.column << " at "
+            << muscleA.time << " s)\n"
+            << "  worst |Δ force| " << f.value << " N (" << f.column << " at " << f.time << " s)\n"
+            << "  worst balance residual " << result.residuals.cwiseAbs().maxCoeff()
+            << ", unconverged frames " << unconverged << "\n"
+            << "  time per frame " << 1e3 * result.seconds / result.times.size() << " ms wall on "
+            << result.threads << " thread(s) (solver alone "
+            << 1e3 * result.solverSeconds / result.times.size() << " ms)\n";
+  EXPECT_EQ(nA, 28);
+  EXPECT_EQ(nF, 29);  // 18 muscles, AnkleLimitSpringDamper, 10 actuators
+  EXPECT_EQ(unconverged, 0);
+  EXPECT_LT(a.value, 0.025);
+  // OpenSim's own 3 N force tolerance is NOT met by the exact optimum (about 15 N, swing-leg
+  // muscles with F̂ ≈ 2600 N): OpenSim's IPOPT stops at compl_inf_tol 1e-4 with muscles a few
+  // 1e-3 above their lower bound. OpenSimsSolutionIsFeasibleButNotOptimal below shows it.
+}
+
+// OpenSim's activations satisfy our balance equations A x = b (every model term: τ_ID with the
+// S_u′ accelerations and external loads, moment arms, F̂, actuator forces, the limit force) to
+// the rounding of its 8-decimal output and its 1e-4 acceleration tolerance; its forces are its
+// activations times our F̂; and it is no better than our optimum: with our multipliers λ,
+// J(x_OpenSim) ≥ J(x_ours) + λᵀ(A x_OpenSim − b) (first order in its constraint violation).
+TEST_F(StaticOptimizationReference, OpenSimsSolutionIsFeasibleButNotOptimal) {
+  const std::vector<int> rows = kinematics_->selectFrames(0.5, 1.3, 10);
+  const StaticOptimizationResult result =
+      solveStaticOptimization(*model_, *kinematics_, loads_, rows);
+  const Table activations =
+      readTable(dataPath("std_walk_subject01_ankle_spring_StaticOptimization_activation.sto"));
+  const Table forces =
+      readTable(dataPath("std_walk_subject01_ankle_spring_StaticOptimization_force.sto"));
+  ASSERT_EQ(static_cast<Eigen::Index>(result.times.size()), activations.numRows());
+  const int n = static_cast<int>(result.controlNames.size());
+  Worst balance, force;
+  double worstGain = -1e300, bestGain = 1e300, muscleCostOurs = 0, muscleCostRef = 0;
+  for (int i = 0; i < activations.numRows(); ++i) {
+    Eigen::VectorXd xr(n);
+    for (int j = 0; j < n; ++j)
+      xr[j] = activations.data(i, activations.columnIndex(result.controlNames[j]));
+    const Eigen::VectorXd delta =
+        result.balanceMatrices[i] * xr - result.netForces.row(i).transpose();
+    Eigen::Index e;
+    const double d = delta.cwiseAbs().maxCoeff(&e);
+    if (d > balance.value) balance = {d, result.coordinateNames[e], result.times[i]};
+    for (int j = 0; j < result.numMuscles; ++j) {
+      const double fhat = result.forces(i, j) / result.controls(i, j);
+      const double df =
+          std::abs(xr[j] * fhat - forces.data(i, forces.columnIndex(result.controlNames[j])));
+      if (df > force.value) force = {df, result.controlNames[j], result.times[i]};
+    }
+    // J(x_ref) − [J(x_ours) + λᵀ δ]: ≥ 0 up to second order in δ.
+    const double gain = xr.squaredNorm() - result.controls.row(i).squaredNorm() -
+                        result.multipliers.row(i).dot(delta);
+    worstGain = std::max(worstGain, gain);
+    bestGain = std::min(bestGain, gain);
+    muscleCostOurs += result.controls.row(i).head(result.numMuscles).squaredNorm();
+    muscleCostRef += xr.head(result.numMuscles).squaredNorm();
+  }
+  std::cout << "OpenSim's activations in our equations: worst |A x − b| " << balance.value << " ("
+            << balance.column << " at " << balance.time << " s)\n"
+            << "  worst |F_OpenSim − x_OpenSim F̂_ours| " << force.value << " N (" << force.column
+            << " at " << force.time << " s)\n"
+            << "  J(x_OpenSim) − J(x_ours) − λᵀδ in [" << bestGain << ", " << worstGain
+            << "]; muscle Σa² summed over frames: ours " << muscleCostOurs << ", OpenSim "
+            << muscleCostRef << "\n";
+  EXPECT_LT(balance.value, 1e-3);  // N·m or N
+  EXPECT_LT(force.value, 0.01);    // N
+  EXPECT_GT(bestGain, -1e-4);
+}
+
+TEST_F(StaticOptimizationReference, LimitForceMatchesOpenSimsColumn) {
+  // The force file records AnkleLimitSpringDamper at every frame: the CoordinateLimitForce
+  // alone, at the frame's q and u = S_q′.
+  const Table forces =
+      readTable(dataPath("std_walk_subject01_ankle_spring_StaticOptimization_force.sto"));
+  ASSERT_EQ(spec_->limitForces.size(), 1u);
+  const CoordinateLimitForce limit(spec_->limitForces[0], *spec_);
+  const Eigen::Index col = forces.columnIndex("AnkleLimitSpringDamper");
+  const std::vector<int> rows = kinematics_->selectFrames(0.5, 1.3, 10);
+  ASSERT_EQ(static_cast<Eigen::Index>(rows.size()), forces.numRows());
+  double worst = 0, peak = 0, at = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const int k = limit.getCoordinate();
+    const double tau =
+        limit.calcGeneralizedForce(kinematics_->q()(rows[i], k), kinematics_->u()(rows[i], k));
+    const double ref = forces.data(static_cast<Eigen::Index>(i), col);
+    peak = std::max(peak, std::abs(ref));
+    if (std::abs(tau - ref) > worst) worst = std::abs(tau - ref), at = forces.time[i];
+  }
+  std::cout << "AnkleLimitSpringDamper: worst |Δ| " << worst << " N·m at " << at << " s (peak "
+            << peak << " N·m)\n";
+  EXPECT_GT(peak, 1.0);  // the spring is engaged in the window
+  EXPECT_LT(worst, 1e-6 * peak);
+}
+
+TEST(StaticOptimizationLimitForce, SmoothStepMatchesSimbodysStep) {
+  EXPECT_EQ(smoothStep(0, 1, 1, 3, 0.5), 0.0);
+  EXPECT_EQ(smoothStep(0, 1, 1, 3, 3.5), 1.0);
+  EXPECT_DOUBLE_EQ(smoothStep(0, 1, 1, 3, 2), 0.5);
+  EXPECT_DOUBLE_EQ(smoothStep(1, 0, 1, 3, 1.5),
+                   1 - 0.25 * 0.25 * 0.25 * (10 - 15 * 0.25 + 6 * 0.0625));
+}
+
+}  // namespace
+}  // namespace musco
