@@ -23,7 +23,7 @@ musco_add_test_area(ocp musco_ocp)
 musco_add_test_area(transcription musco_transcription musco_nlp musco_ocp)
 musco_add_test_area(nlp musco_nlp)
 musco_add_test_area(inverse musco_inverse)
-musco_add_test_area(verify musco_verify)
+musco_add_test_area(verify musco_verify SimTKsimbody)
 
 # Command-line tests drive the built executable (tests/cli/*.cmake scripts or a gtest that
 # spawns it): they check exit codes, messages and that no partial output is left behind.

@@ -9,6 +9,8 @@
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/inverse_cli.hpp"
+#include "cli/verification.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "inverse/inverse_pipeline.hpp"
@@ -19,9 +21,8 @@ namespace musco::cli {
 namespace {
 
 struct InverseCommandOptions {
-  InverseOptions inverse;
-  std::string transcription = "hermite-simpson", tendon = "model", output, outputs;
-  std::vector<std::string> weld;
+  InverseProblemOptions problem;
+  std::string output, outputs, verify;
   bool quiet = false;
 };
 
@@ -53,28 +54,10 @@ std::string describeWorstResiduals(const InverseCase& c, const Eigen::MatrixXd& 
 
 int runInverse(InverseCommandOptions& o) {
   setQuiet(o.quiet);
-  InverseOptions& in = o.inverse;
+  InverseOptions& in = o.problem.inverse;
   in.progress = !o.quiet;
   if (o.output.empty()) throw InputError("--output is required");
-  if (o.transcription == "hermite-simpson")
-    in.scheme = Scheme::HermiteSimpson;
-  else if (o.transcription == "trapezoidal")
-    in.scheme = Scheme::Trapezoidal;
-  else
-    throw InputError("--transcription: expected hermite-simpson or trapezoidal, got '" +
-                     o.transcription + "'");
-  if (o.tendon == "model")
-    in.tendon = TendonChoice::Model;
-  else if (o.tendon == "rigid")
-    in.tendon = TendonChoice::Rigid;
-  else if (o.tendon == "implicit")
-    in.tendon = TendonChoice::Implicit;
-  else
-    throw InputError("--tendon: expected model, rigid or implicit, got '" + o.tendon + "'");
-  in.weld = o.weld;
-  if (in.filterHz <= 0 && in.filterHz != -1.0)
-    throw InputError(fmt::format("--filter {}: expected a cut-off frequency > 0 Hz", in.filterHz));
-
+  resolveInverseProblemOptions(o.problem);
   const auto inverseCase = prepareInverse(in);
   const InverseCase& c = *inverseCase;
   for (const std::string& note : c.notes) progress("{}", note);
@@ -145,61 +128,22 @@ int runInverse(InverseCommandOptions& o) {
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }
+  if (!o.verify.empty()) return runVerification(c, solution.trajectory, o.verify);
   return kSuccess;
 }
 
 void addInverseCommand(CLI::App& app) {
   auto o = std::make_shared<InverseCommandOptions>();
-  InverseOptions& in = o->inverse;
   CLI::App* cmd = app.add_subcommand(
       "inverse",
       "Muscle redundancy with prescribed kinematics (MocoInverse's problem): excitations, "
       "activations and tendon forces that reproduce the inverse-dynamics moments with least "
       "effort, by direct collocation");
-  cmd->add_option("--model", in.model, "OpenSim model (.osim)")->required();
-  cmd->add_option("--kinematics", in.kinematics, "Coordinates table (.mot/.sto)")->required();
-  cmd->add_option("--external-loads", in.externalLoads, "ExternalLoads file (.xml)");
-  cmd->add_option("--actuators", in.actuators, "OpenSim ForceSet file (.xml) of extra actuators");
-  cmd->add_option("--t0", in.t0, "Start time (s; default: the first time of the kinematics)");
-  cmd->add_option("--t1", in.t1, "End time (s; default: the last time of the kinematics)");
-  cmd->add_option("--mesh-interval", in.meshInterval, "Mesh interval (s)")->default_val(0.02);
-  cmd->add_option("--transcription", o->transcription, "hermite-simpson or trapezoidal")
-      ->default_val("hermite-simpson");
-  cmd->add_option("--filter", in.filterHz,
-                  "Low-pass cut-off for the coordinates (Hz), applied to the whole table before "
-                  "the window, as OpenSim; -1: none")
-      ->default_val(-1.0);
-  cmd->add_flag("--allow-extra-columns", in.allowExtraColumns,
-                "Ignore coordinate-table columns that match no coordinate");
-  cmd->add_option("--weld", o->weld, "Joints to replace by welds (comma separated)")
-      ->delimiter(',');
-  cmd->add_option("--tendon", o->tendon,
-                  "model (as the file says; compliant tendons implicit), rigid, or implicit "
-                  "(all compliant)")
-      ->default_val("model");
-  cmd->add_flag("--ignore-passive", in.ignorePassive, "Ignore passive fiber forces");
-  cmd->add_option("--active-width-scale", in.activeWidthScale,
-                  "Active force-length curve width scale (>= 1)");
-  cmd->add_option("--fiber-damping", in.fiberDamping, "Fiber damping of every muscle");
-  cmd->add_option("--reserves", in.reserves,
-                  "Add a reserve actuator of this optimal force to every unlocked, independent "
-                  "coordinate");
-  cmd->add_option("--reserve-bound", in.reserveBound, "Bound |control| of the reserves");
-  cmd->add_option("--reserves-weight", in.reservesWeight, "Effort weight of the reserves")
-      ->default_val(1.0);
-  cmd->add_option("--minimize-activations", in.minimizeActivations,
-                  "Weight of an extra ∫Σa² dt cost term")
-      ->default_val(0.0);
-  cmd->add_option("--tolerance", in.tolerance, "Ipopt convergence tolerance")->default_val(1e-3);
-  cmd->add_option("--constraint-tolerance", in.constraintTolerance,
-                  "Ipopt constraint violation tolerance")
-      ->default_val(1e-3);
-  cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")->default_val(3000);
-  cmd->add_option("--initial-guess", in.initialGuess,
-                  "bounds (activations 0.5, tendon forces in equilibrium)")
-      ->default_val("bounds");
+  addInverseProblemOptions(cmd, o->problem);
   cmd->add_option("--output", o->output, "Solution table (.sto)")->required();
   cmd->add_option("--outputs", o->outputs, "Table of derived quantities (.sto)");
+  cmd->add_option("--verify", o->verify,
+                  "After solving, verify by forward integration and write this report (.json)");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runInverse(*o)); });
 }

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "common/error.hpp"
 #include "model/kinematics_prescription.hpp"
 #include "nlp/solve_result.hpp"
 
@@ -60,6 +63,27 @@ Table makeSolutionTable(const InverseCase& c, const InverseSolution& s) {
   for (const auto& [name, value] : r.objectiveTerms)
     t.metadata.emplace_back("objective_" + name, number(value));
   return t;
+}
+
+Eigen::MatrixXd readSolutionTrajectory(const InverseCase& c, const Table& table) {
+  const MuscleRedundancyData& data = c.problem->getData();
+  const OcpProblem& ocp = c.problem->getOcp();
+  const int G = data.numGridPoints();
+  if (table.numRows() != G)
+    throw InputError(table.sourceFile, 0,
+                     fmt::format("has {} rows but the problem's grid has {} points: a solution of "
+                                 "the same window, mesh interval and transcription is expected",
+                                 table.numRows(), G));
+  for (int k = 0; k < G; ++k)
+    if (std::abs(table.time[k] - data.times[k]) > 1e-9)
+      throw InputError(table.sourceFile, 0,
+                       fmt::format("row {} is at t = {} s but the problem's grid point is at {} s",
+                                   k + 1, table.time[k], data.times[k]));
+  Eigen::MatrixXd Z(G, ocp.numPointVariables());
+  int col = 0;
+  for (VariableKind kind : {VariableKind::State, VariableKind::Control, VariableKind::Algebraic})
+    for (const VariableInfo& v : ocp.getVariables(kind)) Z.col(col++) = table.column(v.name);
+  return Z;
 }
 
 Table makeOutputsTable(const InverseCase& c, const InverseSolution& s) {

@@ -22,6 +22,12 @@
 namespace musco {
 
 Table makeSolutionTable(const InverseCase& inverseCase, const InverseSolution& solution);
+
+/// The trajectory (G × n_z) of a solution table written by makeSolutionTable for this case:
+/// columns matched by name, times checked against the case's grid (1e-9 s). Throws InputError
+/// naming the file and the first missing column or mismatched time (a solution of another
+/// window, mesh or transcription).
+Eigen::MatrixXd readSolutionTrajectory(const InverseCase& inverseCase, const Table& table);
 Table makeOutputsTable(const InverseCase& inverseCase, const InverseSolution& solution);
 
 }  // namespace musco

@@ -1,0 +1,76 @@
+#include "cli/inverse_cli.hpp"
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+
+namespace musco::cli {
+
+void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
+  InverseOptions& in = o.inverse;
+  cmd->add_option("--model", in.model, "OpenSim model (.osim)")->required();
+  cmd->add_option("--kinematics", in.kinematics, "Coordinates table (.mot/.sto)")->required();
+  cmd->add_option("--external-loads", in.externalLoads, "ExternalLoads file (.xml)");
+  cmd->add_option("--actuators", in.actuators, "OpenSim ForceSet file (.xml) of extra actuators");
+  cmd->add_option("--t0", in.t0, "Start time (s; default: the first time of the kinematics)");
+  cmd->add_option("--t1", in.t1, "End time (s; default: the last time of the kinematics)");
+  cmd->add_option("--mesh-interval", in.meshInterval, "Mesh interval (s)")->default_val(0.02);
+  cmd->add_option("--transcription", o.transcription, "hermite-simpson or trapezoidal")
+      ->default_val("hermite-simpson");
+  cmd->add_option("--filter", in.filterHz,
+                  "Low-pass cut-off for the coordinates (Hz), applied to the whole table before "
+                  "the window, as OpenSim; -1: none")
+      ->default_val(-1.0);
+  cmd->add_flag("--allow-extra-columns", in.allowExtraColumns,
+                "Ignore coordinate-table columns that match no coordinate");
+  cmd->add_option("--weld", o.weld, "Joints to replace by welds (comma separated)")->delimiter(',');
+  cmd->add_option("--tendon", o.tendon,
+                  "model (as the file says; compliant tendons implicit), rigid, or implicit "
+                  "(all compliant)")
+      ->default_val("model");
+  cmd->add_flag("--ignore-passive", in.ignorePassive, "Ignore passive fiber forces");
+  cmd->add_option("--active-width-scale", in.activeWidthScale,
+                  "Active force-length curve width scale (>= 1)");
+  cmd->add_option("--fiber-damping", in.fiberDamping, "Fiber damping of every muscle");
+  cmd->add_option("--reserves", in.reserves,
+                  "Add a reserve actuator of this optimal force to every unlocked, independent "
+                  "coordinate");
+  cmd->add_option("--reserve-bound", in.reserveBound, "Bound |control| of the reserves");
+  cmd->add_option("--reserves-weight", in.reservesWeight, "Effort weight of the reserves")
+      ->default_val(1.0);
+  cmd->add_option("--minimize-activations", in.minimizeActivations,
+                  "Weight of an extra ∫Σa² dt cost term")
+      ->default_val(0.0);
+  cmd->add_option("--tolerance", in.tolerance, "Ipopt convergence tolerance")->default_val(1e-3);
+  cmd->add_option("--constraint-tolerance", in.constraintTolerance,
+                  "Ipopt constraint violation tolerance")
+      ->default_val(1e-3);
+  cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")->default_val(3000);
+  cmd->add_option("--initial-guess", in.initialGuess,
+                  "bounds (activations 0.5, tendon forces in equilibrium)")
+      ->default_val("bounds");
+}
+
+void resolveInverseProblemOptions(InverseProblemOptions& o) {
+  InverseOptions& in = o.inverse;
+  if (o.transcription == "hermite-simpson")
+    in.scheme = Scheme::HermiteSimpson;
+  else if (o.transcription == "trapezoidal")
+    in.scheme = Scheme::Trapezoidal;
+  else
+    throw InputError("--transcription: expected hermite-simpson or trapezoidal, got '" +
+                     o.transcription + "'");
+  if (o.tendon == "model")
+    in.tendon = TendonChoice::Model;
+  else if (o.tendon == "rigid")
+    in.tendon = TendonChoice::Rigid;
+  else if (o.tendon == "implicit")
+    in.tendon = TendonChoice::Implicit;
+  else
+    throw InputError("--tendon: expected model, rigid or implicit, got '" + o.tendon + "'");
+  in.weld = o.weld;
+  if (in.filterHz <= 0 && in.filterHz != -1.0)
+    throw InputError(fmt::format("--filter {}: expected a cut-off frequency > 0 Hz", in.filterHz));
+}
+
+}  // namespace musco::cli

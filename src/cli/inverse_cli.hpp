@@ -1,0 +1,25 @@
+#pragma once
+// The options that describe an inverse problem (model, data, window, muscles, reserves,
+// transcription, tolerances), shared by `musco inverse` and `musco verify` so both rebuild the
+// same problem from the same command line or setup file.
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "inverse/inverse_options.hpp"
+
+namespace musco::cli {
+
+struct InverseProblemOptions {
+  InverseOptions inverse;
+  std::string transcription = "hermite-simpson", tendon = "model";
+  std::vector<std::string> weld;
+};
+
+/// Adds --model, --kinematics, … --initial-guess to `cmd`, storing into `o`.
+void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o);
+
+/// Converts the text options into `o.inverse` (InputError naming the option when invalid).
+void resolveInverseProblemOptions(InverseProblemOptions& o);
+
+}  // namespace musco::cli
