@@ -130,7 +130,16 @@ bool PathGeometry::sameWrapObject(const Entry& a, const Entry& b) const {
          wraps_[a.pathWrap].object == wraps_[b.pathWrap].object;
 }
 
-double PathGeometry::pathLength(const Workspace& ws) const {
+const Vector3d& PathGeometry::reportedGround(Workspace& ws, const Entry& e) const {
+  if (e.slot < 0) return e.ground;
+  if (!ws.reported[e.slot]) {
+    ws.reported[e.slot] = 1;
+    ws.reportedGround[e.slot] = e.ground;
+  }
+  return ws.reportedGround[e.slot];
+}
+
+double PathGeometry::pathLength(Workspace& ws) const {
   double L = 0.0;
   for (size_t i = 0; i + 1 < ws.path.size(); ++i) {
     const Entry& a = ws.path[i];
@@ -138,7 +147,7 @@ double PathGeometry::pathLength(const Workspace& ws) const {
     if (sameWrapObject(a, b))
       L += b.arc;
     else
-      L += (b.ground - a.ground).norm();
+      L += (reportedGround(ws, b) - reportedGround(ws, a)).norm();
   }
   return L;
 }
@@ -164,6 +173,8 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
   if (W == 0) return;
   ws.order.resize(W);
   ws.codes.assign(W, WrapCode::noWrap);
+  ws.reportedGround.resize(2 * W);
+  ws.reported.assign(2 * W, 0);
   for (int i = 0; i < W; ++i) ws.order[i] = i;
   const int maxIter = W < 2 ? 1 : 8;
   const bool singleWrap = W == 1;
@@ -222,9 +233,10 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
           break;
         }
         if (res.code == WrapCode::wrapped) {
+          // _calc_path_length_change: the segment ends as getLocationInGround reports them.
           const Vector3d r1 = X_GW * res.r1, r2 = X_GW * res.r2;
-          const double extra = (a.ground - r1).norm() + res.arc + (r2 - b.ground).norm() -
-                               (a.ground - b.ground).norm();
+          const Vector3d pa = reportedGround(ws, a), pb = reportedGround(ws, b);
+          const double extra = (pa - r1).norm() + res.arc + (r2 - pb).norm() - (pa - pb).norm();
           if (extra < minExtra) {
             minExtra = extra;
             best = res;
@@ -241,6 +253,8 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
       e1.ground = X_GB * e1.local;
       e2.ground = X_GB * e2.local;
       e2.arc = best.arc;
+      e1.slot = 2 * wi;
+      e2.slot = 2 * wi + 1;
       ws.path.insert(ws.path.begin() + bestSegment + 1, {e1, e2});
     }
 
@@ -275,7 +289,7 @@ double PathGeometry::calcLengtheningSpeed(const BodyKinematics& kin, Workspace& 
   Vector3d va = velocity(ws.path[0]);
   for (size_t i = 0; i + 1 < ws.path.size(); ++i) {
     const Vector3d vb = velocity(ws.path[i + 1]);
-    const Vector3d d = ws.path[i].ground - ws.path[i + 1].ground;
+    const Vector3d d = reportedGround(ws, ws.path[i]) - reportedGround(ws, ws.path[i + 1]);
     const double dist = d.norm();
     if (dist < 2.2e-16)
       speed += (va - vb).norm();
@@ -294,7 +308,8 @@ void PathGeometry::calcUnitTensionForce(const BodyKinematics& kin, Workspace& ws
     const Entry& a = ws.path[i];
     const Entry& b = ws.path[i + 1];
     if (a.body == b.body) continue;  // OpenSim skips these, moving-point terms included
-    const Vector3d d = b.ground - a.ground;
+    // The direction from the reported positions, the forces at the current stations.
+    const Vector3d d = reportedGround(ws, b) - reportedGround(ws, a);
     const double dist = d.norm();
     const Vector3d e = dist < 1.8e-14 ? Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())
                                       : Vector3d(d / dist);

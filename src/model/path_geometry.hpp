@@ -6,6 +6,17 @@
 //   path      active points (conditional: r0 − 1e-5 ≤ q ≤ r1 + 1e-5; moving: p = f(clamp(q)))
 //             plus the tangent-point pairs inserted by applyWrapObjects (§1.3)
 //   length    L = Σ |p_{i+1} − p_i| over the path, the stored arc for a same-wrap pair (§1.4)
+//   p_i       OpenSim's Point::getLocationInGround: X_GB·local of the point when it is first
+//             asked for during this evaluation. It is a Position-stage cache variable that
+//             PathWrapPoint::setLocation does not invalidate, so a tangent point that a later
+//             pass of applyWrapObjects moves keeps reporting where it was when first used (in a
+//             ΔL comparison or the pass-end length). With ≥ 2 wraps that engage, L therefore
+//             sums the last pass's arcs with the straight segments of the first positions, and
+//             the convergence test sees that mixed L. The wrap routines themselves get the
+//             current position (wrapPathSegment reads getLocation; feeding them p_i instead is
+//             1e-4 m off the references). Reproduced: the references contain it (up to 5.6 mm on
+//             rajagopal18 med_gas_*), and so do the moment arms, whose directions use p_i while
+//             the forces act at the current stations (hence med_gas hip and pelvis moment arms).
 //   speed     L̇ = Σ (v_i − v_{i+1})·n̂(p_i − p_{i+1}) with v = (∂p/∂q)·q̇ (+ R_GB f'(q) q̇ for
 //             moving points) and tangent points fixed in the wrap body (§1.5); q̇ = u, which
 //             holds for the CustomJoint/PinJoint coordinates of OpenSim models
@@ -34,13 +45,17 @@ class PathGeometry {
     int pathWrap = -1;  ///< tangent point: the PathWrap that inserted it
     int body = 0;
     Eigen::Vector3d local = Eigen::Vector3d::Zero();   ///< in the body frame
-    Eigen::Vector3d ground = Eigen::Vector3d::Zero();  ///< in G
+    Eigen::Vector3d ground = Eigen::Vector3d::Zero();  ///< X_GB·local, in G
     double arc = 0.0;  ///< second tangent point: the arc from the first
+    int slot = -1;     ///< tangent point: 2·pathWrap (+1 for the second), see reportedGround
   };
   struct Workspace {
     std::vector<Entry> path;
     std::vector<int> order;
     std::vector<WrapCode> codes;
+    /// Per tangent-point slot: the position OpenSim's getLocationInGround reports (p_i above).
+    std::vector<Eigen::Vector3d> reportedGround;
+    std::vector<char> reported;
     Eigen::Matrix3Xd jacobianA, jacobianB;
   };
 
@@ -82,7 +97,10 @@ class PathGeometry {
   /// dP/dq of a moving point in its body frame (unclamped q), zero otherwise.
   Eigen::Vector3d localDerivative(const Point& p, const BodyKinematics& kin) const;
   void applyWrapObjects(const BodyKinematics& kin, Workspace& ws) const;
-  double pathLength(const Workspace& ws) const;
+  /// p_i of an entry: its current position for a path point; for a tangent point the position
+  /// it had when first asked for since calcLength began (recorded now if not yet).
+  const Eigen::Vector3d& reportedGround(Workspace& ws, const Entry& e) const;
+  double pathLength(Workspace& ws) const;
   bool sameWrapObject(const Entry& a, const Entry& b) const;
 
   std::string name_;

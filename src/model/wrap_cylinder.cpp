@@ -32,10 +32,13 @@ bool adjustTangentPoint(const Vector3d& pt, Vector3d& r, const Vector3d& w) {
 struct Helix {
   Vector3d r1;
   double theta = 0, dz = 0, sense = 1;
-  Vector3d at(double t) const {
+  Vector3d at(double t) const { return at(r1, t); }
+  // The helix point at t started from `start` instead of r1, with this helix's θ and Δz.
+  Vector3d at(const Vector3d& start, double t) const {
     const double a = sense * t * theta;
     const double c = std::cos(a), s = std::sin(a);
-    return Vector3d(c * r1.x() - s * r1.y(), s * r1.x() + c * r1.y(), r1.z() + t * dz);
+    return Vector3d(c * start.x() - s * start.y(), s * start.x() + c * start.y(),
+                    start.z() + t * dz);
   }
 };
 
@@ -223,9 +226,12 @@ WrapResult wrapCylinder(const Vector3d& P1, const Vector3d& P2, double radius, d
     for (int restarts = 0; restarts < 100; ++restarts) {
       const int n = static_cast<int>(arc / 0.002);
       if (n < 2) break;
-      const Vector3d w1 = helix.at(1.0 / n), w2 = helix.at(1.0 - 1.0 / n);
-      const bool moved1 = adjustTangentPoint(P1, r1, w1);
-      const bool moved2 = adjustTangentPoint(P2, r2, w2);
+      const bool moved1 = adjustTangentPoint(P1, r1, helix.at(1.0 / n));
+      // OpenSim samples the point near r2 after adjusting r1: the adjusted r1 rotated with the
+      // unchanged θ and Δz (the spec's §2.1 step 12 samples both first). With two wraps the arc
+      // enters the length at first order (path_geometry.hpp); this order takes rajagopal18's
+      // med_gas_* from 8.8e-6 m to 2.2e-7 m of the reference.
+      const bool moved2 = adjustTangentPoint(P2, r2, helix.at(r1, 1.0 - 1.0 / n));
       if (!moved1 && !moved2) break;
       helix = makeHelix(r1, r2, R, longWrap, arc);
     }

@@ -7,8 +7,11 @@
 //   r_i± = a_i + (R²/ρ_i) ê_i ± √(R² − R⁴/ρ_i²) (ẑ × ê_i),
 // a pair is chosen (shortest, or by the quadrant table), slid along its generators into the plane
 // through P1, P2 and an apex, and joined by the helix of length ℓ = √((Rθ)² + Δz²).
-// Only paths with ≥ 2 wraps (singleWrap false) refine r1, r2 toward true tangency. The result
-// is not a geodesic: that is OpenSim's model, and the references contain it.
+// Only paths with ≥ 2 wraps (singleWrap false) refine r1, r2 toward true tangency: r1 against
+// the helix point w(1/N), then r2 against the point at 1 − 1/N rotated from the *adjusted* r1
+// with the old θ and Δz (OpenSim's _make_spiral_path order; the spec's §2.1 step 12 samples
+// both before adjusting). The result is not a geodesic: that is OpenSim's model, and the
+// references contain it.
 #include <Eigen/Dense>
 
 #include "model/wrap_common.hpp"

@@ -44,13 +44,12 @@ Case load(const std::string& model, const std::string& kinematics) {
   return c;
 }
 
-// max |ours − reference| over all muscles and frames of a lengths table.
-// Paths with >= 2 PathWraps (rajagopal18 med_gas_*) are KNOWN to differ from OpenSim by up to
-// 5.6 mm when both wraps engage; they are measured and printed but not asserted (see report).
 bool multiWrap(const MuscleSpec& m) { return m.path.wraps.size() >= 2; }
 
+// max |ours − reference| over the muscles of a lengths table with (multi) or without two or more
+// PathWraps, every frame.
 double compareLengths(const Case& c, const MuscleGeometryFrames& g, const Table& ref,
-                      std::string& where, bool multi = false) {
+                      std::string& where, bool multi) {
   double worst = 0;
   for (size_t m = 0; m < c.spec.muscles.size(); ++m) {
     if (multiWrap(c.spec.muscles[m]) != multi) continue;
@@ -80,7 +79,7 @@ TEST(GeometryReference, Gait1018LengthsMatchOpenSim) {
                               "/data/gait10dof18musc/reference/muscle_lengths/"
                               "std_testGeometryPathWrapping_walk_gait1018_muscle_lengths.sto");
   std::string where;
-  const double worst = compareLengths(c, g, ref, where);
+  const double worst = compareLengths(c, g, ref, where, false);
   std::printf("gait10dof18musc: max |lMT - OpenSim| = %.3e m (%s), %zu frames x 18 muscles\n",
               worst, where.c_str(), c.time.size());
   EXPECT_LT(worst, 1e-6);
@@ -97,15 +96,17 @@ TEST(GeometryReference, Rajagopal18LengthsMatchOpenSim) {
                 "/data/rajagopal18/reference/"
                 "std_testGeometryPathWrapping_subject_walk_armless_muscle_lengths.sto");
   std::string where;
-  const double worst = compareLengths(c, g, ref, where);
+  const double worst = compareLengths(c, g, ref, where, false);
   std::printf("rajagopal18: max |lMT - OpenSim| = %.3e m (%s), %zu frames, paths with < 2 wraps\n",
               worst, where.c_str(), c.time.size());
   EXPECT_LT(worst, 1e-6);
+  // med_gas_r/l: a condyle and a GasMed cylinder; where both engage, OpenSim's length mixes the
+  // last pass's arcs with the first pass's tangent-point positions (path_geometry.hpp).
   std::string whereMulti;
   const double worstMulti = compareLengths(c, g, ref, whereMulti, true);
-  std::printf(
-      "rajagopal18: max |lMT - OpenSim| = %.3e m (%s), paths with 2 wraps (known, not asserted)\n",
-      worstMulti, whereMulti.c_str());
+  std::printf("rajagopal18: max |lMT - OpenSim| = %.3e m (%s), paths with 2 wraps\n", worstMulti,
+              whereMulti.c_str());
+  EXPECT_LT(worstMulti, 1e-6);
 }
 
 TEST(GeometryReference, Rajagopal18MomentArmsMatchOpenSim) {
@@ -131,8 +132,10 @@ TEST(GeometryReference, Rajagopal18MomentArmsMatchOpenSim) {
     u.row(i) = c.u.row(rows[i]);
   }
   const MuscleGeometryFrames g = calcMuscleGeometry(model, geometry, time, q, u, true);
-  double worst = 0;
-  std::string where;
+  // [0]: paths with < 2 wraps, [1]: with 2 (med_gas_*: OpenSim's directions there come from
+  // stale tangent-point positions, which gives them hip and pelvis moment arms).
+  double worst[2] = {0, 0};
+  std::string where[2];
   int compared = 0;
   for (int m = 0; m < geometry.numMuscles(); ++m)
     for (size_t k = 0; k < c.spec.coordinates.size(); ++k) {
@@ -140,22 +143,25 @@ TEST(GeometryReference, Rajagopal18MomentArmsMatchOpenSim) {
                                       c.spec.coordinates[k].name);
       if (!col) continue;
       ++compared;
-      if (multiWrap(c.spec.muscles[m])) continue;
+      const int multi = multiWrap(c.spec.muscles[m]) ? 1 : 0;
       for (Eigen::Index i = 0; i < ref.numRows(); ++i) {
         const double d = std::abs(g.momentArms[m](i, k) - ref.data(i, *col));
-        if (!(d <= worst)) {
-          worst = d;
-          where = c.spec.muscles[m].name + "/" + c.spec.coordinates[k].name +
-                  " at t = " + std::to_string(ref.time[i]);
+        if (!(d <= worst[multi])) {
+          worst[multi] = d;
+          where[multi] = c.spec.muscles[m].name + "/" + c.spec.coordinates[k].name +
+                         " at t = " + std::to_string(ref.time[i]);
         }
       }
     }
-  std::printf(
-      "rajagopal18: max |r - OpenSim| = %.3e m (%s), %d columns x %lld frames (paths with < 2 "
-      "wraps)\n",
-      worst, where.c_str(), compared, static_cast<long long>(ref.numRows()));
+  std::printf("rajagopal18: max |r - OpenSim| = %.3e m (%s), paths with < 2 wraps\n", worst[0],
+              where[0].c_str());
+  std::printf("rajagopal18: max |r - OpenSim| = %.3e m (%s), paths with 2 wraps\n", worst[1],
+              where[1].c_str());
+  std::printf("rajagopal18: %d moment-arm columns x %lld frames\n", compared,
+              static_cast<long long>(ref.numRows()));
   EXPECT_EQ(compared, static_cast<int>(ref.numColumns()));
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst[0], 1e-6);
+  EXPECT_LT(worst[1], 1e-6);
 }
 
 // r_k = −d/dε L(q + ε C_k), central differences with h = 1e-6 over every frame of a model.
@@ -169,7 +175,9 @@ void checkMomentArmsByDifferences(const Case& c, int stride, const char* label) 
   Eigen::MatrixXd arms, dummy;
   // Wrapped paths: OpenSim's tangent points are planar tangents slid along generators, not
   // geodesics, so the unit-tension moment arm (which equals OpenSim's, tested above) is not
-  // exactly −dL/dq there. Measured and printed; asserted on unwrapped paths only.
+  // exactly −dL/dq there; on two-wrap paths OpenSim's L also mixes first-pass tangent-point
+  // positions with last-pass arcs (path_geometry.hpp), which puts r and L̇ further (~1e-2) from
+  // the derivatives of L. Measured and printed; asserted on unwrapped paths only.
   double worst = 0, worstSpeed = 0, worstWrapped = 0, worstSpeedWrapped = 0;
   std::string where;
   const double h = 1e-6;
