@@ -1,0 +1,181 @@
+// `musco static-optimization`: OpenSim's Static Optimization (opensim-algorithms.md §5; the
+// library call is inverse/static_optimization.hpp): per kinematics frame, min Σ|x|^p over the
+// muscle activations and actuator controls subject to the equations of motion of every
+// unconstrained coordinate. Writes PREFIX_activation.sto and PREFIX_force.sto with OpenSim's
+// column names and prints the worst moment-balance residual.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <set>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "inverse/so_kinematics.hpp"
+#include "inverse/static_optimization.hpp"
+#include "io/external_loads.hpp"
+#include "io/force_set_reader.hpp"
+#include "io/model_edits.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "io/table_writer.hpp"
+#include "model/applied_loads.hpp"
+#include "model/simbody_model.hpp"
+
+namespace musco::cli {
+namespace {
+
+struct SoOptions {
+  std::string model, kinematics, externalLoads, actuators, outputPrefix, physiology = "on";
+  std::vector<std::string> weld;
+  double filter = -1.0, exponent = 2.0;
+  std::optional<double> t0, t1, reserves, reserveBound;
+  int stepInterval = 1, threads = 0;
+  bool allowExtraColumns = false, quiet = false;
+};
+
+// OpenSim's AnalyzeTool appends a ForceSet file with ForceSet::append, which skips a force whose
+// name the model already has; do the same, with a warning.
+void appendActuatorsSkippingDuplicates(ModelSpec& spec, const std::string& path) {
+  std::vector<ActuatorSpec> added = readForceSetActuators(path, spec, spec.skipped);
+  std::set<std::string> names;
+  for (const ActuatorSpec& a : spec.actuators) names.insert(a.name);
+  std::string skipped;
+  for (const ActuatorSpec& a : added) {
+    if (!names.insert(a.name).second) {
+      skipped += (skipped.empty() ? "" : ", ") + a.name;
+      continue;
+    }
+    spec.actuators.push_back(a);
+  }
+  if (!skipped.empty())
+    warning("{}: the model already has actuators named {}: kept the model's (as OpenSim does)",
+            path, skipped);
+}
+
+int runStaticOptimization(const SoOptions& o) {
+  setQuiet(o.quiet);
+  if (o.filter <= 0 && o.filter != -1.0)
+    throw InputError(fmt::format(
+        "--filter {}: expected a cut-off frequency > 0 Hz (or -1 for no filter)", o.filter));
+  if (!(o.exponent > 1.0))
+    throw InputError(fmt::format("--exponent {}: expected a number > 1", o.exponent));
+  if (o.physiology != "on" && o.physiology != "off")
+    throw InputError(fmt::format("--physiology {}: expected on or off", o.physiology));
+  if (o.stepInterval < 1)
+    throw InputError(fmt::format("--step-interval {}: expected an integer ≥ 1", o.stepInterval));
+  if (o.reserveBound && !o.reserves)
+    throw InputError("--reserve-bound needs --reserves OPTIMAL_FORCE");
+  const auto start = std::chrono::steady_clock::now();
+
+  ModelSpec spec = readOsim(o.model);
+  if (!o.weld.empty()) weldJoints(spec, o.weld);
+  if (!o.actuators.empty()) appendActuatorsSkippingDuplicates(spec, o.actuators);
+  if (o.reserves) addReserveActuators(spec, *o.reserves, o.reserveBound);
+  for (const std::string& s : spec.skipped) warning("{}: not modelled: {}", o.model, s);
+  const SimbodyModel model(spec);
+  SoKinematicsOptions kinOptions;
+  kinOptions.lowpassCutoffHz = o.filter;
+  kinOptions.allowExtraColumns = o.allowExtraColumns;
+  const StaticOptimizationKinematics kinematics(readTable(o.kinematics), spec, kinOptions);
+  std::unique_ptr<AppliedLoads> loads;
+  if (!o.externalLoads.empty())
+    loads = std::make_unique<AppliedLoads>(readExternalLoads(o.externalLoads), spec);
+  const double t0 = o.t0.value_or(kinematics.rowTimes().front());
+  const double t1 = o.t1.value_or(kinematics.rowTimes().back());
+  const std::vector<int> rows = kinematics.selectFrames(t0, t1, o.stepInterval);
+
+  StaticOptimizationOptions options;
+  options.exponent = o.exponent;
+  options.useMusclePhysiology = o.physiology == "on";
+  options.threads = o.threads;
+  progress("static optimization: {} frames, {} muscles, {} actuators", rows.size(),
+           spec.muscles.size(), spec.actuators.size());
+  const StaticOptimizationResult r =
+      solveStaticOptimization(model, kinematics, loads.get(), rows, options);
+
+  const std::string activationPath = o.outputPrefix + "_activation.sto";
+  const std::string forcePath = o.outputPrefix + "_force.sto";
+  writeTable(activationPath, activationTable(r));
+  writeTable(forcePath, forceTable(r));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  int unconverged = 0;
+  for (char c : r.converged) unconverged += !c;
+  Eigen::Index frame = 0, coord = 0;
+  const double worst = r.residuals.size() ? r.residuals.cwiseAbs().maxCoeff(&frame, &coord) : 0.0;
+  fmt::print("static optimization of model '{}': {} muscles, {} actuators, {} coordinates\n",
+             spec.name, r.numMuscles, r.controlNames.size() - r.numMuscles,
+             r.coordinateNames.size());
+  fmt::print(
+      "frames:    {} from {:.8g} to {:.8g} s (step interval {}){}\n", r.times.size(),
+      r.times.front(), r.times.back(), o.stepInterval,
+      o.filter > 0 ? fmt::format(", coordinates low-pass filtered at {:g} Hz", o.filter) : "");
+  fmt::print("problem:   min Σ|x|^{:g}, physiology {}{}\n", o.exponent, o.physiology,
+             loads ? fmt::format(", {} external force(s)", loads->numForces()) : "");
+  if (r.residuals.size())
+    fmt::print("balance:   worst |moment-balance residual| {:.3g} (N·m or N) at {} {:.4f} s\n",
+               worst, r.coordinateNames[coord], r.times[frame]);
+  fmt::print("solver:    {} of {} frames converged; {:.3f} ms per frame ({} threads)\n",
+             r.times.size() - unconverged, r.times.size(), 1e3 * r.seconds / r.times.size(),
+             r.threads);
+  fmt::print("time:      {:.3f} s\n", seconds);
+  fmt::print("output:    {}\n           {}\n", activationPath, forcePath);
+  if (unconverged > 0) {
+    warning(
+        "{} frame(s) could not meet the equations of motion within the control bounds "
+        "(last iterate recorded, as OpenSim does); add reserves (--reserves)",
+        unconverged);
+    return kFailed;
+  }
+  return kSuccess;
+}
+
+void addStaticOptimizationCommand(CLI::App& app) {
+  auto o = std::make_shared<SoOptions>();
+  CLI::App* c = app.add_subcommand(
+      "static-optimization",
+      "OpenSim Static Optimization: per-frame muscle activations minimising Σ|a|^p");
+  c->add_option("--model", o->model, "OpenSim model (.osim)")->required();
+  c->add_option("--kinematics", o->kinematics, "Coordinates table (.mot/.sto)")->required();
+  c->add_option("--external-loads", o->externalLoads, "ExternalLoads file (.xml)");
+  c->add_option("--actuators", o->actuators,
+                "ForceSet file (.xml) appended to the model (names it already has are skipped, "
+                "as OpenSim does)");
+  c->add_option("--t0", o->t0, "Start time (s; first frame = last row at or before it)");
+  c->add_option("--t1", o->t1, "End time (s; last frame = last row at or before it)");
+  c->add_option("--step-interval", o->stepInterval,
+                "OpenSim's step_interval: besides the first and last, only rows whose index is "
+                "a multiple of it")
+      ->default_val(1);
+  c->add_option("--filter", o->filter,
+                "Low-pass cut-off (Hz) applied to the whole coordinates table; -1: none")
+      ->default_val(-1.0);
+  c->add_option("--weld", o->weld, "Joints to replace by welds (repeatable)");
+  c->add_option("--reserves", o->reserves,
+                "Add a CoordinateActuator of this optimal force to every unconstrained "
+                "coordinate");
+  c->add_option("--reserve-bound", o->reserveBound, "Bound on the reserves' controls");
+  c->add_flag("--allow-extra-columns", o->allowExtraColumns,
+              "Ignore table columns that match no coordinate");
+  c->add_option("--exponent", o->exponent, "Activation exponent p (> 1)")->default_val(2.0);
+  c->add_option("--physiology", o->physiology,
+                "on: F̂ = rigid-tendon active force at a = 1; off: F̂ = max isometric force")
+      ->default_val("on");
+  c->add_option("--threads", o->threads, "Worker threads (default: every core)");
+  c->add_option("--output-prefix", o->outputPrefix,
+                "Writes PREFIX_activation.sto and PREFIX_force.sto")
+      ->required();
+  c->add_flag("--quiet", o->quiet, "No progress messages");
+  c->callback([o] { setExitCode(runStaticOptimization(*o)); });
+}
+
+}  // namespace
+
+MUSCO_REGISTER_COMMAND(45, addStaticOptimizationCommand);
+
+}  // namespace musco::cli

@@ -1,0 +1,95 @@
+// `musco static-optimization` on OpenSim's reference setup (gait10dof18musc ankle spring): exit
+// code, both tables with OpenSim's column names and one row per reference frame, the summary;
+// bad options exit 2 and write nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <sstream>
+
+#include "../io/io_test_util.hpp"
+
+namespace musco {
+namespace {
+
+using test::TempDir;
+
+struct SoRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+SoRun runMusco(const TempDir& dir, const std::string& arguments) {
+  const std::string command = std::string("\"") + MUSCO_EXE + "\" " + arguments + " >\"" +
+                              dir.file("stdout") + "\" 2>\"" + dir.file("stderr") + "\"";
+  const int status = std::system(command.c_str());
+  SoRun run;
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.out = test::slurp(dir.file("stdout"));
+  run.err = test::slurp(dir.file("stderr"));
+  return run;
+}
+
+std::string referenceArguments(const TempDir& dir) {
+  const std::string d = test::sourcePath("data/gait10dof18musc/reference/static_optimization/");
+  return "static-optimization --model " + d + "subject01_adjusted_spring.osim --actuators " + d +
+         "gait10dof_Actuators_weak.xml --kinematics " + d +
+         "walk_subject01_Kinematics_q.sto --external-loads " + d +
+         "externalForces.xml --t0 0.5 --t1 1.3 --step-interval 10 --output-prefix " +
+         dir.file("walk");
+}
+
+// Label line and number of data rows of a written table.
+std::pair<std::string, int> labelsAndRows(const std::string& path) {
+  std::istringstream in(test::slurp(path));
+  std::string line, labels;
+  bool header = true;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (header) {
+      if (line == "endheader") header = false;
+      continue;
+    }
+    if (labels.empty())
+      labels = line;
+    else if (!line.empty())
+      ++rows;
+  }
+  return {labels, rows};
+}
+
+TEST(StaticOptimizationCommand, ReferenceSetupWritesOpenSimsTables) {
+  TempDir dir;
+  const SoRun run = runMusco(dir, referenceArguments(dir));
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("frames:    84 from 0.5 to 1.3 s"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("84 of 84 frames converged"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("worst |moment-balance residual|"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("the model already has actuators named FX"), std::string::npos);
+  // The reference files' label lines (counted from them, not typed in).
+  const std::string ref = test::sourcePath(
+      "data/gait10dof18musc/reference/static_optimization/"
+      "std_walk_subject01_ankle_spring_StaticOptimization_");
+  const auto [activationLabels, activationRows] = labelsAndRows(dir.file("walk_activation.sto"));
+  const auto [refLabels, refRows] = labelsAndRows(ref + "activation.sto");
+  EXPECT_EQ(activationLabels, refLabels);
+  EXPECT_EQ(activationRows, refRows);
+  const auto [forceLabels, forceRows] = labelsAndRows(dir.file("walk_force.sto"));
+  EXPECT_EQ(forceRows, refRows);
+  for (const char* label : {"soleus_r", "AnkleLimitSpringDamper", "FX", "lumbar_extension_reserve"})
+    EXPECT_NE(forceLabels.find(label), std::string::npos) << label;
+}
+
+TEST(StaticOptimizationCommand, BadOptionsExitTwoAndWriteNothing) {
+  TempDir dir;
+  for (const std::string& bad : {std::string(" --exponent 1"), std::string(" --physiology maybe"),
+                                 std::string(" --filter 0")}) {
+    const SoRun run = runMusco(dir, referenceArguments(dir) + bad);
+    EXPECT_EQ(run.exitCode, 2) << bad;
+    EXPECT_NE(run.err.find("error: --"), std::string::npos) << run.err;
+  }
+  const auto entries = dir.entries();
+  for (const std::string& e : entries) EXPECT_EQ(e.find("walk"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace musco
