@@ -7,9 +7,7 @@
 // the worst differences and where, and the time per frame.
 #include <gtest/gtest.h>
 
-#include <iomanip>
 #include <iostream>
-#include <map>
 
 #include "inverse/so_coordinate_limit_force.hpp"
 #include "inverse/so_kinematics.hpp"
