@@ -46,7 +46,7 @@ int interpolatingDegree(int requested, int n) {
 }
 
 GcvSpline::GcvSpline(int degree, std::vector<double> t, const std::vector<double>& y,
-                     const std::string& what)
+                     const std::string& what, GcvFit fit)
     : halfOrder_(halfOrderOf(degree)), t_(std::move(t)) {
   if (y.size() != t_.size())
     throw InputError(fmt::format("{}: {} times but {} values", what, t_.size(), y.size()));
@@ -55,7 +55,11 @@ GcvSpline::GcvSpline(int degree, std::vector<double> t, const std::vector<double
     if (!std::isfinite(y[i]))
       throw InputError(fmt::format("{}: value at row {} is not finite", what, i));
   c_.resize(t_.size());
-  const int ier = internal::gcvsplFit(halfOrder_, numKnots(), t_.data(), y.data(), c_.data(), 1);
+  const int ier =
+      fit == GcvFit::Interpolate
+          ? internal::gcvsplInterpolate(halfOrder_, numKnots(), t_.data(), 1, y.data(), c_.data(),
+                                        1)
+          : internal::gcvsplFit(halfOrder_, numKnots(), t_.data(), y.data(), c_.data(), 1);
   if (ier != 0) throw Error(fmt::format("{}: GCVSPL failed with error code {}", what, ier));
 }
 
@@ -68,7 +72,7 @@ double GcvSpline::calcDerivative(int order, double t) const {
 }
 
 SplineSet::SplineSet(int degree, std::vector<double> t, const Eigen::MatrixXd& data,
-                     const std::string& what)
+                     const std::string& what, GcvFit fit)
     : halfOrder_(halfOrderOf(degree)),
       numColumns_(static_cast<int>(data.cols())),
       t_(std::move(t)) {
@@ -77,15 +81,21 @@ SplineSet::SplineSet(int degree, std::vector<double> t, const Eigen::MatrixXd& d
     throw InputError(fmt::format("{}: {} times but {} rows of data", what, n, data.rows()));
   checkKnots(t_, halfOrder_, what);
   c_.resize(static_cast<size_t>(n) * numColumns_);
-  std::vector<double> y(n);
-  for (int j = 0; j < numColumns_; ++j) {
-    for (int i = 0; i < n; ++i) {
-      y[i] = data(i, j);
-      if (!std::isfinite(y[i]))
+  for (int j = 0; j < numColumns_; ++j)
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(data(i, j)))
         throw InputError(fmt::format("{}: value at row {}, column {} is not finite", what, i, j));
-    }
-    const int ier =
-        internal::gcvsplFit(halfOrder_, n, t_.data(), y.data(), c_.data() + j, numColumns_);
+  if (numColumns_ == 0) return;
+  if (fit == GcvFit::Interpolate) {
+    // Eigen's default storage is column-major: column j starts at data.data() + j·n.
+    const int ier = internal::gcvsplInterpolate(halfOrder_, n, t_.data(), numColumns_, data.data(),
+                                                c_.data(), numColumns_);
+    if (ier != 0) throw Error(fmt::format("{}: GCVSPL failed with error code {}", what, ier));
+    return;
+  }
+  for (int j = 0; j < numColumns_; ++j) {
+    const int ier = internal::gcvsplFit(halfOrder_, n, t_.data(), data.col(j).data(), c_.data() + j,
+                                        numColumns_);
     if (ier != 0)
       throw Error(fmt::format("{}: GCVSPL failed on column {} with error code {}", what, j, ier));
   }

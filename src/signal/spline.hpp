@@ -6,8 +6,10 @@
 // S is the natural spline of degree 2m−1 with S(t_i) = y_i that minimises ∫ (S^{(m)})² dt:
 // piecewise polynomial of degree 2m−1, C^{2m−2}, with S^{(j)}(t_0) = S^{(j)}(t_{n−1}) = 0 for
 // j = m … 2m−2, and a polynomial of degree m−1 outside [t_0, t_{n−1}]. It is the spline of
-// SimTK::SplineFitter<Real>::fitFromErrorVariance(d, t, y, 0.0), computed by the same GCVSPL code,
-// so values match OpenSim bit for bit. Needs n ≥ 2m.
+// SimTK::SplineFitter<Real>::fitFromErrorVariance(d, t, y, 0.0), computed by the same GCVSPL code:
+// by default with the smoothing parameter fixed at 0 (GcvFit::Interpolate: equal to OpenSim's
+// to within rounding, ~100× faster), or by OpenSim's own search (GcvFit::OpenSimSearch: bit for
+// bit). See signal/gcvspl.hpp. Needs n ≥ 2m.
 //
 // Consequences worth knowing: S reproduces polynomials of degree ≤ m−1 exactly (a quintic spline
 // reproduces quadratics, not quintics); for smooth data the error is O(h^{2m}) in the interior
@@ -24,6 +26,14 @@ namespace musco {
 /// samples can have (opensim-formats.md §4, "degree min(5, N−1)").
 int interpolatingDegree(int requested, int n);
 
+/// How GCVSPL is called (signal/gcvspl.hpp). The two agree to within rounding: on the sample
+/// tables values differ by ≤ 1.2e-15 of the column's largest value, derivatives by no more than
+/// moving every sample by one ulp changes them (tests/signal/spline_opensim_test.cpp prints them).
+enum class GcvFit {
+  Interpolate,    ///< smoothing parameter 0, one band factorisation shared by all columns
+  OpenSimSearch,  ///< SplineFitter's variance-0 search per column: bit-identical to OpenSim
+};
+
 /// One interpolating GCV spline y(t).
 class GcvSpline {
  public:
@@ -31,7 +41,7 @@ class GcvSpline {
   /// Throws InputError if t, y sizes differ, n < d+1 (after clamping m), t is not strictly
   /// increasing or a value is not finite. `what` names the data in messages.
   GcvSpline(int degree, std::vector<double> t, const std::vector<double>& y,
-            const std::string& what = "GCV spline");
+            const std::string& what = "GCV spline", GcvFit fit = GcvFit::Interpolate);
 
   int degree() const { return 2 * halfOrder_ - 1; }
   int numKnots() const { return static_cast<int>(t_.size()); }
@@ -52,7 +62,7 @@ class SplineSet {
   SplineSet() = default;
   /// Same checks as GcvSpline; `what` names the data in messages.
   SplineSet(int degree, std::vector<double> t, const Eigen::MatrixXd& data,
-            const std::string& what = "spline set");
+            const std::string& what = "spline set", GcvFit fit = GcvFit::Interpolate);
 
   int degree() const { return 2 * halfOrder_ - 1; }
   int numColumns() const { return numColumns_; }

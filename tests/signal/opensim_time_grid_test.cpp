@@ -6,33 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
+#include "numeric_rows.hpp"
 #include "signal/lowpass_filter.hpp"
 
 using namespace musco;
+using musco::test::readNumericRows;
 
 namespace {
-
-// Numeric rows after `endheader` and the label line. A test helper, not a table reader.
-std::vector<std::vector<double>> readNumericRows(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::string line;
-  while (std::getline(in, line) && line.find("endheader") == std::string::npos) {
-  }
-  std::getline(in, line);  // column labels
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::vector<double> row;
-    for (double v; s >> v;) row.push_back(v);
-    if (!row.empty()) rows.push_back(row);
-  }
-  return rows;
-}
 
 void checkFrameTimes(const std::string& coordinates, const std::string& reference, double t0,
                      double t1, bool expectResampled) {

@@ -32,16 +32,42 @@ double quintic(double t) { return 1 - t + 0.5 * std::pow(t, 3) + 2 * std::pow(t,
 
 }  // namespace
 
+// Bit identity needs OpenSim's own smoothing-parameter search (signal/gcvspl.hpp): the search
+// stops at a data-dependent p (here 0 for some degrees, ~1e-20 for others), which the default
+// GcvFit::Interpolate (p = 0) reproduces only to within rounding (next test, and
+// spline_opensim_test.cpp on the sample tables).
 TEST(GcvSpline, BitIdenticalToSplineFitter) {
   const std::vector<double> t = irregularKnots(15);
   const std::vector<double> y = sample(t, [](double v) { return std::sin(4 * v) + v; });
   for (int degree : {1, 3, 5, 7}) {
-    const GcvSpline s(degree, t, y);
+    const GcvSpline s(degree, t, y, "GCV spline", GcvFit::OpenSimSearch);
     for (double x : {0.0, 0.033, 0.5, 0.71, 1.17, t.back()})
       for (int order = 0; order <= 3; ++order)
         EXPECT_EQ(s.calcDerivative(order, x),
                   internal::splineFitterReference(degree, 15, t.data(), y.data(), order, x))
             << "degree " << degree << " order " << order << " t " << x;
+  }
+}
+
+TEST(GcvSpline, InterpolateEqualsSplineFitterToRounding) {
+  const std::vector<double> t = irregularKnots(15);
+  const std::vector<double> y = sample(t, [](double v) { return std::sin(4 * v) + v; });
+  for (int degree : {1, 3, 5, 7}) {
+    const GcvSpline s(degree, t, y);
+    double worst[4] = {0, 0, 0, 0};
+    for (double x : {0.0, 0.033, 0.5, 0.71, 1.17, t.back()})
+      for (int order = 0; order <= 3; ++order) {
+        const double reference =
+            internal::splineFitterReference(degree, 15, t.data(), y.data(), order, x);
+        worst[order] = std::max(worst[order], std::fabs(s.calcDerivative(order, x) - reference) /
+                                                  std::max(1.0, std::fabs(reference)));
+      }
+    std::printf(
+        "degree %d: Interpolate vs SplineFitter, relative, orders 0-3: %.1e %.1e %.1e %.1e\n",
+        degree, worst[0], worst[1], worst[2], worst[3]);
+    // Knots 0.1 apart: rounding in the values grows by ~1/h per derivative order.
+    for (int order = 0; order <= 3; ++order)
+      EXPECT_LE(worst[order], 1e-14 * std::pow(10.0, order)) << degree << " " << order;
   }
 }
 
@@ -174,18 +200,21 @@ TEST(SplineSet, MatchesOneSplinePerColumn) {
     data(i, 1) = t[i] * t[i];
     data(i, 2) = std::exp(-t[i]);
   }
-  const SplineSet set(5, t, data);
-  ASSERT_EQ(set.numColumns(), 3);
-  Eigen::VectorXd v(3), d1(3), d2(3);
-  for (double x : {0.0, 0.21, 0.77, t.back(), 1.5}) {
-    set.calc(x, v, d1, d2);
-    for (int j = 0; j < 3; ++j) {
-      const std::vector<double> column(data.col(j).data(), data.col(j).data() + 14);
-      const GcvSpline one(5, t, column);
-      EXPECT_EQ(v[j], one.calcValue(x)) << j << " " << x;
-      EXPECT_EQ(d1[j], one.calcDerivative(1, x)) << j << " " << x;
-      EXPECT_EQ(d2[j], one.calcDerivative(2, x)) << j << " " << x;
-      EXPECT_EQ(set.calcDerivative(1, j, x), d1[j]);
+  // Both fits: Interpolate solves all columns with one factorisation, OpenSimSearch per column.
+  for (GcvFit fit : {GcvFit::Interpolate, GcvFit::OpenSimSearch}) {
+    const SplineSet set(5, t, data, "spline set", fit);
+    ASSERT_EQ(set.numColumns(), 3);
+    Eigen::VectorXd v(3), d1(3), d2(3);
+    for (double x : {0.0, 0.21, 0.77, t.back(), 1.5}) {
+      set.calc(x, v, d1, d2);
+      for (int j = 0; j < 3; ++j) {
+        const std::vector<double> column(data.col(j).data(), data.col(j).data() + 14);
+        const GcvSpline one(5, t, column, "GCV spline", fit);
+        EXPECT_EQ(v[j], one.calcValue(x)) << j << " " << x;
+        EXPECT_EQ(d1[j], one.calcDerivative(1, x)) << j << " " << x;
+        EXPECT_EQ(d2[j], one.calcDerivative(2, x)) << j << " " << x;
+        EXPECT_EQ(set.calcDerivative(1, j, x), d1[j]);
+      }
     }
   }
 }
