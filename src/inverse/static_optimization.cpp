@@ -9,6 +9,7 @@
 #include "inverse/so_actuator_forces.hpp"
 #include "inverse/so_coordinate_limit_force.hpp"
 #include "inverse/so_effort_solver.hpp"
+#include "inverse/so_ipopt_solver.hpp"
 #include "inverse/so_kinematics.hpp"
 #include "inverse/so_parallel.hpp"
 #include "model/applied_loads.hpp"
@@ -31,15 +32,45 @@ std::vector<int> balancedCoordinateIndices(const ModelSpec& spec) {
 }
 
 struct Worker {
-  explicit Worker(const SimbodyModel& model, const MuscleGeometry& geometry)
-      : simbody(model.makeWorkspace()), geometry(geometry.makeWorkspace()) {}
+  Worker(const SimbodyModel& model, const MuscleGeometry& geometry,
+         const StaticOptimizationOptions& options)
+      : simbody(model.makeWorkspace()), geometry(geometry.makeWorkspace()) {
+    if (options.solver == StaticOptimizationSolver::OpenSimIpopt) {
+      OpenSimIpoptOptions o;
+      o.exponent = options.exponent;
+      o.convergenceTolerance = options.convergenceTolerance;
+      o.maxIterations = options.maxIterations;
+      ipopt = std::make_unique<OpenSimIpoptSolver>(o);
+    }
+  }
   SimbodyModel::Workspace simbody;
   MuscleGeometry::Workspace geometry;
   EffortSolverWorkspace solver;
+  std::unique_ptr<OpenSimIpoptSolver> ipopt;
   Eigen::VectorXd q, u, udot, lengths, speeds, b, x, lambda;
   Eigen::MatrixXd arms, unitForces, A;
   double solverSeconds = 0.0;
 };
+
+// M_r = C_bᵀ M C_b, the mass matrix of the balanced coordinates, from inverse dynamics (affine
+// in u̇: column k of M = τ(u̇ + e_k) − τ(u̇)). Leaves `ws` at the same q and u.
+Eigen::MatrixXd calcBalancedMassMatrix(const SimbodyModel& model, SimbodyModel::Workspace& ws,
+                                       double t, const Eigen::VectorXd& q, const Eigen::VectorXd& u,
+                                       const Eigen::VectorXd& udot, const Eigen::VectorXd& tau,
+                                       const AppliedLoads* loads, const Eigen::MatrixXd& coupling,
+                                       const std::vector<int>& balanced) {
+  const Eigen::Index n = q.size();
+  Eigen::MatrixXd mass(n, n);
+  Eigen::VectorXd a = udot;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    a[k] += 1.0;
+    mass.col(k) = model.calcInverseDynamics(ws, t, q, u, a, loads) - tau;
+    a[k] = udot[k];
+  }
+  Eigen::MatrixXd cb(n, balanced.size());
+  for (std::size_t e = 0; e < balanced.size(); ++e) cb.col(e) = coupling.col(balanced[e]);
+  return cb.transpose() * mass * cb;
+}
 
 }  // namespace
 
@@ -106,7 +137,8 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
   r.threads = std::max(
       1, std::min(options.threads > 0 ? options.threads : defaultWorkerCount(), std::max(F, 1)));
   std::vector<std::unique_ptr<Worker>> workers;
-  for (int w = 0; w < r.threads; ++w) workers.push_back(std::make_unique<Worker>(model, geometry));
+  for (int w = 0; w < r.threads; ++w)
+    workers.push_back(std::make_unique<Worker>(model, geometry, options));
 
   parallelFor(F, r.threads, [&](int f, int worker) {
     Worker& w = *workers[worker];
@@ -116,7 +148,8 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
     w.q = kinematics.q().row(row).transpose();
     w.u = kinematics.u().row(row).transpose();
     w.udot = kinematics.udot().row(row).transpose();
-    Eigen::VectorXd tau = model.calcInverseDynamics(w.simbody, t, w.q, w.u, w.udot, loads);
+    const Eigen::VectorXd tauId = model.calcInverseDynamics(w.simbody, t, w.q, w.u, w.udot, loads);
+    Eigen::VectorXd tau = tauId;
     for (int l = 0; l < L; ++l) {
       const int k = limits[l].getCoordinate();
       const double force = limits[l].calcGeneralizedForce(w.q[k], w.u[k]);
@@ -147,14 +180,28 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
       for (int j = 0; j < M; ++j) w.A(e, j) = w.arms(c, muscles[j]) * fhat[j];
       for (int j = 0; j < A; ++j) w.A(e, M + j) = gains(c, j);
     }
-    const auto solveStart = std::chrono::steady_clock::now();
-    w.lambda.resize(0);  // every frame from scratch, as OpenSim: results independent of order
-    const EffortSolverStatus status =
-        solveEffortProblem(w.A, w.b, lower, upper, solverOptions, w.solver, w.x, w.lambda);
-    w.solverSeconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart).count();
-    r.iterations[f] = status.iterations;
-    r.converged[f] = status.converged;
+    if (w.ipopt) {
+      // OpenSim's constraints are u̇_b(x) − q̈_target = M_r⁻¹ (A x − b).
+      const Eigen::MatrixXd massMatrix = calcBalancedMassMatrix(
+          model, w.simbody, t, w.q, w.u, w.udot, tauId, loads, coupling, balanced);
+      const Eigen::LDLT<Eigen::MatrixXd> ldlt(massMatrix);
+      const Eigen::MatrixXd accelA = ldlt.solve(w.A);
+      const Eigen::VectorXd accelB = ldlt.solve(w.b);
+      const OpenSimIpoptStatus status = w.ipopt->solve(accelA, accelB, lower, upper, w.x, w.lambda);
+      w.solverSeconds += status.seconds;
+      w.lambda = ldlt.solve(w.lambda);  // M_r symmetric: λ_force = M_r⁻ᵀ λ_accel
+      r.iterations[f] = status.iterations;
+      r.converged[f] = status.converged;
+    } else {
+      const auto solveStart = std::chrono::steady_clock::now();
+      w.lambda.resize(0);  // every frame from scratch, as OpenSim: results independent of order
+      const EffortSolverStatus status =
+          solveEffortProblem(w.A, w.b, lower, upper, solverOptions, w.solver, w.x, w.lambda);
+      w.solverSeconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart).count();
+      r.iterations[f] = status.iterations;
+      r.converged[f] = status.converged;
+    }
     r.controls.row(f) = w.x.transpose();
     r.forces.row(f) = (w.x.array() * fhat.array()).matrix().transpose();
     r.netForces.row(f) = w.b.transpose();

@@ -11,8 +11,15 @@
 // (so_actuator_forces.hpp), C the coupling matrix. The muscles' passive fiber force is not
 // included (OpenSim overrides the whole tension with x F̂). F̂_m = the rigid-tendon active fiber
 // force along the tendon at a = 1 and the row's L_MT, L̇_MT (rigid_tendon_force.hpp) with
-// physiology on, F_max with it off. Solved by so_effort_solver.hpp, rows in parallel (one
-// workspace per thread; results do not depend on the thread count).
+// physiology on, F_max with it off. Rows in parallel (one workspace per thread; results do not
+// depend on the thread count), each solved by
+//  - StaticOptimizationSolver::Exact (the default): so_effort_solver.hpp, the optimum to 1e-10;
+//  - StaticOptimizationSolver::OpenSimIpopt: so_ipopt_solver.hpp, Ipopt with OpenSim's settings
+//    (tolerance 1e-4, L-BFGS, start x = 0) on OpenSim's form of the constraints, accelerations:
+//    M_r⁻¹(A x − b) = 0 with M_r = C_bᵀ M C_b the mass matrix of the balanced coordinates (C_b
+//    their coupling vectors). Ipopt stops short of the optimum the way OpenSim's does (muscles
+//    near their lower bound stay a few 1e-3 above it), which is what matches OpenSim's forces.
+//    Its solves run one at a time (MUMPS is not reentrant); the rest of each frame is parallel.
 // Outputs per frame: x (the activation table), x F̂ (muscles) and x·F_opt (actuators) (the force
 // table, with the limit forces' generalized forces), and the balance residual A x − b.
 #include <Eigen/Core>
@@ -28,8 +35,13 @@ class SimbodyModel;
 class AppliedLoads;
 class StaticOptimizationKinematics;
 
+enum class StaticOptimizationSolver { Exact, OpenSimIpopt };
+
 struct StaticOptimizationOptions {
   double exponent = 2.0;  ///< p > 1 (OpenSim's activation_exponent)
+  StaticOptimizationSolver solver = StaticOptimizationSolver::Exact;
+  double convergenceTolerance = 1e-4;  ///< OpenSimIpopt: optimizer_convergence_criterion
+  int maxIterations = 100;             ///< OpenSimIpopt: optimizer_max_iterations
   bool useMusclePhysiology = true;
   int threads = 0;  ///< ≤ 0: the hardware threads
 };
