@@ -46,8 +46,10 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
                   "Ipopt constraint violation tolerance")
       ->default_val(1e-3);
   cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")->default_val(3000);
-  cmd->add_option("--initial-guess", in.initialGuess,
-                  "bounds (activations 0.5, tendon forces in equilibrium)")
+  cmd->add_option(
+         "--initial-guess", in.initialGuess,
+         "bounds (activations 0.5, tendon forces in equilibrium) or static-optimization (per-point "
+         "least-effort activations, tendon forces in equilibrium)")
       ->default_val("bounds");
 }
 

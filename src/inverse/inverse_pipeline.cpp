@@ -8,6 +8,7 @@
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "inverse/muscle_redundancy_precompute.hpp"
+#include "inverse/static_optimization_guess.hpp"
 #include "io/external_loads.hpp"
 #include "io/model_edits.hpp"
 #include "io/osim_reader.hpp"
@@ -147,8 +148,11 @@ InverseSolution solveInverse(const InverseCase& c) {
   Eigen::MatrixXd guess;
   if (c.options.initialGuess == "bounds")
     guess = c.problem->calcInitialGuess(0.5);
+  else if (c.options.initialGuess == "static-optimization")
+    guess = staticOptimizationGuess(*c.problem);
   else
-    throw InputError("--initial-guess: expected 'bounds', got '" + c.options.initialGuess + "'");
+    throw InputError("--initial-guess: expected 'bounds' or 'static-optimization', got '" +
+                     c.options.initialGuess + "'");
   IpoptOptions ipopt;
   ipopt.tolerance = c.options.tolerance;
   ipopt.constraintTolerance = c.options.constraintTolerance;

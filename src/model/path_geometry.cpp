@@ -85,6 +85,7 @@ PathGeometry::PathGeometry(const ModelSpec& model, const GeometryPathSpec& path,
     w.rangeEnd = spec.range[1] < 1 ? nPoints - 1 : spec.range[1] - 1;
     w.rangeStart = std::min(w.rangeStart, nPoints - 1);
     w.rangeEnd = std::min(w.rangeEnd, nPoints - 1);
+    w.method = parseWrapMethod(spec.method, file_, muscle);  // used by ellipsoids only
     wraps_.push_back(w);
   }
 }
@@ -225,7 +226,7 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
         const Entry& a = ws.path[j];
         const Entry& b = ws.path[j + 1];
         if (sameWrapObject(a, b)) continue;
-        const WrapResult res = obj.wrapLine(X_WG * a.ground, X_WG * b.ground, singleWrap);
+        const WrapResult res = obj.wrapLine(X_WG * a.ground, X_WG * b.ground, singleWrap, w.method);
         ws.codes[i] = res.code;
         if (res.code == WrapCode::mandatoryWrap) {
           best = res;

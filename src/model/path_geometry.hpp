@@ -32,6 +32,7 @@
 
 #include "io/model_spec.hpp"
 #include "model/body_kinematics.hpp"
+#include "model/wrap_ellipsoid.hpp"
 #include "model/wrap_object.hpp"
 #include "signal/function_eval.hpp"
 
@@ -88,8 +89,9 @@ class PathGeometry {
     std::array<bool, 3> componentHasCoordinate{false, false, false};
   };
   struct Wrap {
-    int object = -1;                   ///< index into objects_
-    int rangeStart = 0, rangeEnd = 0;  ///< 0-based inclusive indices into points_
+    int object = -1;                         ///< index into objects_
+    int rangeStart = 0, rangeEnd = 0;        ///< 0-based inclusive indices into points_
+    WrapMethod method = WrapMethod::hybrid;  ///< the PathWrap's method (ellipsoids only)
   };
 
   bool isActive(const Point& p, const BodyKinematics& kin) const;

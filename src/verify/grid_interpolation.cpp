@@ -82,4 +82,25 @@ Eigen::Vector2d GridInterpolation::interpolateHermite(const Eigen::Ref<const Eig
   return {value, slope / at.length};
 }
 
+namespace internal {
+
+Eigen::VectorXd calcThreePointSlopes(const std::vector<double>& t, const Eigen::VectorXd& y) {
+  const int n = static_cast<int>(t.size());
+  Eigen::VectorXd slopes = Eigen::VectorXd::Zero(n);
+  if (n < 2) return slopes;
+  if (n == 2) return Eigen::VectorXd::Constant(2, (y[1] - y[0]) / (t[1] - t[0]));
+  // Derivative at t[k] of the parabola through (t[a], t[b], t[c]) (Lagrange form).
+  auto slopeAt = [&](int k, int a, int b, int c) {
+    const double ta = t[a], tb = t[b], tc = t[c], x = t[k];
+    return y[a] * ((x - tb) + (x - tc)) / ((ta - tb) * (ta - tc)) +
+           y[b] * ((x - ta) + (x - tc)) / ((tb - ta) * (tb - tc)) +
+           y[c] * ((x - ta) + (x - tb)) / ((tc - ta) * (tc - tb));
+  };
+  slopes[0] = slopeAt(0, 0, 1, 2);
+  for (int k = 1; k < n - 1; ++k) slopes[k] = slopeAt(k, k - 1, k, k + 1);
+  slopes[n - 1] = slopeAt(n - 1, n - 3, n - 2, n - 1);
+  return slopes;
+}
+
+}  // namespace internal
 }  // namespace musco

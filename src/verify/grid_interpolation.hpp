@@ -28,6 +28,13 @@
 
 namespace musco {
 
+namespace internal {
+/// dy/dt at every sample from the parabola through it and its two neighbours (one-sided
+/// parabolas at the ends): second-order accurate on non-uniform grids.
+MUSCO_VERIFY_API Eigen::VectorXd calcThreePointSlopes(const std::vector<double>& t,
+                                                      const Eigen::VectorXd& y);
+}  // namespace internal
+
 class MUSCO_VERIFY_API GridInterpolation {
  public:
   struct Location {

@@ -96,6 +96,7 @@ MuscleReplay replayMuscles(const MuscleRedundancyProblem& problem, const Eigen::
                                     Z.col(c.excitation),      d.muscleLengths.col(m),
                                     d.muscleSpeeds.col(m),    c.activationIsState,
                                     c.normTendonForce >= 0};
+    in.speedSlopes = internal::calcThreePointSlopes(d.times, in.speeds);
     const int n = in.numStates();
     if (n == 0) continue;
     Eigen::VectorXd y0(n);

@@ -1,7 +1,12 @@
 #pragma once
 // internal (exported for its tests): one muscle's replay equations under prescribed kinematics,
 // with inputs e(t), lMT(t), vMT(t) from GridInterpolation (controls: the transcription's
-// interpolant; lMT, vMT: the Hermite interpolant of lMT with vMT as its derivative). States y: [a]
+// interpolant; lMT: the Hermite interpolant of lMT with vMT as its derivative; vMT: the Hermite
+// interpolant of vMT with slopes from the three-point derivative of the vMT samples). vMT is
+// interpolated on its own, not as p'(t), because the collocation sees lMT and vMT as separate
+// inputs at the grid points and they need not be exactly consistent: OpenSim's lengths of paths
+// with two wraps use stale tangent points (model/path_geometry.hpp), and their speeds differ
+// from the time derivative of those lengths by up to ~1e-2 m/s. States y: [a]
 // if the muscle has activation dynamics, then [x = F̃T] if its tendon is compliant (1 or 2 states; a
 // = e(t) without activation dynamics).
 //
@@ -30,6 +35,7 @@ struct MuscleReplayInputs {
   const GridInterpolation* grid;
   Eigen::VectorXd excitation, lengths, speeds;  // at the grid points
   bool hasActivationState = false, hasTendonState = false;
+  Eigen::VectorXd speedSlopes;  // dvMT/dt estimates at the grid points (calcThreePointSlopes)
 
   int numStates() const { return int(hasActivationState) + int(hasTendonState); }
   int activationIndex() const { return hasActivationState ? 0 : -1; }
@@ -37,7 +43,8 @@ struct MuscleReplayInputs {
   double calcExcitation(double t) const { return grid->interpolateControl(excitation, t); }
   /// (lMT, vMT) at t.
   Eigen::Vector2d calcKinematics(double t) const {
-    return grid->interpolateHermite(lengths, speeds, t);
+    return {grid->interpolateHermite(lengths, speeds, t)[0],
+            grid->interpolateHermite(speeds, speedSlopes, t)[0]};
   }
   double activationOf(double t, const Eigen::Ref<const Eigen::VectorXd>& y) const {
     return hasActivationState ? y[0] : calcExcitation(t);

@@ -77,4 +77,15 @@ Eigen::VectorXd calcNetForceRms(const MuscleRedundancyData& d) {
   return (d.netForces.cwiseAbs2().colwise().sum().transpose() / d.numGridPoints()).cwiseSqrt();
 }
 
+Eigen::VectorXd calcMuscleMomentScale(const MuscleRedundancyProblem& problem) {
+  const MuscleRedundancyData& d = problem.getData();
+  const auto& muscles = problem.getMuscles();
+  Eigen::VectorXd fmax(d.numMuscles());
+  for (int m = 0; m < d.numMuscles(); ++m) fmax[m] = muscles[m].getMaxIsometricForce();
+  Eigen::VectorXd sumSquares = Eigen::VectorXd::Zero(d.numCoordinates());
+  for (int k = 0; k < d.numGridPoints(); ++k)
+    sumSquares += (d.momentArms[k].cwiseAbs() * fmax).cwiseAbs2();
+  return (sumSquares / d.numGridPoints()).cwiseSqrt();
+}
+
 }  // namespace musco

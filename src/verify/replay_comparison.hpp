@@ -41,5 +41,9 @@ MUSCO_VERIFY_API Eigen::VectorXd calcJointMomentRms(const MuscleRedundancyProble
                                                     const MuscleStates& states);
 /// net_rms_e of every balanced coordinate (E).
 MUSCO_VERIFY_API Eigen::VectorXd calcNetForceRms(const MuscleRedundancyData& data);
+/// Per balanced coordinate e: RMS over the grid of Σ_m |r_em|·Fmax,m (N·m or N), the moment all
+/// its muscles at full normalized tendon force would produce. A normalized tendon-force error δ
+/// of every muscle changes the moment by at most δ times this.
+MUSCO_VERIFY_API Eigen::VectorXd calcMuscleMomentScale(const MuscleRedundancyProblem& problem);
 
 }  // namespace musco

@@ -38,6 +38,7 @@ VerifyReport verifySolution(const MuscleRedundancyProblem& problem,
   r.thresholds = options.thresholds;
   r.solution = extractMuscleStates(problem, trajectory);
   r.netForceRms = calcNetForceRms(d);
+  r.muscleMomentScale = calcMuscleMomentScale(problem);
   r.solutionJointMomentRms = calcJointMomentRms(problem, trajectory, r.solution);
   auto replay = [&](ReplayIntegrator integrator, MuscleReplay& out, ReplayComparison& errors,
                     Eigen::VectorXd& jointMoments) {

@@ -15,13 +15,17 @@
 // Verdict `pass` = every requested integration succeeded and, for each integrator,
 //   overall activation_rms ≤ activationRms,  tendon_force_rms ≤ tendonForceRms,
 //   overall activation_max ≤ activationMax,  tendon_force_max ≤ tendonForceMax,
-//   joint_moment_rms_e ≤ jointMomentRelative·net_rms_e + jointMomentAbsolute  for every e,
+//   joint_moment_rms_e ≤ jointMomentRelative·net_rms_e + tendonForceRms·muscle_scale_e
+//                        + jointMomentAbsolute  for every e,
 // and the CVODES–IDAS max differences ≤ integratorDifference. Why the defaults: a and x are
 // dimensionless and of order 0.1–1, so 1e-3 RMS is a 0.1 % error of a maximal contraction; the
 // max thresholds (10× the RMS ones) catch a local defect (one bad grid point) that an RMS over
 // the whole window dilutes; joint moments are judged relative to the moment the coordinate
-// needs. Every failed check is a sentence in `failures` naming the integrator, the measured
-// figure, the threshold and the worst muscle (or coordinate).
+// needs plus the moment error the tendon-force threshold itself allows (muscle_scale_e =
+// calcMuscleMomentScale: without it a coordinate needing little net moment, e.g. a swing ankle,
+// fails on tendon-force errors the tendon-force check accepts). Every failed check is a sentence in
+// `failures` naming the integrator, the measured figure, the threshold and the worst muscle (or
+// coordinate).
 //
 // A full multibody forward simulation (problem.md §3, second item) will add its own section
 // (coordinate drift versus time) beside these; the muscle replay does not need Simbody.
@@ -64,7 +68,8 @@ struct VerifyReport {
   MuscleStates solution;
   MuscleReplay cvodes, idas;
   ReplayComparison cvodesErrors, idasErrors, cvodesIdasDifference;
-  Eigen::VectorXd netForceRms;  ///< per coordinate (E)
+  Eigen::VectorXd netForceRms;        ///< per coordinate (E)
+  Eigen::VectorXd muscleMomentScale;  ///< per coordinate (E), calcMuscleMomentScale
   Eigen::VectorXd solutionJointMomentRms, cvodesJointMomentRms, idasJointMomentRms;
   bool pass = false;
   std::vector<std::string> failures;

@@ -83,6 +83,7 @@ std::string toJson(const VerifyReport& r, int indent) {
     j["cvodes_idas_difference"] = comparisonJson(r, r.cvodesIdasDifference);
   Json moments;
   moments["net_rms"] = perCoordinate(r, r.netForceRms);
+  moments["muscle_moment_scale"] = perCoordinate(r, r.muscleMomentScale);
   moments["solution"] = perCoordinate(r, r.solutionJointMomentRms);
   if (r.ranCvodes) moments["cvodes"] = perCoordinate(r, r.cvodesJointMomentRms);
   if (r.ranIdas) moments["idas"] = perCoordinate(r, r.idasJointMomentRms);

@@ -56,14 +56,16 @@ void checkReplay(const VerifyReport& r, const char* integrator, const MuscleRepl
         worst >= 0 ? errors.muscles[worst].*metric.value : value, above, errors.muscles.size()));
   }
   for (int e = 0; e < jointMoments.size(); ++e) {
-    const double limit =
-        r.thresholds.jointMomentRelative * r.netForceRms[e] + r.thresholds.jointMomentAbsolute;
+    const double limit = r.thresholds.jointMomentRelative * r.netForceRms[e] +
+                         r.thresholds.tendonForceRms * r.muscleMomentScale[e] +
+                         r.thresholds.jointMomentAbsolute;
     if (within(jointMoments[e], limit)) continue;
-    failures.push_back(fmt::format(
-        "{}: joint moment RMS error {:.3g} at coordinate '{}' exceeds {:.3g} "
-        "(= {:g} × net RMS {:.3g} + {:g})",
-        integrator, jointMoments[e], r.coordinateNames[e], limit, r.thresholds.jointMomentRelative,
-        r.netForceRms[e], r.thresholds.jointMomentAbsolute));
+    failures.push_back(
+        fmt::format("{}: joint moment RMS error {:.3g} at coordinate '{}' exceeds {:.3g} "
+                    "(= {:g} × net RMS {:.3g} + {:g} × muscle moment scale {:.3g} + {:g})",
+                    integrator, jointMoments[e], r.coordinateNames[e], limit,
+                    r.thresholds.jointMomentRelative, r.netForceRms[e], r.thresholds.tendonForceRms,
+                    r.muscleMomentScale[e], r.thresholds.jointMomentAbsolute));
   }
 }
 

@@ -29,10 +29,21 @@ struct Fixture {
                activationState,
                !c.muscles[muscle].isTendonRigid()} {
     const int G = c.data.numGridPoints();
+    inputs.speedSlopes = internal::calcThreePointSlopes(c.data.times, inputs.speeds);
     inputs.excitation.resize(G);
     for (int k = 0; k < G; ++k) inputs.excitation[k] = 0.3 + 0.2 * std::sin(9.0 * c.data.times[k]);
   }
 };
+
+TEST(MuscleReplaySystems, ThreePointSlopesAreExactForParabolas) {
+  // Non-uniform times; the slopes of y = 2 − t + 3t² must be exact (to rounding) everywhere,
+  // including the one-sided ends.
+  const std::vector<double> t = {0.0, 0.1, 0.25, 0.3, 0.5, 0.9};
+  Eigen::VectorXd y(t.size());
+  for (size_t k = 0; k < t.size(); ++k) y[k] = 2 - t[k] + 3 * t[k] * t[k];
+  const Eigen::VectorXd s = internal::calcThreePointSlopes(t, y);
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(s[k], -1 + 6 * t[k], 1e-12) << k;
+}
 
 TEST(MuscleReplaySystems, ExplicitJacobianMatchesFiniteDifferences) {
   std::mt19937 rng(3);

@@ -179,3 +179,20 @@ TEST(VerifySolution, RejectsOptionsOfAnotherGrid) {
 
 }  // namespace
 }  // namespace musco::testing
+
+namespace musco::testing {
+namespace {
+
+// The joint-moment threshold's muscle scale: Σ_m |r_em|·Fmax,m, here constant in time
+// (synthetic hinge: |r| = 0.04, 0.03, 0.035 m, Fmax = 800 N each).
+TEST(VerifySolution, MuscleMomentScaleIsTheSumOfMaximalMuscleMoments) {
+  TranscriptionOptions options;
+  SyntheticCase c = syntheticCase(options);
+  MuscleRedundancyProblem problem(c.muscles, c.actuators, c.data);
+  const Eigen::VectorXd scale = calcMuscleMomentScale(problem);
+  ASSERT_EQ(scale.size(), 1);
+  EXPECT_NEAR(scale[0], (0.04 + 0.03 + 0.035) * 800.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace musco::testing
