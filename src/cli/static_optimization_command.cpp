@@ -2,7 +2,8 @@
 // library call is inverse/static_optimization.hpp): per kinematics frame, min Σ|x|^p over the
 // muscle activations and actuator controls subject to the equations of motion of every
 // unconstrained coordinate. Writes PREFIX_activation.sto and PREFIX_force.sto with OpenSim's
-// column names and prints the worst moment-balance residual.
+// column names and prints the worst moment-balance residual. --solver exact (default) solves
+// each frame exactly; --solver opensim-ipopt reproduces OpenSim's early-stopped Ipopt.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -29,11 +30,12 @@ namespace musco::cli {
 namespace {
 
 struct SoOptions {
-  std::string model, kinematics, externalLoads, actuators, outputPrefix, physiology = "on";
+  std::string model, kinematics, externalLoads, actuators, outputPrefix, physiology = "on",
+                                                                         solver = "exact";
   std::vector<std::string> weld;
-  double filter = -1.0, exponent = 2.0;
+  double filter = -1.0, exponent = 2.0, convergenceTolerance = 1e-4;
   std::optional<double> t0, t1, reserves, reserveBound;
-  int stepInterval = 1, threads = 0;
+  int stepInterval = 1, threads = 0, maxIterations = 100;
   bool allowExtraColumns = false, quiet = false;
 };
 
@@ -65,6 +67,13 @@ int runStaticOptimization(const SoOptions& o) {
     throw InputError(fmt::format("--exponent {}: expected a number > 1", o.exponent));
   if (o.physiology != "on" && o.physiology != "off")
     throw InputError(fmt::format("--physiology {}: expected on or off", o.physiology));
+  if (o.solver != "exact" && o.solver != "opensim-ipopt")
+    throw InputError(fmt::format("--solver {}: expected exact or opensim-ipopt", o.solver));
+  if (!(o.convergenceTolerance > 0))
+    throw InputError(
+        fmt::format("--convergence-tolerance {}: expected a number > 0", o.convergenceTolerance));
+  if (o.maxIterations < 1)
+    throw InputError(fmt::format("--max-iterations {}: expected an integer ≥ 1", o.maxIterations));
   if (o.stepInterval < 1)
     throw InputError(fmt::format("--step-interval {}: expected an integer ≥ 1", o.stepInterval));
   if (o.reserveBound && !o.reserves)
@@ -92,6 +101,10 @@ int runStaticOptimization(const SoOptions& o) {
   options.exponent = o.exponent;
   options.useMusclePhysiology = o.physiology == "on";
   options.threads = o.threads;
+  options.solver = o.solver == "opensim-ipopt" ? StaticOptimizationSolver::OpenSimIpopt
+                                               : StaticOptimizationSolver::Exact;
+  options.convergenceTolerance = o.convergenceTolerance;
+  options.maxIterations = o.maxIterations;
   progress("static optimization: {} frames, {} muscles, {} actuators", rows.size(),
            spec.muscles.size(), spec.actuators.size());
   const StaticOptimizationResult r =
@@ -120,7 +133,11 @@ int runStaticOptimization(const SoOptions& o) {
   if (r.residuals.size())
     fmt::print("balance:   worst |moment-balance residual| {:.3g} (N·m or N) at {} {:.4f} s\n",
                worst, r.coordinateNames[coord], r.times[frame]);
-  fmt::print("solver:    {} of {} frames converged; {:.3f} ms per frame ({} threads)\n",
+  fmt::print("solver:    {}: {} of {} frames converged; {:.3f} ms per frame ({} threads)\n",
+             o.solver == "exact" ? "exact"
+                                 : fmt::format("opensim-ipopt (tolerance {:g}, at most {} "
+                                               "iterations)",
+                                               o.convergenceTolerance, o.maxIterations),
              r.times.size() - unconverged, r.times.size(), 1e3 * r.seconds / r.times.size(),
              r.threads);
   fmt::print("time:      {:.3f} s\n", seconds);
@@ -166,6 +183,19 @@ void addStaticOptimizationCommand(CLI::App& app) {
   c->add_option("--physiology", o->physiology,
                 "on: F̂ = rigid-tendon active force at a = 1; off: F̂ = max isometric force")
       ->default_val("on");
+  c->add_option("--solver", o->solver,
+                "exact (default): the true optimum of each frame (to 1e-10), ~0.3 ms per frame, "
+                "independent of solver settings. opensim-ipopt: Ipopt with OpenSim's settings "
+                "(tolerance 1e-4, L-BFGS, start x = 0), which stops short of the optimum as "
+                "OpenSim does (muscles near their lower bound stay a few 1e-3 above it): closer "
+                "to OpenSim's forces, ~20 ms per frame, solves one at a time")
+      ->default_val("exact");
+  c->add_option("--convergence-tolerance", o->convergenceTolerance,
+                "opensim-ipopt: OpenSim's optimizer_convergence_criterion")
+      ->default_val(1e-4);
+  c->add_option("--max-iterations", o->maxIterations,
+                "opensim-ipopt: OpenSim's optimizer_max_iterations")
+      ->default_val(100);
   c->add_option("--threads", o->threads, "Worker threads (default: every core)");
   c->add_option("--output-prefix", o->outputPrefix,
                 "Writes PREFIX_activation.sto and PREFIX_force.sto")

@@ -79,10 +79,24 @@ TEST(StaticOptimizationCommand, ReferenceSetupWritesOpenSimsTables) {
     EXPECT_NE(forceLabels.find(label), std::string::npos) << label;
 }
 
+TEST(StaticOptimizationCommand, OpenSimIpoptSolverRunsTheReferenceSetup) {
+  TempDir dir;
+  const SoRun run = runMusco(dir, referenceArguments(dir) + " --solver opensim-ipopt");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("solver:    opensim-ipopt (tolerance 0.0001, at most 100 iterations): "
+                         "84 of 84 frames converged"),
+            std::string::npos)
+      << run.out;
+  EXPECT_EQ(labelsAndRows(dir.file("walk_activation.sto")).second, 84);
+}
+
 TEST(StaticOptimizationCommand, BadOptionsExitTwoAndWriteNothing) {
   TempDir dir;
-  for (const std::string& bad : {std::string(" --exponent 1"), std::string(" --physiology maybe"),
-                                 std::string(" --filter 0")}) {
+  for (const std::string& bad :
+       {std::string(" --exponent 1"), std::string(" --physiology maybe"),
+        std::string(" --filter 0"), std::string(" --solver ipopt"),
+        std::string(" --solver opensim-ipopt --max-iterations 0"),
+        std::string(" --solver opensim-ipopt --convergence-tolerance 0")}) {
     const SoRun run = runMusco(dir, referenceArguments(dir) + bad);
     EXPECT_EQ(run.exitCode, 2) << bad;
     EXPECT_NE(run.err.find("error: --"), std::string::npos) << run.err;
