@@ -135,6 +135,16 @@ Comparison compareWithOpenSim(const StaticOptimizationResult& result, const char
   return c;
 }
 
+Comparison solveWithOpenSimIpopt(const SimbodyModel& model,
+                                 const StaticOptimizationKinematics& kinematics,
+                                 const AppliedLoads& loads) {
+  StaticOptimizationOptions options;
+  options.solver = StaticOptimizationSolver::OpenSimIpopt;
+  const std::vector<int> rows = kinematics.selectFrames(0.5, 1.3, 10);
+  return compareWithOpenSim(solveStaticOptimization(model, kinematics, &loads, rows, options),
+                            "opensim-ipopt");
+}
+
 TEST_F(StaticOptimizationReference, ExactSolverMatchesOpenSimsActivations) {
   const std::vector<int> rows = kinematics_->selectFrames(0.5, 1.3, 10);
   const Comparison c =
@@ -149,11 +159,7 @@ TEST_F(StaticOptimizationReference, ExactSolverMatchesOpenSimsActivations) {
 // OpenSim's own optimizer settings (so_ipopt_solver.hpp). Activations within 0.025 at every
 // frame; forces within 3 N in per-column RMS, and at every frame but a few (see below).
 TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
-  const std::vector<int> rows = kinematics_->selectFrames(0.5, 1.3, 10);
-  StaticOptimizationOptions options;
-  options.solver = StaticOptimizationSolver::OpenSimIpopt;
-  const Comparison c = compareWithOpenSim(
-      solveStaticOptimization(*model_, *kinematics_, loads_, rows, options), "opensim-ipopt");
+  const Comparison c = solveWithOpenSimIpopt(*model_, *kinematics_, *loads_);
   EXPECT_EQ(c.unconverged, 0);
   EXPECT_LT(c.activation.frame.value, kActivationTolerance);
   EXPECT_LT(c.force.rms.value, kForceTolerance);
@@ -167,12 +173,8 @@ TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
 // misses at 7 frames too (worst 11.1 N); perturbing b by 1e-7 relative moves 0.523 s to
 // 0.05 N from OpenSim's answer and other frames away from it.
 TEST_F(StaticOptimizationReference, DISABLED_OpenSimIpoptSolverForcesWithin3NAtEveryFrame) {
-  const std::vector<int> rows = kinematics_->selectFrames(0.5, 1.3, 10);
-  StaticOptimizationOptions options;
-  options.solver = StaticOptimizationSolver::OpenSimIpopt;
-  const Comparison c = compareWithOpenSim(
-      solveStaticOptimization(*model_, *kinematics_, loads_, rows, options), "opensim-ipopt");
-  EXPECT_LT(c.force.frame.value, kForceTolerance);
+  EXPECT_LT(solveWithOpenSimIpopt(*model_, *kinematics_, *loads_).force.frame.value,
+            kForceTolerance);
 }
 
 // OpenSim's activations satisfy our balance equations A x = b (every model term: τ_ID with the
