@@ -23,6 +23,7 @@ namespace {
 struct InverseCommandOptions {
   InverseProblemOptions problem;
   std::string output, outputs, verify;
+  ForwardCliOptions forward;
   bool quiet = false;
 };
 
@@ -128,7 +129,7 @@ int runInverse(InverseCommandOptions& o) {
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }
-  if (!o.verify.empty()) return runVerification(c, solution.trajectory, o.verify);
+  if (!o.verify.empty()) return runVerification(c, solution.trajectory, o.verify, o.forward);
   return kSuccess;
 }
 
@@ -144,6 +145,7 @@ void addInverseCommand(CLI::App& app) {
   cmd->add_option("--outputs", o->outputs, "Table of derived quantities (.sto)");
   cmd->add_option("--verify", o->verify,
                   "After solving, verify by forward integration and write this report (.json)");
+  addForwardOptions(cmd, o->forward);
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runInverse(*o)); });
 }

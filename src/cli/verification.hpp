@@ -1,8 +1,15 @@
 #pragma once
 // Verification of an inverse solution by forward integration (verify/), as `musco verify` and
 // `musco inverse --verify` run it: replay, summary on stdout, JSON report written atomically.
+// With --forward, the full multibody forward simulation (verify/forward_simulation.hpp) adds a
+// "forward" section to the report and a per-coordinate drift summary; it never changes the
+// verdict (drift is reported, not judged), but an integration failure is printed.
 #include <Eigen/Core>
 #include <string>
+
+namespace CLI {
+class App;
+}
 
 namespace musco {
 struct InverseCase;
@@ -10,8 +17,16 @@ struct InverseCase;
 
 namespace musco::cli {
 
+struct ForwardCliOptions {
+  bool forward = false;
+  std::string trackGains;  ///< "KP,KD" (implies forward)
+};
+
+/// --forward and --track-gains KP,KD on `cmd`.
+void addForwardOptions(CLI::App* cmd, ForwardCliOptions& options);
+
 /// Returns kSuccess when the verdict passes, kFailed (with the failures on stderr) otherwise.
 int runVerification(const InverseCase& inverseCase, const Eigen::MatrixXd& trajectory,
-                    const std::string& jsonPath);
+                    const std::string& jsonPath, const ForwardCliOptions& forward = {});
 
 }  // namespace musco::cli

@@ -1,5 +1,6 @@
 // `musco verify`: check a `musco inverse` solution by forward integration of the muscle
-// dynamics (CVODES explicit, IDAS implicit) under the same prescribed kinematics. The problem
+// dynamics (CVODES explicit, IDAS implicit) under the same prescribed kinematics, and with
+// --forward the full multibody forward simulation (coordinate drift). The problem
 // is rebuilt from the same options (or setup file) the solution was computed with.
 #include <fmt/format.h>
 
@@ -20,6 +21,7 @@ namespace {
 struct VerifyCommandOptions {
   InverseProblemOptions problem;
   std::string solution, output;
+  ForwardCliOptions forward;
   bool quiet = false;
 };
 
@@ -29,7 +31,7 @@ int runVerify(VerifyCommandOptions& o) {
   const auto inverseCase = prepareInverse(o.problem.inverse);
   const Table solution = readTable(o.solution);
   const Eigen::MatrixXd trajectory = readSolutionTrajectory(*inverseCase, solution);
-  return runVerification(*inverseCase, trajectory, o.output);
+  return runVerification(*inverseCase, trajectory, o.output, o.forward);
 }
 
 void addVerifyCommand(CLI::App& app) {
@@ -42,6 +44,7 @@ void addVerifyCommand(CLI::App& app) {
       ->required();
   addInverseProblemOptions(cmd, o->problem);
   cmd->add_option("--output", o->output, "Verification report (.json)")->required();
+  addForwardOptions(cmd, o->forward);
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runVerify(*o)); });
 }

@@ -1,0 +1,76 @@
+// `musco inverse --verify R.json --forward` and `musco verify --track-gains KP,KD` (issue 6
+// item 2) on the gait10dof18musc cycle: the open-loop forward simulation integrates and reports
+// per-coordinate drift; with PD tracking (1000, 100) the drift at the end is far smaller. The
+// forward part never changes the verdict. Bad gains are a command-line error.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "run_musco.hpp"
+
+namespace musco {
+namespace {
+
+using test::MuscoRun;
+using test::runMusco;
+using test::sourcePath;
+using test::TempDir;
+
+/// max over coordinates of |report.forward[key][coord]| (null counts as +∞).
+double worstAbs(const nlohmann::json& forward, const std::string& key) {
+  double worst = 0;
+  for (const auto& [name, v] : forward.at(key).items())
+    worst = std::max(worst, v.is_null() ? INFINITY : std::abs(v.get<double>()));
+  return worst;
+}
+
+TEST(VerifyForwardCommand, Gait10dofDriftsOpenLoopAndTracksWithGains) {
+  TempDir dir;
+  const std::string setup = sourcePath("examples/gait10dof18musc_inverse.toml");
+  const std::string open = dir.file("open.json"), tracked = dir.file("tracked.json");
+  const MuscoRun run = runMusco("inverse " + setup + " --output " + dir.file("sol.sto") +
+                                " --verify " + open + " --forward --quiet");
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  std::cout << run.out;
+  EXPECT_NE(run.out.find("forward simulation"), std::string::npos);
+  const nlohmann::json o = nlohmann::json::parse(test::slurp(open)).at("forward");
+  EXPECT_TRUE(o.at("track_gains").is_null());
+  EXPECT_TRUE(o.contains("drift_time_exceeding_threshold"));
+  EXPECT_GT(o.at("statistics").at("steps").get<long>(), 0);
+
+  const MuscoRun run2 = runMusco("verify " + setup + " --solution " + dir.file("sol.sto") +
+                                 " --output " + tracked + " --track-gains 1000,100 --quiet");
+  EXPECT_EQ(run2.exitCode, 0) << run2.out << run2.err;
+  std::cout << run2.out;
+  const nlohmann::json t = nlohmann::json::parse(test::slurp(tracked)).at("forward");
+  ASSERT_TRUE(t.at("succeeded").get<bool>()) << t.dump(2);
+  EXPECT_EQ(t.at("track_gains").at("kp").get<double>(), 1000);
+  // Open loop the cycle falls (stopped past 30°, drift_end null): compare the worst drift over
+  // the time each run reached.
+  const double openWorst = worstAbs(o, "drift_max"), trackedWorst = worstAbs(t, "drift_max");
+  const double trackedEnd = worstAbs(t, "drift_end");
+  std::cout << "gait10dof18musc worst |drift|: open loop " << openWorst
+            << " rad up to t = " << o.at("reached_time").get<double>()
+            << (o.at("stopped").is_null() ? std::string()
+                                          : " (" + o.at("stopped").get<std::string>() + ")")
+            << "; tracked (1000, 100) " << trackedWorst << " rad, " << trackedEnd
+            << " rad at the end; worst PD force rms " << worstAbs(t, "tracking_force_rms")
+            << ", max " << worstAbs(t, "tracking_force_max") << "\n";
+  EXPECT_LT(trackedWorst * 100, openWorst);
+  EXPECT_LT(trackedEnd, 1e-3);
+}
+
+TEST(VerifyForwardCommand, BadGainsAreACommandLineError) {
+  TempDir dir;
+  const MuscoRun run =
+      runMusco("verify " + sourcePath("examples/gait10dof18musc_inverse.toml") + " --solution " +
+               dir.file("none.sto") + " --output " + dir.file("r.json") + " --track-gains 1000");
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("KP,KD"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace musco
