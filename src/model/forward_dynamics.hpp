@@ -58,6 +58,8 @@ class ForwardDynamics {
   /// inverse dynamics).
   void calcAccelerations(const Eigen::Ref<const Eigen::VectorXd>& appliedForces,
                          Eigen::Ref<Eigen::VectorXd> udotI);
+  /// M_r at the q of the last calcAccelerations.
+  const Eigen::MatrixXd& reducedMass() const { return massReduced_; }
   /// M_r⁻¹ b at the q of the last calcAccelerations (∂u̇_I/∂Q_I applied to b).
   Eigen::VectorXd solveMass(const Eigen::VectorXd& b) const { return ldlt_.solve(b); }
 

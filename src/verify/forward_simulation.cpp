@@ -56,6 +56,7 @@ class ForwardOde final : public ExplicitOdeSystem {
 
   int numStates() const override { return n_; }
   int numCoordinates() const { return E_; }
+  const Eigen::MatrixXd& reducedMass() const { return dynamics_.reducedMass(); }
   int activationIndex(int m) const { return activationIndex_[m]; }
   int tendonIndex(int m) const { return tendonIndex_[m]; }
   long finiteDifferenceEvaluations() const { return fdEvaluations_; }
@@ -298,6 +299,31 @@ ForwardReport simulateForward(const InverseCase& c, const Eigen::MatrixXd& Z,
     if (ode.tendonIndex(m) >= 0) y0[ode.tendonIndex(m)] = Z(0, col.normTendonForce);
   }
 
+  // The forward model against the inverse one: at every grid point, on the prescribed state
+  // with the solution's muscle states and controls, M_r (u̇_I − u̇_ref) = Q_I − C_Iᵀ τ_ID is the
+  // solution's force-balance residual recomputed through the forward path.
+  r.balanceResidual = Eigen::MatrixXd::Zero(G, E);
+  {
+    Eigen::VectorXd yk = y0, ydot(ode.numStates()), udotRef;
+    for (int k = 0; k < G; ++k) {
+      c.kinematics->calc(d.times[k], q, u, udot);
+      for (int e = 0; e < E; ++e) {
+        yk[e] = q[d.coordinateIndices[e]];
+        yk[E + e] = u[d.coordinateIndices[e]];
+      }
+      for (size_t m = 0; m < problem.getMuscles().size(); ++m) {
+        const MuscleColumns& col = problem.getLayout().muscles[m];
+        if (ode.activationIndex(m) >= 0) yk[ode.activationIndex(m)] = Z(k, col.activation);
+        if (ode.tendonIndex(m) >= 0) yk[ode.tendonIndex(m)] = Z(k, col.normTendonForce);
+      }
+      udotRef.resize(E);
+      for (int e = 0; e < E; ++e) udotRef[e] = udot[d.coordinateIndices[e]];
+      ode.calcDerivative(d.times[k], yk, ydot);
+      r.balanceResidual.row(k) = (ode.reducedMass() * (ydot.segment(E, E) - udotRef)).transpose();
+    }
+  }
+  r.balanceResidualMax = r.balanceResidual.cwiseAbs().colwise().maxCoeff().transpose();
+
   const auto start = std::chrono::steady_clock::now();
   auto record = [&](int k, const Eigen::VectorXd& y) {
     ode.reference(d.times[k], qRef, uRef);
@@ -362,6 +388,7 @@ Json forwardJson(const ForwardReport& r) {
   j["failure"] = r.failure.empty() ? Json(nullptr) : Json(r.failure);
   j["stopped"] = r.stopped.empty() ? Json(nullptr) : Json(r.stopped);
   j["reached_time"] = r.reachedTime;
+  j["balance_residual_max"] = perCoordinate(r, r.balanceResidualMax);
   j["drift_end"] = perCoordinate(r, r.driftEnd);
   j["drift_at_reached_time"] = perCoordinate(r, r.driftLast);
   Json exceeding = Json::object();
@@ -413,6 +440,11 @@ std::string formatSummary(const ForwardReport& r) {
                          r.trackingForceMax[e]);
     out << "\n";
   }
+  if (r.balanceResidualMax.size() > 0)
+    out << fmt::format(
+        "  forward model vs force balance at the grid points: max residual {:.2e} "
+        "(N·m or N)\n",
+        r.balanceResidualMax.maxCoeff());
   if (!r.stopped.empty()) out << "  stopped: " << r.stopped << "\n";
   if (!r.failure.empty()) out << "  failure: " << r.failure << "\n";
   return out.str();

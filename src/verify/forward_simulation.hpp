@@ -28,6 +28,9 @@
 // need steps of the order of the tendon's time constant). The f evaluations spent on these
 // differences are counted in `finiteDifferenceEvaluations`. rtol 1e-6, atol 1e-8 by default.
 //
+// Before integrating, the forward model is checked against the inverse one: at every grid
+// point on the prescribed state, M_r (u̇_I − u̇_ref) (the solution's force-balance residual
+// recomputed through this path: geometry, tendon forces, actuators, loads) should be ≈ 0.
 // Reported, at the grid times t_k: drift_ke = q_I,e(t_k) − q_ref,e(t_k) (rad or m),
 // drift_end_e (at t1), drift_rms_e = √(Σ_k drift_ke² / G), the first t_k at which |drift|
 // exceeds 1° (rotational) or 1 cm (translational), and, with gains, the PD generalized force
@@ -69,7 +72,12 @@ struct ForwardReport {
   std::vector<double> driftTimeExceeding;  ///< per coordinate; NaN: not within the time reached
   bool track = false;
   double trackKp = 0, trackKd = 0;
-  Eigen::MatrixXd trackingForce;  ///< G × E (N·m or N), zero without gains
+  /// G × E: M_r (u̇_I − u̇_ref) at each grid point on the prescribed state with the solution's
+  /// muscle states and controls (N·m or N) = the solution's force-balance residual recomputed
+  /// through the forward model; ≈ 0 when the forward model is the inverse problem's.
+  Eigen::MatrixXd balanceResidual;
+  Eigen::VectorXd balanceResidualMax;  ///< per coordinate, max |·| over the grid
+  Eigen::MatrixXd trackingForce;       ///< G × E (N·m or N), zero without gains
   Eigen::VectorXd trackingForceRms, trackingForceMax;
   IntegratorStatistics statistics;
   double reachedTime = 0;  ///< the last time reached (t1 on success)

@@ -27,8 +27,9 @@
 // `failures` naming the integrator, the measured figure, the threshold and the worst muscle (or
 // coordinate).
 //
-// A full multibody forward simulation (problem.md §3, second item) will add its own section
-// (coordinate drift versus time) beside these; the muscle replay does not need Simbody.
+// The full multibody forward simulation (problem.md §3, second item) is forward_simulation.hpp:
+// its own "forward" section (coordinate drift versus time) beside these, never part of the
+// verdict; the muscle replay does not need Simbody.
 #include <Eigen/Core>
 #include <string>
 #include <vector>

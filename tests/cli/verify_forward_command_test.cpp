@@ -61,6 +61,10 @@ TEST(VerifyForwardCommand, Gait10dofDriftsOpenLoopAndTracksWithGains) {
             << ", max " << worstAbs(t, "tracking_force_max") << "\n";
   EXPECT_LT(trackedWorst * 100, openWorst);
   EXPECT_LT(trackedEnd, 1e-3);
+  // The forward model is the inverse problem's: the solution balances it at the grid points.
+  std::cout << "forward model vs force balance at the grid points: "
+            << worstAbs(t, "balance_residual_max") << " (N·m or N)\n";
+  EXPECT_LT(worstAbs(t, "balance_residual_max"), 1e-6);
 }
 
 TEST(VerifyForwardCommand, BadGainsAreACommandLineError) {

@@ -88,6 +88,8 @@ TEST(ForwardSimulation, TwoLinkReproducesItsInverseDynamicsTrajectory) {
             << " f evaluations + " << open.statistics.finiteDifferenceEvaluations
             << " for Jacobians\n";
   EXPECT_LT(worst, 1e-3);
+  std::cout << "forward model vs force balance: " << open.balanceResidualMax.maxCoeff() << " N·m\n";
+  EXPECT_LT(open.balanceResidualMax.maxCoeff(), 1e-9);
   EXPECT_TRUE(std::isnan(open.driftTimeExceeding[0]));
   EXPECT_EQ(open.drift.rows(), static_cast<Eigen::Index>(open.times.size()));
 
@@ -114,6 +116,8 @@ TEST(ForwardSimulation, TamperedTorqueDriftsAndIsTimed) {
   std::cout << formatSummary(r);
   ASSERT_TRUE(r.succeeded()) << r.failure;
   EXPECT_GT(r.driftMax[1], 0.0175);
+  EXPECT_NEAR(r.balanceResidualMax[1], 0.05 * kOptimalForce, 1e-9);  // the tamper, in N·m
+  EXPECT_LT(r.balanceResidualMax[0], 1e-9);
   EXPECT_FALSE(std::isnan(r.driftTimeExceeding[1]));
   EXPECT_GT(r.driftTimeExceeding[1], 0.0);
 }
