@@ -143,9 +143,10 @@ void addInverseCommand(CLI::App& app) {
   addInverseProblemOptions(cmd, o->problem);
   cmd->add_option("--output", o->output, "Solution table (.sto)")->required();
   cmd->add_option("--outputs", o->outputs, "Table of derived quantities (.sto)");
-  cmd->add_option("--verify", o->verify,
-                  "After solving, verify by forward integration and write this report (.json)");
-  addForwardOptions(cmd, o->forward);
+  CLI::Option* verify =
+      cmd->add_option("--verify", o->verify,
+                      "After solving, verify by forward integration and write this report (.json)");
+  addForwardOptions(cmd, o->forward, verify);
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runInverse(*o)); });
 }

@@ -31,20 +31,27 @@ bool parseGains(const std::string& text, double& kp, double& kd) {
 
 }  // namespace
 
-void addForwardOptions(CLI::App* cmd, ForwardCliOptions& o) {
-  cmd->add_flag("--forward", o.forward,
-                "Also simulate the full multibody forward dynamics driven by the solution's "
-                "controls (CVODES) and report each coordinate's drift (needs a verify report)");
-  cmd->add_option("--track-gains", o.trackGains,
-                  "KP,KD: add PD tracking forces KP·(q_ref − q) + KD·(u_ref − u) on every "
-                  "balanced coordinate (N·m/rad, N·m·s/rad; N/m, N·s/m) and report them "
-                  "(implies --forward)")
-      ->check([](const std::string& text) {
-        double kp, kd;
-        return parseGains(text, kp, kd)
-                   ? std::string()
-                   : "expected two non-negative numbers KP,KD (e.g. 1000,100), got '" + text + "'";
-      });
+void addForwardOptions(CLI::App* cmd, ForwardCliOptions& o, CLI::Option* needs) {
+  CLI::Option* flag =
+      cmd->add_flag("--forward", o.forward,
+                    "Also simulate the full multibody forward dynamics driven by the solution's "
+                    "controls (CVODES) and report each coordinate's drift (needs a verify report)");
+  CLI::Option* gains =
+      cmd->add_option("--track-gains", o.trackGains,
+                      "KP,KD: add PD tracking forces KP·(q_ref − q) + KD·(u_ref − u) on every "
+                      "balanced coordinate (N·m/rad, N·m·s/rad; N/m, N·s/m) and report them "
+                      "(implies --forward)")
+          ->check([](const std::string& text) {
+            double kp, kd;
+            return parseGains(text, kp, kd)
+                       ? std::string()
+                       : "expected two non-negative numbers KP,KD (e.g. 1000,100), got '" + text +
+                             "'";
+          });
+  if (needs != nullptr) {
+    flag->needs(needs);
+    gains->needs(needs);
+  }
 }
 
 int runVerification(const InverseCase& c, const Eigen::MatrixXd& trajectory,

@@ -9,7 +9,8 @@
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace musco {
 struct InverseCase;
@@ -22,8 +23,8 @@ struct ForwardCliOptions {
   std::string trackGains;  ///< "KP,KD" (implies forward)
 };
 
-/// --forward and --track-gains KP,KD on `cmd`.
-void addForwardOptions(CLI::App* cmd, ForwardCliOptions& options);
+/// --forward and --track-gains KP,KD on `cmd`; with `needs`, both require that option.
+void addForwardOptions(CLI::App* cmd, ForwardCliOptions& options, CLI::Option* needs = nullptr);
 
 /// Returns kSuccess when the verdict passes, kFailed (with the failures on stderr) otherwise.
 int runVerification(const InverseCase& inverseCase, const Eigen::MatrixXd& trajectory,

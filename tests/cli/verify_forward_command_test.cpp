@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -74,6 +75,12 @@ TEST(VerifyForwardCommand, BadGainsAreACommandLineError) {
                dir.file("none.sto") + " --output " + dir.file("r.json") + " --track-gains 1000");
   EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
   EXPECT_NE(run.err.find("KP,KD"), std::string::npos) << run.err;
+  // Without --verify, `inverse --forward` would do nothing: refused.
+  const MuscoRun run2 = runMusco("inverse " + sourcePath("examples/gait10dof18musc_inverse.toml") +
+                                 " --output " + dir.file("sol.sto") + " --forward");
+  EXPECT_EQ(run2.exitCode, 2) << run2.out << run2.err;
+  EXPECT_NE(run2.err.find("--verify"), std::string::npos) << run2.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("sol.sto")));
 }
 
 }  // namespace
