@@ -96,10 +96,7 @@ class ForwardOde final : public ExplicitOdeSystem {
     for (size_t m = 0; m < muscles.size(); ++m) {
       const DeGrooteFregly2016Muscle& muscle = muscles[m];
       const int g = c_.muscleIndices[m];
-      const double lMT = lengths_[g], vMT = speeds_[g];
-      const double e = grid_.interpolateControl(excitation_[m], t);
-      const int ia = activationIndex_[m], ix = tendonIndex_[m];
-      const double a = ia >= 0 ? y[ia] : e;
+      const auto [lMT, vMT, e, a, ia, ix] = musclePoint(int(m), t, y, lengths_, speeds_);
       if (ia >= 0) ydot[ia] = muscle.getActivationDynamics().calcDerivative(e, a);
       double force;
       if (ix >= 0) {
@@ -156,10 +153,7 @@ class ForwardOde final : public ExplicitOdeSystem {
     for (size_t m = 0; m < muscles.size(); ++m) {
       const DeGrooteFregly2016Muscle& muscle = muscles[m];
       const int g = c_.muscleIndices[m];
-      const double lMT = baseLengths_[g], vMT = baseSpeeds_[g];
-      const double e = grid_.interpolateControl(excitation_[m], t);
-      const int ia = activationIndex_[m], ix = tendonIndex_[m];
-      const double a = ia >= 0 ? y[ia] : e;
+      const auto [lMT, vMT, e, a, ia, ix] = musclePoint(int(m), t, y, baseLengths_, baseSpeeds_);
       for (int k = 0; k < E_; ++k) arm[k] = arms_(dynamics_.independentCoordinates()[k], g);
       const Eigen::VectorXd response = dynamics_.solveMass(arm);  // ∂u̇_I/∂F_T,m
       if (ia >= 0) {
@@ -198,6 +192,19 @@ class ForwardOde final : public ExplicitOdeSystem {
   mutable long fdEvaluations_ = 0;
   mutable bool keepMomentArms_ = false;
   mutable Eigen::VectorXd baseLengths_, baseSpeeds_;
+
+  struct MusclePoint {
+    double lMT, vMT, excitation, activation;
+    int activationIndex, tendonIndex;  ///< in y, −1: none
+  };
+  /// Muscle m's inputs at (t, y) with these path lengths and speeds (all model muscles).
+  MusclePoint musclePoint(int m, double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+                          const Eigen::VectorXd& lengths, const Eigen::VectorXd& speeds) const {
+    const int g = c_.muscleIndices[m];
+    const double e = grid_.interpolateControl(excitation_[m], t);
+    const int ia = activationIndex_[m];
+    return {lengths[g], speeds[g], e, ia >= 0 ? y[ia] : e, ia, tendonIndex_[m]};
+  }
 
   /// Forward-difference increment √ε·max(|y_j|, 1).
   static double step(double yj) {
