@@ -4,8 +4,8 @@
 //   min_x J(x)  s.t.  g_L ≤ g(x) ≤ g_U,  x_L ≤ x ≤ x_U
 // with J, ∇J, g, ∂g/∂x and the lower triangle of σ∇²J + Σ λ_r ∇²g_r from Transcription.
 // Ipopt 3.11.9, C++ TNLP API only (libSimTKmath exports Ipopt's C names, platform.md trap 2);
-// MUMPS is the only linear solver (trap 4). mumps_pivot_order 0 (AMD) and mumps_mem_percent 10
-// measured ~25 % faster here (platform.md "Cost figures").
+// MUMPS is the only linear solver (trap 4). mumps_mem_percent 10 measured ~25 % faster here
+// (platform.md "Cost figures"); the pivot order is chosen by NLP size (IpoptOptions).
 #include <Eigen/Core>
 #include <string>
 #include <utility>
@@ -17,12 +17,16 @@
 namespace musco {
 
 struct IpoptOptions {
-  double tolerance = 1e-3;                     // tol (MocoInverse default)
-  double constraintTolerance = 1e-3;           // constr_viol_tol
-  int maxIterations = 3000;                    // max_iter
-  int printLevel = 0;                          // Ipopt's own output, 0..12
-  bool progress = true;                        // one stderr line per iteration (musco::progress)
-  int mumpsPivotOrder = 0;                     // mumps_pivot_order (0 = AMD)
+  double tolerance = 1e-3;            // tol (MocoInverse default)
+  double constraintTolerance = 1e-3;  // constr_viol_tol
+  int maxIterations = 3000;           // max_iter
+  int printLevel = 0;                 // Ipopt's own output, 0..12
+  bool progress = true;               // one stderr line per iteration (musco::progress)
+  /// mumps_pivot_order; kAutomaticPivotOrder = AMD (0) below kMetisFromVariables variables,
+  /// METIS (5) from there on. Measured on the three benchmark cases (ipopt_solver.cpp).
+  int mumpsPivotOrder = kAutomaticPivotOrder;
+  static constexpr int kAutomaticPivotOrder = -1;
+  static constexpr int kMetisFromVariables = 6000;
   int mumpsMemPercent = 10;                    // mumps_mem_percent
   std::string hessianApproximation = "exact";  // or "limited-memory"
   /// Anything else, passed through as Ipopt options (never linear_solver: only MUMPS exists).
