@@ -35,7 +35,7 @@ void addForwardOptions(CLI::App* cmd, ForwardCliOptions& o, CLI::Option* needs) 
   CLI::Option* flag =
       cmd->add_flag("--forward", o.forward,
                     "Also simulate the full multibody forward dynamics driven by the solution's "
-                    "controls (CVODES) and report each coordinate's drift (needs a verify report)");
+                    "controls (CVODES) and add each coordinate's drift to the verification report");
   CLI::Option* gains =
       cmd->add_option("--track-gains", o.trackGains,
                       "KP,KD: add PD tracking forces KP·(q_ref − q) + KD·(u_ref − u) on every "
