@@ -201,7 +201,9 @@ OpenSimIpoptSolver::OpenSimIpoptSolver(const OpenSimIpoptOptions& options)
   require(o->SetNumericValue("obj_scaling_factor", 1.0), "obj_scaling_factor");
   require(o->SetNumericValue("nlp_scaling_max_gradient", 1.0), "nlp_scaling_max_gradient");
   require(o->SetIntegerValue("print_level", options.printLevel), "print_level");
-  const Ipopt::ApplicationReturnStatus init = impl_->app->Initialize();
+  // "": never read an ipopt.opt from the working directory (it would override OpenSim's
+  // settings).
+  const Ipopt::ApplicationReturnStatus init = impl_->app->Initialize(std::string());
   if (init != Ipopt::Solve_Succeeded)
     throw Error(fmt::format("Ipopt failed to initialise ({})", statusText(init)));
 }

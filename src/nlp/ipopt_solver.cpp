@@ -111,7 +111,9 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
 
   SolveResult result;
   result.x = guess;
-  const Ipopt::ApplicationReturnStatus init = app->Initialize();
+  // "": never read an ipopt.opt from the working directory, which would silently override
+  // these settings.
+  const Ipopt::ApplicationReturnStatus init = app->Initialize(std::string());
   if (init != Ipopt::Solve_Succeeded)
     throw Error(fmt::format("Ipopt failed to initialise ({})", translate(init).second));
 

@@ -165,3 +165,22 @@ TEST(InverseCommand, InfeasibleProblemNamesTheCoordinates) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+// Ipopt reads ./ipopt.opt by default; musco must not let a stray file change a solve.
+TEST(InverseCommand, IgnoresAnIpoptOptionsFileInTheWorkingDirectory) {
+  test::TempDir dir;
+  dir.write("ipopt.opt", "max_iter 1\n");
+  const std::string command = "cd \"" + dir.path().string() + "\" && \"" + MUSCO_EXE +
+                              "\" inverse " + test::sourcePath("examples/rajagopal18_inverse.toml") +
+                              " --output sol.sto --quiet > out.txt 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string out = test::slurp(dir.file("out.txt"));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out;
+  EXPECT_NE(out.find("Solve_Succeeded"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace musco
