@@ -46,32 +46,32 @@ void TendonEquilibriumFunction::calc(const PointContext& ctx, const double* z,
   }
 }
 
+void TendonEquilibriumFunction::calcPartials(const PointContext& ctx, const double* z,
+                                             const Row& row, Eigen::Vector3d& gradient,
+                                             Eigen::Matrix3d& hessian) const {
+  double residual;
+  row.muscle->calcEquilibriumResidualWithPartials(
+      data_.muscleLengths(ctx.grid, row.muscleIndex), data_.muscleSpeeds(ctx.grid, row.muscleIndex),
+      z[row.cols[0]], z[row.cols[1]], z[row.cols[2]], residual, gradient, hessian);
+}
+
 void TendonEquilibriumFunction::calcJacobian(const PointContext& ctx, const double* z,
                                              double* jacobian) const {
-  double residual;
   Eigen::Vector3d gradient;
   Eigen::Matrix3d hessian;
   for (size_t r = 0; r < rows_.size(); ++r) {
-    const Row& row = rows_[r];
-    row.muscle->calcEquilibriumResidualWithPartials(data_.muscleLengths(ctx.grid, row.muscleIndex),
-                                                    data_.muscleSpeeds(ctx.grid, row.muscleIndex),
-                                                    z[row.cols[0]], z[row.cols[1]], z[row.cols[2]],
-                                                    residual, gradient, hessian);
-    for (int i = 0; i < 3; ++i) jacobian[3 * r + i] = row.scale * gradient[i];
+    calcPartials(ctx, z, rows_[r], gradient, hessian);
+    for (int i = 0; i < 3; ++i) jacobian[3 * r + i] = rows_[r].scale * gradient[i];
   }
 }
 
 void TendonEquilibriumFunction::calcHessian(const PointContext& ctx, const double* z,
                                             const double* weights, double* out) const {
-  double residual;
   Eigen::Vector3d gradient;
   Eigen::Matrix3d hessian;
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    row.muscle->calcEquilibriumResidualWithPartials(data_.muscleLengths(ctx.grid, row.muscleIndex),
-                                                    data_.muscleSpeeds(ctx.grid, row.muscleIndex),
-                                                    z[row.cols[0]], z[row.cols[1]], z[row.cols[2]],
-                                                    residual, gradient, hessian);
+    calcPartials(ctx, z, row, gradient, hessian);
     double* block = out + 6 * r;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j <= i; ++j)

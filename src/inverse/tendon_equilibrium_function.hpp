@@ -35,6 +35,9 @@ class TendonEquilibriumFunction : public OcpFunction {
     int cols[3];        // a, F̃T, ζ
     int hessian[3][3];  // position of (i, j) in this row's 6 lower-triangle entries
   };
+  void calcPartials(const PointContext& ctx, const double* z, const Row& row,
+                    Eigen::Vector3d& gradient, Eigen::Matrix3d& hessian) const;
+
   std::vector<Row> rows_;
   const MuscleRedundancyData& data_;
 };

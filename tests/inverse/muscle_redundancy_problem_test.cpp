@@ -29,6 +29,8 @@ TEST(MuscleRedundancyProblem, FunctionsHaveExactDerivativesAndDeclaredSparsity) 
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> unit(0.05, 0.95), wide(-2, 2);
   const MuscleLayout& layout = problem.getLayout();
+  // Dynamics, force balance, tendon equilibrium, three costs, the initial-activation link.
+  ASSERT_EQ(problem.getOcp().functions().size(), 7u);
   for (const OcpFunction* f : problem.getOcp().functions()) {
     for (int trial = 0; trial < 4; ++trial) {
       std::vector<double> z(f->numInputs()), w(f->numOutputs());
