@@ -22,7 +22,7 @@ namespace {
 
 struct InverseCommandOptions {
   InverseProblemOptions problem;
-  std::string output, outputs, verify;
+  std::string output, outputs, verify, plots;
   ForwardCliOptions forward;
   bool quiet = false;
 };
@@ -129,7 +129,8 @@ int runInverse(InverseCommandOptions& o) {
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }
-  if (!o.verify.empty()) return runVerification(c, solution.trajectory, o.verify, o.forward);
+  if (!o.verify.empty())
+    return runVerification(c, solution.trajectory, o.verify, o.forward, o.plots);
   return kSuccess;
 }
 
@@ -147,6 +148,7 @@ void addInverseCommand(CLI::App& app) {
       cmd->add_option("--verify", o->verify,
                       "After solving, verify by forward integration and write this report (.json)");
   addForwardOptions(cmd, o->forward, verify);
+  addPlotsOption(cmd, o->plots, verify);
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runInverse(*o)); });
 }

@@ -5,12 +5,14 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "cli/command_registry.hpp"
 #include "common/log.hpp"
 #include "inverse/inverse_pipeline.hpp"
 #include "io/atomic_file.hpp"
 #include "verify/forward_simulation.hpp"
+#include "verify/verify_plots.hpp"
 #include "verify/verify_report.hpp"
 
 namespace musco::cli {
@@ -54,14 +56,26 @@ void addForwardOptions(CLI::App* cmd, ForwardCliOptions& o, CLI::Option* needs) 
   }
 }
 
+void addPlotsOption(CLI::App* cmd, std::string& plotsDir, CLI::Option* needs) {
+  CLI::Option* option = cmd->add_option(
+      "--plots", plotsDir,
+      "Folder (created if missing) for SVG figures: activation_<muscle>.svg and "
+      "tendon_force_<muscle>.svg (solution vs CVODES and IDAS replays), and drift.svg with "
+      "--forward");
+  if (needs != nullptr) option->needs(needs);
+}
+
 int runVerification(const InverseCase& c, const Eigen::MatrixXd& trajectory,
-                    const std::string& jsonPath, const ForwardCliOptions& forward) {
+                    const std::string& jsonPath, const ForwardCliOptions& forward,
+                    const std::string& plotsDir) {
+  if (!plotsDir.empty()) createPlotDirectory(plotsDir);
   progress("verifying: CVODES and IDAS replay of {} muscles", c.problem->getMuscles().size());
   const VerifyReport report = verifySolution(*c.problem, trajectory, c.transcriptionOptions);
   std::string json = toJson(report);
   std::string forwardSummary;
   bool forwardFailed = false;
   std::string forwardFailure;
+  std::optional<ForwardReport> forwardReport;
   if (forward.forward || !forward.trackGains.empty()) {
     ForwardOptions options;
     if (!forward.trackGains.empty()) {
@@ -77,14 +91,22 @@ int runVerification(const InverseCase& c, const Eigen::MatrixXd& trajectory,
     forwardSummary = formatSummary(fr);
     forwardFailed = !fr.succeeded();
     forwardFailure = fr.failure;
+    forwardReport = fr;
   }
   writeFileAtomically(jsonPath, json + "\n");
+  size_t plotCount = 0;
+  if (!plotsDir.empty()) {
+    progress("verifying: writing SVG plots to {}", plotsDir);
+    plotCount =
+        writeVerifyPlots(plotsDir, report, forwardReport ? &*forwardReport : nullptr).size();
+  }
   fmt::print("{}", formatSummary(report));
   fmt::print("{}", forwardSummary);
   if (forwardFailed)
     fmt::print(stderr, "warning: the forward simulation did not reach the end: {}\n",
                forwardFailure);
   fmt::print("verification: {} (report: {})\n", report.pass ? "pass" : "FAIL", jsonPath);
+  if (!plotsDir.empty()) fmt::print("plots: {} SVG files in {}\n", plotCount, plotsDir);
   if (report.pass) return kSuccess;
   for (const std::string& failure : report.failures) fmt::print(stderr, "error: {}\n", failure);
   return kFailed;

@@ -20,7 +20,7 @@ namespace {
 
 struct VerifyCommandOptions {
   InverseProblemOptions problem;
-  std::string solution, output;
+  std::string solution, output, plots;
   ForwardCliOptions forward;
   bool quiet = false;
 };
@@ -31,7 +31,7 @@ int runVerify(VerifyCommandOptions& o) {
   const auto inverseCase = prepareInverse(o.problem.inverse);
   const Table solution = readTable(o.solution);
   const Eigen::MatrixXd trajectory = readSolutionTrajectory(*inverseCase, solution);
-  return runVerification(*inverseCase, trajectory, o.output, o.forward);
+  return runVerification(*inverseCase, trajectory, o.output, o.forward, o.plots);
 }
 
 void addVerifyCommand(CLI::App& app) {
@@ -45,6 +45,7 @@ void addVerifyCommand(CLI::App& app) {
   addInverseProblemOptions(cmd, o->problem);
   cmd->add_option("--output", o->output, "Verification report (.json)")->required();
   addForwardOptions(cmd, o->forward);
+  addPlotsOption(cmd, o->plots);
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runVerify(*o)); });
 }
