@@ -97,6 +97,10 @@ PathGeometry::Workspace PathGeometry::makeWorkspace() const {
   ws.codes.reserve(wraps_.size());
   ws.jacobianA.resize(3, numCoordinates_);
   ws.jacobianB.resize(3, numCoordinates_);
+  ws.jacobians.resize(ws.path.capacity(), Eigen::Matrix3Xd(3, numCoordinates_));
+  ws.hasJacobian.reserve(ws.path.capacity());
+  ws.qdot.resize(numCoordinates_);
+  ws.tau.resize(numCoordinates_);
   return ws;
 }
 
@@ -166,7 +170,19 @@ double PathGeometry::calcLength(const BodyKinematics& kin, Workspace& ws) const 
     ws.path.push_back(e);
   }
   applyWrapObjects(kin, ws);
+  ws.hasJacobian.assign(ws.path.size(), 0);
+  if (ws.jacobians.size() < ws.path.size()) ws.jacobians.resize(ws.path.size());
   return pathLength(ws);
+}
+
+const Eigen::Matrix3Xd& PathGeometry::entryJacobian(const BodyKinematics& kin, Workspace& ws,
+                                                    size_t i) const {
+  MUSCO_ASSERT(ws.hasJacobian.size() == ws.path.size());  // calcLength first
+  if (!ws.hasJacobian[i]) {
+    ws.jacobians[i] = kin.stationJacobian(ws.path[i].body, ws.path[i].local);
+    ws.hasJacobian[i] = 1;
+  }
+  return ws.jacobians[i];
 }
 
 void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) const {
@@ -274,10 +290,12 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
 
 double PathGeometry::calcLengtheningSpeed(const BodyKinematics& kin, Workspace& ws) const {
   const int n = numCoordinates_;
-  Eigen::VectorXd qdot(n);
+  Eigen::VectorXd& qdot = ws.qdot;
+  qdot.resize(n);
   for (int k = 0; k < n; ++k) qdot[k] = kin.coordinateSpeed(k);
-  auto velocity = [&](const Entry& e) -> Vector3d {
-    Vector3d v = kin.stationJacobian(e.body, e.local) * qdot;
+  auto velocity = [&](size_t i) -> Vector3d {
+    const Entry& e = ws.path[i];
+    Vector3d v = entryJacobian(kin, ws, i) * qdot;
     if (e.point >= 0) {
       const Point& p = points_[e.point];
       if (p.type == PathPointSpec::Type::Moving && p.coordinate >= 0)
@@ -287,9 +305,9 @@ double PathGeometry::calcLengtheningSpeed(const BodyKinematics& kin, Workspace& 
   };
   double speed = 0.0;
   if (ws.path.empty()) return speed;
-  Vector3d va = velocity(ws.path[0]);
+  Vector3d va = velocity(0);
   for (size_t i = 0; i + 1 < ws.path.size(); ++i) {
-    const Vector3d vb = velocity(ws.path[i + 1]);
+    const Vector3d vb = velocity(i + 1);
     const Vector3d d = reportedGround(ws, ws.path[i]) - reportedGround(ws, ws.path[i + 1]);
     const double dist = d.norm();
     if (dist < 2.2e-16)
@@ -314,9 +332,7 @@ void PathGeometry::calcUnitTensionForce(const BodyKinematics& kin, Workspace& ws
     const double dist = d.norm();
     const Vector3d e = dist < 1.8e-14 ? Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())
                                       : Vector3d(d / dist);
-    ws.jacobianA = kin.stationJacobian(a.body, a.local);
-    ws.jacobianB = kin.stationJacobian(b.body, b.local);
-    tau.noalias() += (ws.jacobianA - ws.jacobianB).transpose() * e;
+    tau.noalias() += (entryJacobian(kin, ws, i) - entryJacobian(kin, ws, i + 1)).transpose() * e;
     if (a.point >= 0) {
       const Point& p = points_[a.point];
       if (p.type == PathPointSpec::Type::Moving && p.coordinate >= 0)
@@ -333,7 +349,8 @@ void PathGeometry::calcUnitTensionForce(const BodyKinematics& kin, Workspace& ws
 void PathGeometry::calcMomentArms(const BodyKinematics& kin, Workspace& ws,
                                   Eigen::Ref<Eigen::VectorXd> r,
                                   const Eigen::MatrixXd* coupling) const {
-  Eigen::VectorXd tau(numCoordinates_);
+  Eigen::VectorXd& tau = ws.tau;
+  tau.resize(numCoordinates_);
   calcUnitTensionForce(kin, ws, tau);
   if (coupling) {
     r.noalias() = coupling->transpose() * tau;

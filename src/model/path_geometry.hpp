@@ -58,6 +58,11 @@ class PathGeometry {
     std::vector<Eigen::Vector3d> reportedGround;
     std::vector<char> reported;
     Eigen::Matrix3Xd jacobianA, jacobianB;
+    /// Per entry of `path`: its station Jacobian, once computed since calcLength (the same
+    /// BodyKinematics::stationJacobian call serves L̇ and τ).
+    std::vector<Eigen::Matrix3Xd> jacobians;
+    std::vector<char> hasJacobian;
+    Eigen::VectorXd qdot, tau;
   };
 
   /// `model` supplies wrap objects and coordinate ranges; `name` names the muscle in messages.
@@ -104,6 +109,8 @@ class PathGeometry {
   const Eigen::Vector3d& reportedGround(Workspace& ws, const Entry& e) const;
   double pathLength(Workspace& ws) const;
   bool sameWrapObject(const Entry& a, const Entry& b) const;
+  /// The station Jacobian of ws.path[i], computed on first use after calcLength.
+  const Eigen::Matrix3Xd& entryJacobian(const BodyKinematics& kin, Workspace& ws, size_t i) const;
 
   std::string name_;
   std::string file_;
