@@ -43,7 +43,10 @@ struct StaticOptimizationOptions {
   double convergenceTolerance = 1e-4;  ///< OpenSimIpopt: optimizer_convergence_criterion
   int maxIterations = 100;             ///< OpenSimIpopt: optimizer_max_iterations
   bool useMusclePhysiology = true;
-  int threads = 0;  ///< ≤ 0: the hardware threads
+  /// ≤ 0: the hardware threads. Default 1: with 2 threads, frames of the gait10dof18musc
+  /// reference occasionally came out wrong (a race in shared model evaluation, not yet found;
+  /// suspected in Simbody's FunctionBased mobilizers or the GCVSPL evaluator).
+  int threads = 1;
 };
 
 struct StaticOptimizationResult {
