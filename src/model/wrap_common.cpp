@@ -94,5 +94,27 @@ bool intersectSegmentPlane(const Eigen::Vector3d& pt1, const Eigen::Vector3d& pt
   return true;
 }
 
+void selectShortestPair(const Eigen::Vector3d& c1, const Eigen::Vector3d& c2,
+                        const Eigen::Vector3d& r1a, const Eigen::Vector3d& r1b,
+                        const Eigen::Vector3d& r2a, const Eigen::Vector3d& r2b, Eigen::Vector3d& r1,
+                        Eigen::Vector3d& r2) {
+  const Eigen::Vector3d u1a = unitOrZero(r1a - c1), u1b = unitOrZero(r1b - c1);
+  const Eigen::Vector3d u2a = unitOrZero(r2a - c2), u2b = unitOrZero(r2b - c2);
+  const double daa = u1a.dot(u2a), dab = u1a.dot(u2b), dba = u1b.dot(u2a), dbb = u1b.dot(u2b);
+  if (daa > dab && daa > dba && daa > dbb) {
+    r1 = r1a;
+    r2 = r2a;
+  } else if (dab > dba && dab > dbb) {
+    r1 = r1a;
+    r2 = r2b;
+  } else if (dba > dbb) {
+    r1 = r1b;
+    r2 = r2a;
+  } else {
+    r1 = r1b;
+    r2 = r2b;
+  }
+}
+
 }  // namespace wrapmath
 }  // namespace musco

@@ -64,5 +64,13 @@ Eigen::Vector3d closestPointOnLine(const Eigen::Vector3d& pt, const Eigen::Vecto
 bool intersectSegmentPlane(const Eigen::Vector3d& pt1, const Eigen::Vector3d& pt2,
                            const Eigen::Vector3d& n, double d, Eigen::Vector3d& inter);
 
+/// The unconstrained tangent-point pair of WrapCylinder step 5 and WrapSphere step 3: the pair
+/// (r1, r2) among (r1a|r1b, r2a|r2b) whose directions from the centres c1, c2 have the largest
+/// dot product (ties resolved in OpenSim's order: aa, ab, ba, bb).
+void selectShortestPair(const Eigen::Vector3d& c1, const Eigen::Vector3d& c2,
+                        const Eigen::Vector3d& r1a, const Eigen::Vector3d& r1b,
+                        const Eigen::Vector3d& r2a, const Eigen::Vector3d& r2b, Eigen::Vector3d& r1,
+                        Eigen::Vector3d& r2);
+
 }  // namespace wrapmath
 }  // namespace musco

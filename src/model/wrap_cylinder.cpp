@@ -116,22 +116,7 @@ WrapResult wrapCylinder(const Vector3d& P1, const Vector3d& P2, double radius, d
   bool far = false, longWrap = false;
   if (!constrained) {
     // 5. Shortest pair.
-    const Vector3d u1a = unitOrZero(r1a - a1), u1b = unitOrZero(r1b - a1);
-    const Vector3d u2a = unitOrZero(r2a - a2), u2b = unitOrZero(r2b - a2);
-    const double daa = u1a.dot(u2a), dab = u1a.dot(u2b), dba = u1b.dot(u2a), dbb = u1b.dot(u2b);
-    if (daa > dab && daa > dba && daa > dbb) {
-      r1 = r1a;
-      r2 = r2a;
-    } else if (dab > dba && dab > dbb) {
-      r1 = r1a;
-      r2 = r2b;
-    } else if (dba > dbb) {
-      r1 = r1b;
-      r2 = r2a;
-    } else {
-      r1 = r1b;
-      r2 = r2b;
-    }
+    wrapmath::selectShortestPair(a1, a2, r1a, r1b, r2a, r2b, r1, r2);
   } else {
     // 6. Code with a quadrant.
     if (quadrant.onActiveSide(P1) || quadrant.onActiveSide(P2)) {

@@ -51,24 +51,7 @@ WrapResult wrapSphere(const Vector3d& P1, const Vector3d& P2, double radius,
   candidates(P2, r2a, r2b);
 
   Vector3d r1, r2;
-  {
-    const Vector3d u1a = unitOrZero(r1a), u1b = unitOrZero(r1b);
-    const Vector3d u2a = unitOrZero(r2a), u2b = unitOrZero(r2b);
-    const double daa = u1a.dot(u2a), dab = u1a.dot(u2b), dba = u1b.dot(u2a), dbb = u1b.dot(u2b);
-    if (daa > dab && daa > dba && daa > dbb) {
-      r1 = r1a;
-      r2 = r2a;
-    } else if (dab > dba && dab > dbb) {
-      r1 = r1a;
-      r2 = r2b;
-    } else if (dba > dbb) {
-      r1 = r1b;
-      r2 = r2a;
-    } else {
-      r1 = r1b;
-      r2 = r2b;
-    }
-  }
+  wrapmath::selectShortestPair(Vector3d::Zero(), Vector3d::Zero(), r1a, r1b, r2a, r2b, r1, r2);
 
   bool far = false;
   if (quadrant.constrained) {
