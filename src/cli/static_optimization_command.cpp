@@ -3,7 +3,7 @@
 // muscle activations and actuator controls subject to the equations of motion of every
 // unconstrained coordinate. Writes PREFIX_activation.sto and PREFIX_force.sto with OpenSim's
 // column names and prints the worst moment-balance residual. --solver exact (default) solves
-// each frame exactly; --solver opensim-ipopt reproduces OpenSim's early-stopped Ipopt.
+// each frame exactly; --solver opensim-ipopt runs OpenSim's own early-stopped optimizer.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -185,10 +185,10 @@ void addStaticOptimizationCommand(CLI::App& app) {
       ->default_val("on");
   c->add_option("--solver", o->solver,
                 "exact (default): the true optimum of each frame (to 1e-10), ~0.3 ms per frame, "
-                "independent of solver settings. opensim-ipopt: Ipopt with OpenSim's settings "
-                "(tolerance 1e-4, L-BFGS, start x = 0), which stops short of the optimum as "
-                "OpenSim does (muscles near their lower bound stay a few 1e-3 above it): closer "
-                "to OpenSim's forces, ~20 ms per frame, solves one at a time")
+                "independent of solver settings. opensim-ipopt: OpenSim's own optimizer "
+                "(SimTK::Optimizer InteriorPoint, tolerance 1e-4, L-BFGS, start x = 0), which "
+                "stops short of the optimum as OpenSim does: reproduces most of OpenSim's "
+                "frames, ~10 ms per frame, solves one at a time")
       ->default_val("exact");
   c->add_option("--convergence-tolerance", o->convergenceTolerance,
                 "opensim-ipopt: OpenSim's optimizer_convergence_criterion")

@@ -1,12 +1,12 @@
 #include "inverse/so_ipopt_solver.hpp"
 
+#include <SimTKmath.h>
+#include <dlfcn.h>
 #include <fmt/format.h>
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 
@@ -16,162 +16,97 @@
 namespace musco {
 namespace {
 
-// Debian's sequential MUMPS keeps module-level state (dmumps_load.F): two solves at once abort
-// ("PB allocation in DMUMPS_LOAD_INIT"). Ipopt runs one frame at a time; the rest of a frame
-// (inverse dynamics, geometry, F̂, A) stays parallel.
-std::mutex& mumpsMutex() {
+// One solve at a time across threads: nothing documents SimTKmath's bundled Ipopt as
+// reentrant, and this mode is for agreement with OpenSim, not speed (the rest of a frame —
+// inverse dynamics, geometry, F̂, A — stays parallel).
+std::mutex& solveMutex() {
   static std::mutex m;
   return m;
 }
 
-// Ipopt's nlp_lower/upper_bound_inf: bounds beyond ±1e19 are absent.
-constexpr double kInfiniteBound = 2e19;
-
-const char* statusText(Ipopt::ApplicationReturnStatus status) {
-  switch (status) {
-    case Ipopt::Solve_Succeeded:
-      return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level:
-      return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected:
-      return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small:
-      return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates:
-      return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop:
-      return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found:
-      return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded:
-      return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed:
-      return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation:
-      return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded:
-      return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom:
-      return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition:
-      return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option:
-      return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected:
-      return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception:
-      return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown:
-      return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory:
-      return "Insufficient_Memory";
-    case Ipopt::Internal_Error:
-      return "Internal_Error";
-  }
-  return "unknown Ipopt status";
+// libSimTKmath calls its bundled Ipopt through the exported C names (CreateIpoptProblem,
+// IpoptSolve, …), which Debian's libipopt (used by musco_nlp through its C++ API) exports too:
+// whichever library the loader sees first answers the call (platform.md trap 2). Only
+// SimTKmath's own copy is OpenSim's optimizer, so refuse to run with the other one.
+void requireSimTKIpopt() {
+  static const std::string failure = [] {
+    void* symbol = dlsym(RTLD_DEFAULT, "IpoptSolve");
+    Dl_info info{};
+    if (!symbol || !dladdr(symbol, &info) || !info.dli_fname)
+      return std::string("cannot locate the IpoptSolve symbol");
+    if (!std::strstr(info.dli_fname, "SimTKmath"))
+      return fmt::format(
+          "IpoptSolve resolves to {} instead of libSimTKmath's bundled Ipopt (link SimTKmath "
+          "before libipopt)",
+          info.dli_fname);
+    return std::string();
+  }();
+  if (!failure.empty()) throw Error("static optimization (opensim-ipopt): " + failure);
 }
 
-void require(bool accepted, const char* name) {
-  if (!accepted) throw Error(fmt::format("Ipopt rejected option '{}'", name));
-}
-
-// min Σ|x|^p s.t. A x − b = 0, l ≤ x ≤ u; dense constant Jacobian, no Hessian (L-BFGS).
-class EffortTnlp : public Ipopt::TNLP {
+// OpenSim's StaticOptimizationTarget with its linear constraints A x − b = 0 (constant
+// Jacobian A) and the analytic gradient p|x|^{p−1} sgn(x).
+class EffortSystem : public SimTK::OptimizerSystem {
  public:
-  EffortTnlp(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lower,
-             const Eigen::VectorXd& upper, double exponent, Eigen::VectorXd& x,
-             Eigen::VectorXd& lambda)
-      : A_(A), b_(b), lower_(lower), upper_(upper), p_(exponent), x_(x), lambda_(lambda) {}
-
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnzJacobian,
-                    Ipopt::Index& nnzHessian, IndexStyleEnum& style) override {
-    n = static_cast<Ipopt::Index>(A_.cols());
-    m = static_cast<Ipopt::Index>(A_.rows());
-    nnzJacobian = n * m;
-    nnzHessian = 0;
-    style = C_STYLE;
-    return true;
-  }
-
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m,
-                       Ipopt::Number* gl, Ipopt::Number* gu) override {
-    for (Ipopt::Index j = 0; j < n; ++j) {
-      xl[j] = std::isfinite(lower_[j]) ? lower_[j] : -kInfiniteBound;
-      xu[j] = std::isfinite(upper_[j]) ? upper_[j] : kInfiniteBound;
+  EffortSystem(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& lower,
+               const Eigen::VectorXd& upper, double exponent)
+      : SimTK::OptimizerSystem(static_cast<int>(A.cols())), A_(A), b_(b), p_(exponent) {
+    setNumEqualityConstraints(static_cast<int>(A.rows()));
+    const int n = static_cast<int>(A.cols());
+    SimTK::Vector l(n), u(n);
+    for (int j = 0; j < n; ++j) {
+      l[j] = std::isfinite(lower[j]) ? lower[j] : -SimTK::Infinity;
+      u[j] = std::isfinite(upper[j]) ? upper[j] : SimTK::Infinity;
     }
-    for (Ipopt::Index i = 0; i < m; ++i) gl[i] = gu[i] = 0.0;
-    return true;
+    setParameterLimits(l, u);
   }
 
-  bool get_starting_point(Ipopt::Index n, bool initX, Ipopt::Number* x, bool initZ, Ipopt::Number*,
-                          Ipopt::Number*, Ipopt::Index, bool initLambda, Ipopt::Number*) override {
-    if (initZ || initLambda) return false;  // cold start only, as a new SimTK::Optimizer
-    if (initX)
-      for (Ipopt::Index j = 0; j < n; ++j) x[j] = 0.0;  // OpenSim: _parameters = 0
-    return true;
-  }
-
-  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number& f) override {
+  int objectiveFunc(const SimTK::Vector& x, bool, SimTK::Real& f) const override {
     f = 0.0;
-    for (Ipopt::Index j = 0; j < n; ++j) f += calcEffort(x[j], p_);
-    return true;
+    for (int j = 0; j < x.size(); ++j) f += calcEffort(x[j], p_);
+    return 0;
   }
 
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Number* g) override {
-    for (Ipopt::Index j = 0; j < n; ++j) {
-      const double ax = std::abs(x[j]);
-      const double slope = p_ == 2.0 ? 2.0 * ax : p_ * std::pow(ax, p_ - 1.0);
-      g[j] = x[j] < 0 ? -slope : slope;
+  int gradientFunc(const SimTK::Vector& x, bool, SimTK::Vector& g) const override {
+    ++gradientCalls_;
+    for (int j = 0; j < x.size(); ++j) g[j] = calcEffortSlope(x[j]);
+    return 0;
+  }
+
+  int constraintFunc(const SimTK::Vector& x, bool, SimTK::Vector& c) const override {
+    for (int i = 0; i < A_.rows(); ++i) {
+      double s = -b_[i];
+      for (int j = 0; j < A_.cols(); ++j) s += A_(i, j) * x[j];
+      c[i] = s;
     }
-    return true;
+    return 0;
   }
 
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool, Ipopt::Index m,
-              Ipopt::Number* g) override {
-    Eigen::Map<Eigen::VectorXd>(g, m).noalias() = A_ * Eigen::Map<const Eigen::VectorXd>(x, n) - b_;
-    return true;
+  int constraintJacobian(const SimTK::Vector&, bool, SimTK::Matrix& J) const override {
+    for (int i = 0; i < A_.rows(); ++i)
+      for (int j = 0; j < A_.cols(); ++j) J(i, j) = A_(i, j);
+    return 0;
   }
 
-  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number*, bool, Ipopt::Index m, Ipopt::Index,
-                  Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
-    Ipopt::Index k = 0;
-    for (Ipopt::Index i = 0; i < m; ++i)
-      for (Ipopt::Index j = 0; j < n; ++j, ++k) {
-        if (values)
-          values[k] = A_(i, j);
-        else
-          rows[k] = i, cols[k] = j;
-      }
-    return true;
+  double calcEffortSlope(double x) const {
+    const double ax = std::abs(x);
+    const double slope = p_ == 2.0 ? 2.0 * ax : p_ * std::pow(ax, p_ - 1.0);
+    return x < 0 ? -slope : slope;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,
-                         const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-    lambda_ = -Eigen::Map<const Eigen::VectorXd>(lambda, m);
-    finalized_ = true;
-  }
-
-  bool finalized() const { return finalized_; }
+  int gradientCalls() const { return gradientCalls_; }
 
  private:
   const Eigen::MatrixXd& A_;
   const Eigen::VectorXd& b_;
-  const Eigen::VectorXd& lower_;
-  const Eigen::VectorXd& upper_;
   const double p_;
-  Eigen::VectorXd& x_;
-  Eigen::VectorXd& lambda_;
-  bool finalized_ = false;
+  mutable int gradientCalls_ = 0;
 };
 
 }  // namespace
 
 struct OpenSimIpoptSolver::Impl {
   OpenSimIpoptOptions options;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
 };
 
 OpenSimIpoptSolver::OpenSimIpoptSolver(const OpenSimIpoptOptions& options)
@@ -179,33 +114,8 @@ OpenSimIpoptSolver::OpenSimIpoptSolver(const OpenSimIpoptOptions& options)
   if (!(options.exponent > 1.0))
     throw Error(
         fmt::format("OpenSimIpoptSolver: the exponent must be > 1, got {}", options.exponent));
+  requireSimTKIpopt();
   impl_->options = options;
-  // Constructed directly, not through IpoptApplicationFactory (a C name libSimTKmath exports).
-  impl_->app = new Ipopt::IpoptApplication();
-  Ipopt::SmartPtr<Ipopt::OptionsList> o = impl_->app->Options();
-  o->SetStringValue("sb", "yes");  // no banner; absent in some builds, so not required
-  const double tol = options.convergenceTolerance, ctol = options.constraintTolerance;
-  require(o->SetNumericValue("tol", tol), "tol");
-  require(o->SetNumericValue("dual_inf_tol", tol), "dual_inf_tol");
-  require(o->SetNumericValue("compl_inf_tol", tol), "compl_inf_tol");
-  require(o->SetNumericValue("constr_viol_tol", ctol), "constr_viol_tol");
-  require(o->SetNumericValue("acceptable_tol", tol), "acceptable_tol");
-  require(o->SetNumericValue("acceptable_dual_inf_tol", tol), "acceptable_dual_inf_tol");
-  require(o->SetNumericValue("acceptable_compl_inf_tol", tol), "acceptable_compl_inf_tol");
-  require(o->SetNumericValue("acceptable_constr_viol_tol", ctol), "acceptable_constr_viol_tol");
-  require(o->SetStringValue("mu_strategy", "adaptive"), "mu_strategy");
-  require(o->SetIntegerValue("max_iter", options.maxIterations), "max_iter");
-  require(o->SetStringValue("hessian_approximation", "limited-memory"), "hessian_approximation");
-  require(o->SetIntegerValue("limited_memory_max_history", options.limitedMemoryHistory),
-          "limited_memory_max_history");
-  require(o->SetNumericValue("obj_scaling_factor", 1.0), "obj_scaling_factor");
-  require(o->SetNumericValue("nlp_scaling_max_gradient", 1.0), "nlp_scaling_max_gradient");
-  require(o->SetIntegerValue("print_level", options.printLevel), "print_level");
-  // "": never read an ipopt.opt from the working directory (it would override OpenSim's
-  // settings).
-  const Ipopt::ApplicationReturnStatus init = impl_->app->Initialize(std::string());
-  if (init != Ipopt::Solve_Succeeded)
-    throw Error(fmt::format("Ipopt failed to initialise ({})", statusText(init)));
 }
 
 OpenSimIpoptSolver::~OpenSimIpoptSolver() = default;
@@ -221,26 +131,47 @@ OpenSimIpoptStatus OpenSimIpoptSolver::solve(const Eigen::MatrixXd& A, const Eig
     if (!(lower[j] <= upper[j]))
       throw Error(
           fmt::format("OpenSimIpoptSolver: lower bound above upper bound for variable {}", j));
-  x.setZero(n);
-  lambda.setZero(E);
-  Ipopt::SmartPtr<EffortTnlp> nlp =
-      new EffortTnlp(A, b, lower, upper, impl_->options.exponent, x, lambda);
+  const OpenSimIpoptOptions& o = impl_->options;
+  const EffortSystem system(A, b, lower, upper, o.exponent);
+  SimTK::Vector parameters(static_cast<int>(n), 0.0);  // OpenSim: _parameters = 0
   OpenSimIpoptStatus result;
-  Ipopt::ApplicationReturnStatus status;
   {
-    std::lock_guard<std::mutex> lock(mumpsMutex());
+    std::lock_guard<std::mutex> lock(solveMutex());
     const auto start = std::chrono::steady_clock::now();
-    status = impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
-    if (Ipopt::IsValid(impl_->app->Statistics()))
-      result.iterations = impl_->app->Statistics()->IterationCount();
+    // A new optimizer per frame, set up line by line as StaticOptimization::record does.
+    SimTK::Optimizer optimizer(system, SimTK::InteriorPoint);
+    optimizer.setDiagnosticsLevel(o.printLevel);
+    optimizer.setConvergenceTolerance(o.convergenceTolerance);
+    optimizer.setConstraintTolerance(o.constraintTolerance);
+    optimizer.setMaxIterations(o.maxIterations);
+    optimizer.useNumericalGradient(false);
+    optimizer.useNumericalJacobian(false);
+    optimizer.setLimitedMemoryHistory(o.limitedMemoryHistory);
+    optimizer.setAdvancedBoolOption("warm_start", true);
+    optimizer.setAdvancedRealOption("obj_scaling_factor", 1);
+    optimizer.setAdvancedRealOption("nlp_scaling_max_gradient", 1);
+    try {
+      optimizer.optimize(parameters);
+      result.converged = true;
+      result.statusText = "Solve_Succeeded or Solved_To_Acceptable_Level";
+    } catch (const std::exception& e) {
+      // OpenSim records the last iterate anyway (with a warning). SimTK's message spans lines.
+      for (const char* c = e.what(); *c; ++c)
+        if (*c != '\n')
+          result.statusText += *c;
+        else if (!result.statusText.empty() && result.statusText.back() != ' ')
+          result.statusText += ' ';
+    }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-  result.converged =
-      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  result.statusText = statusText(status);
-  for (Eigen::Index j = 0; j < n; ++j)
-    result.objective += calcEffort(x[j], impl_->options.exponent);
+  x.resize(n);
+  for (Eigen::Index j = 0; j < n; ++j) x[j] = parameters[static_cast<int>(j)];
+  // Ipopt evaluates the gradient once per accepted iterate, the start included.
+  result.iterations = std::max(0, system.gradientCalls() - 1);
+  // SimTK::Optimizer keeps the multipliers to itself.
+  lambda.setConstant(E, std::numeric_limits<double>::quiet_NaN());
+  for (Eigen::Index j = 0; j < n; ++j) result.objective += calcEffort(x[j], o.exponent);
   return result;
 }
 

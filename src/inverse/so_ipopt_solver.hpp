@@ -3,20 +3,21 @@
 // §5.3 item 6), for results that match OpenSim's to its own tolerances rather than the exact
 // optimum (so_effort_solver.hpp):
 //   minimise  Σ_j |x_j|^p      subject to  A x − b = 0,   l ≤ x ≤ u          (p > 1)
-// with Ipopt (3.11.9, C++ TNLP API only: platform.md trap 2; MUMPS) set up as
-// SimTK::InteriorPointOptimizer is by OpenSim's StaticOptimization: analytic gradient
-// p|x|^{p−1} sgn(x), the constant Jacobian A, hessian_approximation limited-memory with
-// limited_memory_max_history 500, tol = dual_inf_tol = compl_inf_tol = acceptable_tol =
-// acceptable_dual_inf_tol = acceptable_compl_inf_tol = convergenceTolerance (1e-4),
-// constr_viol_tol = acceptable_constr_viol_tol = constraintTolerance (1e-4), mu_strategy
-// adaptive, max_iter 100, obj_scaling_factor 1, nlp_scaling_max_gradient 1, print_level 0, and
-// the start x = 0 (Ipopt pushes it inside the bounds). Every other option is Ipopt's default.
+// with OpenSim's optimizer itself: SimTK::Optimizer(InteriorPoint), i.e. the Ipopt bundled in
+// Debian's libSimTKmath 3.7 (dense LAPACK linear solver) — Debian's Ipopt 3.11.9 with MUMPS and
+// the same options stops at other iterates (up to 10 N from OpenSim's forces, measured). Set up
+// as StaticOptimization::record does: analytic gradient p|x|^{p−1} sgn(x), the constant
+// Jacobian A, convergence tolerance 1e-4 (Simbody copies it to tol, dual_inf_tol,
+// compl_inf_tol and the acceptable_* variants), constraint tolerance 1e-4, max 100
+// iterations, limited-memory history 500, warm_start (no effect on a new optimizer),
+// obj_scaling_factor 1, nlp_scaling_max_gradient 1, diagnostics 0, and the start x = 0 (Ipopt
+// pushes it inside the bounds). A new optimizer per solve, as OpenSim creates one per frame.
 // Ipopt stops at the first iterate within those tolerances, so the answer is near, not at, the
 // optimum; how near depends on the units of A and b (the gradient-based scaling and the stop
 // tests act on them): OpenSim's constraints are accelerations (rad/s² or m/s²).
 //
-// The multipliers returned are the λ of so_effort_solver.hpp: ∇f(x) − Aᵀλ = μ (bound
-// multipliers), i.e. minus Ipopt's constraint multipliers.
+// No multipliers: SimTK::Optimizer does not report them (λ comes back NaN; the exact solver,
+// so_effort_solver.hpp, gives them).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -40,9 +41,10 @@ struct OpenSimIpoptStatus {
   double seconds = 0.0;    ///< inside Ipopt (excludes the wait for another thread's solve)
 };
 
-/// One Ipopt application, reused frame after frame (every solve starts from scratch, as a new
-/// SimTK::Optimizer does). One per thread; Debian's sequential MUMPS is not reentrant, so the
-/// solves themselves run one at a time across threads (a process-wide mutex).
+/// OpenSim's per-frame optimizer. One per thread; the solves themselves run one at a time
+/// across threads (a process-wide mutex: the bundled Ipopt is not documented as reentrant).
+/// Construction throws musco::Error if the process resolves Ipopt's C names to another
+/// library than libSimTKmath.
 class OpenSimIpoptSolver {
  public:
   explicit OpenSimIpoptSolver(const OpenSimIpoptOptions& options = {});
@@ -51,8 +53,8 @@ class OpenSimIpoptSolver {
   OpenSimIpoptSolver& operator=(const OpenSimIpoptSolver&) = delete;
 
   /// x (resized to n) is Ipopt's last iterate (recorded even when Ipopt fails, as OpenSim
-  /// does), lambda (size E) the multipliers. Bounds may be ±∞. Throws musco::Error for
-  /// inconsistent sizes, l > u or p ≤ 1.
+  /// does), lambda (size E) NaN (no multipliers, see above). Bounds may be ±∞. Throws musco::Error
+  /// for inconsistent sizes, l > u or p ≤ 1.
   OpenSimIpoptStatus solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                            const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
                            Eigen::VectorXd& x, Eigen::VectorXd& lambda);

@@ -55,7 +55,7 @@ StaticOptimizationKinematics::StaticOptimizationKinematics(const Table& coordina
   for (std::size_t j = 0; j < read.size(); ++j)
     q_.col(read[j]) = table.data.col(static_cast<Eigen::Index>(j));
   if (!read.empty()) {
-    const SplineSet qSpline(degree, time_, table.data, sourceFile_);
+    const SplineSet qSpline(degree, time_, table.data, sourceFile_, GcvFit::OpenSimSearch);
     Eigen::VectorXd d1(static_cast<Eigen::Index>(read.size()));
     for (int i = 0; i < N; ++i) {
       qSpline.calcDerivatives(1, time_[i], d1);
@@ -74,7 +74,7 @@ StaticOptimizationKinematics::StaticOptimizationKinematics(const Table& coordina
       u_.row(i) = u.transpose();
     }
   }
-  const SplineSet uSpline(degree, time_, u_, sourceFile_ + " (speeds)");
+  const SplineSet uSpline(degree, time_, u_, sourceFile_ + " (speeds)", GcvFit::OpenSimSearch);
   Eigen::VectorXd d1(nc);
   for (int i = 0; i < N; ++i) {
     uSpline.calcDerivatives(1, time_[i], d1);

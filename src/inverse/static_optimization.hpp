@@ -14,7 +14,7 @@
 // physiology on, F_max with it off. Rows in parallel (one workspace per thread; results do not
 // depend on the thread count), each solved by
 //  - StaticOptimizationSolver::Exact (the default): so_effort_solver.hpp, the optimum to 1e-10;
-//  - StaticOptimizationSolver::OpenSimIpopt: so_ipopt_solver.hpp, Ipopt with OpenSim's settings
+//  - StaticOptimizationSolver::OpenSimIpopt: so_ipopt_solver.hpp, OpenSim's SimTK::Optimizer
 //    (tolerance 1e-4, L-BFGS, start x = 0) on OpenSim's form of the constraints, accelerations:
 //    M_r⁻¹(A x − b) = 0 with M_r = C_bᵀ M C_b the mass matrix of the balanced coordinates (C_b
 //    their coupling vectors). Ipopt stops short of the optimum the way OpenSim's does (muscles

@@ -1,4 +1,5 @@
-// OpenSimIpoptSolver (so_ipopt_solver.hpp): OpenSim's Ipopt settings on min Σ|x|^p, A x = b.
+// OpenSimIpoptSolver (so_ipopt_solver.hpp): OpenSim's optimizer (SimTK::Optimizer, InteriorPoint)
+// on min Σ|x|^p, A x = b.
 // Stopped at 1e-4 it lands near, not at, the exact optimum of so_effort_solver.hpp.
 #include "inverse/so_ipopt_solver.hpp"
 
@@ -48,8 +49,7 @@ TEST(OpenSimIpoptSolver, LandsNearTheExactOptimum) {
     Eigen::VectorXd xExact, lambdaExact;
     solveEffortProblem(p.A, p.b, p.lower, p.upper, exact, ws, xExact, lambdaExact);
     std::cout << "p = " << exponent << ": " << status.statusText << " after " << status.iterations
-              << " iterations, |x − x_exact|∞ " << (x - xExact).lpNorm<Eigen::Infinity>()
-              << ", |λ − λ_exact|∞ " << (lambda - lambdaExact).lpNorm<Eigen::Infinity>() << "\n";
+              << " iterations, |x − x_exact|∞ " << (x - xExact).lpNorm<Eigen::Infinity>() << "\n";
     EXPECT_TRUE(status.converged);
     EXPECT_GT(status.iterations, 0);
     EXPECT_LT((p.A * x - p.b).lpNorm<Eigen::Infinity>(), 1e-4);
@@ -58,7 +58,8 @@ TEST(OpenSimIpoptSolver, LandsNearTheExactOptimum) {
       EXPECT_LE(x[j], p.upper[j]);
     }
     EXPECT_LT((x - xExact).lpNorm<Eigen::Infinity>(), 1e-2);
-    EXPECT_LT((lambda - lambdaExact).lpNorm<Eigen::Infinity>(), 1e-2 * (1 + lambdaExact.norm()));
+    ASSERT_EQ(lambda.size(), 2);  // SimTK::Optimizer reports no multipliers
+    EXPECT_TRUE(lambda.array().isNaN().all());
     double objective = 0;
     for (int j = 0; j < 5; ++j) objective += calcEffort(x[j], exponent);
     EXPECT_DOUBLE_EQ(status.objective, objective);
@@ -80,6 +81,28 @@ TEST(OpenSimIpoptSolver, RepeatedAndConcurrentSolvesGiveTheSameAnswer) {
     });
   for (std::thread& t : threads) t.join();
   for (const Eigen::VectorXd& x : xs) EXPECT_EQ(x, x0);  // bit for bit
+}
+
+// OpenSim records the last iterate when the optimizer gives up; so do we, inside the bounds.
+TEST(OpenSimIpoptSolver, ReportsAnUnconvergedSolveWithItsLastIterate) {
+  const Problem p = smallProblem();
+  OpenSimIpoptOptions options;
+  options.maxIterations = 1;
+  OpenSimIpoptSolver solver(options);
+  Eigen::VectorXd x, lambda;
+  const OpenSimIpoptStatus status = solver.solve(p.A, p.b, p.lower, p.upper, x, lambda);
+  std::cout << "max 1 iteration: " << status.statusText << "\n";
+  EXPECT_FALSE(status.converged);
+  EXPECT_FALSE(status.statusText.empty());
+  ASSERT_EQ(x.size(), 5);
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_GT(x[j], p.lower[j]);
+    EXPECT_LT(x[j], p.upper[j]);
+  }
+  OpenSimIpoptSolver converged;
+  Eigen::VectorXd xConverged;
+  const double best = converged.solve(p.A, p.b, p.lower, p.upper, xConverged, lambda).objective;
+  EXPECT_GT(status.objective, best + 1e-3);  // not the answer yet
 }
 
 TEST(OpenSimIpoptSolver, RejectsBadInput) {

@@ -37,7 +37,8 @@ struct Differences {
   Worst frame;  ///< worst |ours − reference| at any frame
   Worst rms;    ///< worst per-column RMS over the frames (time = 0)
   int columns = 0;
-  int framesOver = 0;  ///< frames where some column differs by more than `tolerance`
+  int framesOver = 0;      ///< frames where some column differs by more than `tolerance`
+  int framesWithin01 = 0;  ///< frames where every column is within 0.1 (N for forces)
 };
 
 // |ours − reference| over every frame of every column present in both tables; the frame
@@ -46,7 +47,7 @@ Differences compare(const Table& ours, const Table& reference, double tolerance)
   EXPECT_EQ(ours.numRows(), reference.numRows());
   const Eigen::Index rows = std::min(ours.numRows(), reference.numRows());
   Differences d;
-  std::vector<char> over(rows, 0);
+  std::vector<char> over(rows, 0), far(rows, 0);
   for (Eigen::Index j = 0; j < ours.numColumns(); ++j) {
     const auto rj = reference.findColumn(ours.labels[j]);
     if (!rj) continue;
@@ -57,12 +58,14 @@ Differences compare(const Table& ours, const Table& reference, double tolerance)
       const double e = std::abs(ours.data(i, j) - reference.data(i, *rj));
       squares += e * e;
       if (e > tolerance) over[i] = 1;
+      if (!(e <= 0.1)) far[i] = 1;
       if (e > d.frame.value) d.frame = {e, ours.labels[j], ours.time[i]};
     }
     const double rms = rows ? std::sqrt(squares / rows) : 0.0;
     if (rms > d.rms.value) d.rms = {rms, ours.labels[j], 0.0};
   }
   for (char o : over) d.framesOver += o;
+  for (char f : far) d.framesWithin01 += !f;
   return d;
 }
 
@@ -97,6 +100,7 @@ constexpr double kForceTolerance = 3.0;         // N, idem
 struct Comparison {
   Differences activation, force;
   int unconverged = 0;
+  int framesWithin01N = 0;  ///< frames whose every force is within 0.1 N of OpenSim's
 };
 
 // Prints the worst differences of `result` from OpenSim's: at any frame, and per-column RMS
@@ -111,6 +115,7 @@ Comparison compareWithOpenSim(const StaticOptimizationResult& result, const char
   c.activation = compare(activationTable(result), activations, kActivationTolerance);
   c.force = compare(forceTable(result), forces, kForceTolerance);
   for (char converged : result.converged) c.unconverged += !converged;
+  c.framesWithin01N = c.force.framesWithin01;
   int iterations = 0;
   for (int it : result.iterations) iterations += it;
   const auto print = [](const char* what, const Differences& d, const char* unit) {
@@ -156,22 +161,28 @@ TEST_F(StaticOptimizationReference, ExactSolverMatchesOpenSimsActivations) {
   // above their lower bound. OpenSimsSolutionIsFeasibleButNotOptimal below shows it.
 }
 
-// OpenSim's own optimizer settings (so_ipopt_solver.hpp). Activations within 0.025 at every
-// frame; forces within 3 N in per-column RMS, and at every frame but a few (see below).
+// OpenSim's own optimizer (so_ipopt_solver.hpp: SimTK::Optimizer, InteriorPoint, OpenSim's calls).
+// Activations within 0.025 at every frame; forces within 3 N in per-column RMS (OpenSim's own
+// test's criterion), and at every frame but a few (see below). Most frames reproduce OpenSim's
+// iterate itself: Debian's Ipopt with the same options got 1 of 84 frames within 0.1 N.
 TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
   const Comparison c = solveWithOpenSimIpopt(*model_, *kinematics_, *loads_);
   EXPECT_EQ(c.unconverged, 0);
   EXPECT_LT(c.activation.frame.value, kActivationTolerance);
   EXPECT_LT(c.force.rms.value, kForceTolerance);
+  std::cout << "  frames whose every force is within 0.1 N of OpenSim's: " << c.framesWithin01N
+            << " of 84\n";
+  EXPECT_GE(c.framesWithin01N, 56);  // two thirds
 }
 
 // NOT MET (disabled so the suite stays green; run with --gtest_also_run_disabled_tests): forces
-// within 3 N at every frame. Measured: 7 of 84 frames over, worst 10.1 N (soleus_l, 0.523 s).
-// Ipopt stopped at 1e-4 is a discontinuous function of the data: whether the stop test passes
-// after k or k+1 iterations flips with ~1e-7 relative changes of b. SimTK::Optimizer itself
-// (Simbody 3.7's bundled IPOPT, dense LAPACK solver, OpenSim's exact calls), fed our A and b,
-// misses at 7 frames too (worst 11.1 N); perturbing b by 1e-7 relative moves 0.523 s to
-// 0.05 N from OpenSim's answer and other frames away from it.
+// within 3 N at every frame. Measured: 5 of 84 frames over, worst 10.3 N (soleus_l, 0.543 s).
+// OpenSim's optimizer stops at 1e-4, where its answer is a discontinuous function of the data:
+// whether the stop test passes after k or k+1 iterations flips with rounding-level changes of A
+// and b (fitting the same splines by the fast fixed-parameter GCV fit instead of OpenSim's
+// search, equal to rounding, moves 3 frames in and 1 out). Our b differs from OpenSim's by
+// ~4e-6 relative (the pelvis residual MZ, which only inverse dynamics sets, is 6e-5–9e-5 N·m off
+// at every frame), enough to flip the frames that sit near a stop.
 TEST_F(StaticOptimizationReference, DISABLED_OpenSimIpoptSolverForcesWithin3NAtEveryFrame) {
   EXPECT_LT(solveWithOpenSimIpopt(*model_, *kinematics_, *loads_).force.frame.value,
             kForceTolerance);
