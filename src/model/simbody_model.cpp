@@ -96,6 +96,7 @@ struct SimbodyModel::Impl {
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
+  SimTK::Force::Gravity gravity;  ///< the only Force: calcInverseDynamics reads it directly
   std::vector<SimTK::MobilizedBodyIndex> bodyMobod;  ///< per ModelSpec body
   std::vector<CoordinateSlot> slots;                 ///< per ModelSpec coordinate
   SimTK::State defaultState;
@@ -284,7 +285,7 @@ void SimbodyModel::Impl::build() {
       throw InputError(spec.file, "Coordinate '" + spec.coordinates[c].name + "'",
                        "the coordinate belongs to no joint");
 
-  Force::Gravity(forces, matter, toVec3(spec.gravity));
+  gravity = Force::Gravity(forces, matter, toVec3(spec.gravity));
   for (const CouplerSpec& c : spec.couplers) {
     if (!c.enforced) continue;
     const int i = c.independentCoordinates[0];
@@ -366,9 +367,16 @@ Eigen::VectorXd SimbodyModel::calcInverseDynamics(Workspace& ws, double t, const
   Workspace::Impl& w = *ws.impl_;
   const SimTK::State& s = w.state;
   if (s.getNU() == 0) return Eigen::VectorXd(0);  // Simbody's residual rejects empty vectors
-  impl_->system.realize(s, SimTK::Stage::Dynamics);
-  w.bodyForces = impl_->system.getRigidBodyForces(s, SimTK::Stage::Dynamics);
-  w.mobilityForces = impl_->system.getMobilityForces(s, SimTK::Stage::Dynamics);
+  // Gravity is the system's only Force, so F_body starts as its body forces (a Position-stage
+  // cache in the State) and f_mob = 0. Realizing Dynamics instead would race between threads:
+  // Simbody's GeneralForceSubsystem evaluates forces through a ParallelExecutor task object
+  // owned by the subsystem, which holds the State and output arrays of the call in progress, so
+  // two threads realizing their own States at once can add gravity into each other's forces
+  // (static-optimization frames with gravity lost or doubled: net force off by m·g).
+  // calcResidualForceIgnoringConstraints needs only the Velocity stage that setState realizes.
+  w.bodyForces = impl_->gravity.getBodyForces(s);
+  w.mobilityForces.resize(s.getNU());
+  w.mobilityForces = 0;
   if (loads != nullptr) {
     loads->calcBodyLoads(t, w.kinematics, w.loads);
     for (const BodyLoad& load : w.loads) {

@@ -20,7 +20,10 @@
 //
 // Vectors q, u, u̇ are in ModelSpec coordinate order (rad or m). Simbody is hidden behind pimpl:
 // this header is cheap to include. A SimbodyModel is immutable; each thread uses its own
-// Workspace (a SimTK::State plus scratch), created by makeWorkspace().
+// Workspace (a SimTK::State plus scratch), created by makeWorkspace(). Nothing here realizes the
+// Dynamics stage: Simbody's force subsystem is not safe for concurrent realizations of different
+// States (tests/inverse/static_optimization_threads_test.cpp). The only writes threads still
+// share are Simbody's statistics counters (realizations per stage, gravity evaluations).
 #include <Eigen/Dense>
 #include <memory>
 #include <vector>
