@@ -1,7 +1,9 @@
 // `musco geometry`: muscle-tendon lengths (and optionally moment arms) of every muscle of a
 // model at the frames of a coordinates table, as OpenSim's GeometryPath computes them
 // (opensim-algorithms.md §1–§3). Coordinates are taken as read (unless --filter), coupler
-// dependents computed from their couplers.
+// dependents computed from their couplers. Moment arms are −∂lMT/∂q by default (exact), or
+// OpenSim's computeMomentArm (the unit-tension generalized force) with
+// --moment-arm-definition opensim; the two differ on wrapped paths (geometry_batch.hpp).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -22,7 +24,7 @@ namespace musco::cli {
 namespace {
 
 struct GeometryOptions {
-  std::string model, kinematics, output, momentArms;
+  std::string model, kinematics, output, momentArms, momentArmDefinition = "derivative";
   double filter = -1.0;
   bool allowExtraColumns = false, quiet = false;
 };
@@ -32,10 +34,16 @@ int runGeometry(const GeometryOptions& o) {
   if (o.filter <= 0 && o.filter != -1.0)
     throw InputError(fmt::format(
         "--filter {}: expected a cut-off frequency > 0 Hz (or -1 for no filter)", o.filter));
+  if (o.momentArmDefinition != "derivative" && o.momentArmDefinition != "opensim")
+    throw InputError(fmt::format("--moment-arm-definition {}: expected derivative or opensim",
+                                 o.momentArmDefinition));
+  const MomentArmDefinition definition = o.momentArmDefinition == "opensim"
+                                             ? MomentArmDefinition::UnitTension
+                                             : MomentArmDefinition::LengthDerivative;
   const auto start = std::chrono::steady_clock::now();
   const ModelSpec spec = readOsim(o.model);
   const SimbodyModel model(spec);
-  const MuscleGeometry geometry(spec);
+  const MuscleGeometry geometry(spec, definition);
   if (geometry.numMuscles() == 0)
     throw InputError(o.model, 0, "the model has no muscles (expected at least one)");
   KinematicsOptions options;
@@ -74,7 +82,8 @@ int runGeometry(const GeometryOptions& o) {
     lengths.labels.push_back("/forceset/" + m.name + "|length");
   Table arms;
   if (withArms) {
-    arms.name = "moment arms";
+    arms.name = o.momentArmDefinition == "opensim" ? "moment arms (OpenSim computeMomentArm)"
+                                                   : "moment arms (-dlMT/dq)";
     arms.time = coordinates.time;
     arms.data.resize(nf, static_cast<Eigen::Index>(spec.muscles.size()) * nc);
     for (int m = 0; m < geometry.numMuscles(); ++m)
@@ -101,7 +110,9 @@ int runGeometry(const GeometryOptions& o) {
                g.length.col(m).maxCoeff());
   fmt::print("time:      {:.3f} s\n", seconds);
   fmt::print("output:    {}\n", o.output);
-  if (withArms) fmt::print("output:    {}\n", o.momentArms);
+  if (withArms)
+    fmt::print("output:    {} (moment arms, {})\n", o.momentArms,
+               o.momentArmDefinition == "opensim" ? "OpenSim computeMomentArm" : "-dlMT/dq");
   return kSuccess;
 }
 
@@ -127,6 +138,11 @@ void addGeometryCommand(CLI::App& app) {
       ->required();
   command->add_option("--moment-arms", o->momentArms,
                       "Moment-arm table (.sto): /forceset/<muscle>|moment_arm_<coordinate>");
+  command
+      ->add_option("--moment-arm-definition", o->momentArmDefinition,
+                   "derivative: r = -dlMT/dq, exact; opensim: OpenSim's computeMomentArm (the "
+                   "generalized force of a unit tension); they differ on wrapped paths")
+      ->default_val("derivative");
   command->add_flag("--quiet", o->quiet, "No progress messages");
   command->callback([o] { setExitCode(runGeometry(*o)); });
 }

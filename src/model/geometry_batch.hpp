@@ -4,7 +4,15 @@
 // coordinate order, rad or m; coupler dependents already completed),
 //   length(i, m)      = L_m(q_i)                       (m)
 //   speed(i, m)       = L̇_m(q_i, u_i)                  (m/s)
-//   momentArms[m](i, k) = r_mk(q_i) = −∂L_m/∂q_k along the coupling (m, or 1 for translations)
+//   momentArms[m](i, k) = r_mk(q_i)                   (m, or 1 for translations)
+// with r by one of two definitions (MomentArmDefinition):
+//   UnitTension       r = Cᵀ τ, τ the generalized force of a unit tension: OpenSim's
+//                     computeMomentArm and the force its multibody system applies (the default,
+//                     used by the inverse problem, static optimization and forward simulation)
+//   LengthDerivative  r_k = −dL/dε along the coupling vector C_k, exact (dual numbers,
+//                     path_geometry.hpp)
+// They agree on unwrapped paths; on wrapped ones OpenSim's tangent points are not geodesics
+// and two-wrap paths mix stale tangent-point positions into L, so they differ there.
 // One PathGeometry per muscle is built once (MuscleGeometry) and reused for every frame, so the
 // solver's precompute can call calcFrame directly with its own BodyKinematics.
 #include <Eigen/Dense>
@@ -19,10 +27,14 @@ namespace musco {
 
 class SimbodyModel;
 
+enum class MomentArmDefinition { UnitTension, LengthDerivative };
+
 class MuscleGeometry {
  public:
-  explicit MuscleGeometry(const ModelSpec& spec);
+  explicit MuscleGeometry(const ModelSpec& spec,
+                          MomentArmDefinition definition = MomentArmDefinition::UnitTension);
 
+  MomentArmDefinition momentArmDefinition() const { return definition_; }
   int numMuscles() const { return static_cast<int>(paths_.size()); }
   int numCoordinates() const { return numCoordinates_; }
   const PathGeometry& path(int muscle) const { return paths_[muscle]; }
@@ -40,6 +52,7 @@ class MuscleGeometry {
 
  private:
   int numCoordinates_ = 0;
+  MomentArmDefinition definition_ = MomentArmDefinition::UnitTension;
   std::vector<PathGeometry> paths_;
 };
 

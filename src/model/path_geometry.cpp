@@ -12,6 +12,54 @@ using Eigen::Vector3d;
 
 namespace {
 Vector3d toVector(const Vec3d& v) { return Vector3d(v[0], v[1], v[2]); }
+
+using DualPose = PathGeometry::DualPose;
+using Vector3L = Vector3T<DualL>;
+
+// Poses in the evaluation's scalar: Isometry3d for double (the operations of the original
+// double code, so lengths are bit for bit unchanged), DualPose for DualL.
+Vector3d apply(const Eigen::Isometry3d& X, const Vector3d& v) { return X * v; }
+Vector3L apply(const DualPose& X, const Vector3L& v) { return X.R * v + X.p; }
+Vector3L apply(const Eigen::Isometry3d& X, const Vector3L& v) {
+  return X.linear().cast<DualL>() * v + X.translation().cast<DualL>();
+}
+Eigen::Isometry3d compose(const Eigen::Isometry3d& A, const Eigen::Isometry3d& B) { return A * B; }
+DualPose compose(const DualPose& A, const Eigen::Isometry3d& B) {
+  DualPose X;
+  X.R = A.R * B.linear().cast<DualL>();
+  X.p = A.R * B.translation().cast<DualL>() + A.p;
+  return X;
+}
+Eigen::Isometry3d inverse(const Eigen::Isometry3d& X) { return X.inverse(); }
+DualPose inverse(const DualPose& X) {
+  DualPose Y;
+  Y.R = X.R.transpose();
+  Y.p = -(Y.R * X.p);
+  return Y;
+}
+
+// f(q) of a moving point's function in the evaluation's scalar.
+double evalFunction(const CompiledFunction& f, double q) { return f.calcValue(q); }
+DualL evalFunction(const CompiledFunction& f, const DualL& q) {
+  return q.chain(f.calcValue(q.v), f.calcDerivative(1, q.v));
+}
+
+// What an evaluation reads of the state: poses and coordinates (conditional points decide on
+// the double coordinates of kin in either scalar).
+struct DoubleSource {
+  using Scalar = double;
+  const BodyKinematics& kin;
+  Eigen::Isometry3d pose(int body) const { return kin.poseInGround(body); }
+  double coordinate(int k) const { return kin.coordinateValue(k); }
+};
+struct DualSource {
+  using Scalar = DualL;
+  const BodyKinematics& kin;
+  const std::vector<DualPose>& poses;
+  const std::vector<DualL>& coordinates;
+  const DualPose& pose(int body) const { return poses[body]; }
+  const DualL& coordinate(int k) const { return coordinates[k]; }
+};
 }  // namespace
 
 PathGeometry::PathGeometry(const ModelSpec& model, const GeometryPathSpec& path,
@@ -88,6 +136,11 @@ PathGeometry::PathGeometry(const ModelSpec& model, const GeometryPathSpec& path,
     w.method = parseWrapMethod(spec.method, file_, muscle);  // used by ellipsoids only
     wraps_.push_back(w);
   }
+  numBodies_ = nBodies;
+  for (const Point& p : points_) bodies_.push_back(p.body);
+  for (const WrapObject& o : objects_) bodies_.push_back(o.body());
+  std::sort(bodies_.begin(), bodies_.end());
+  bodies_.erase(std::unique(bodies_.begin(), bodies_.end()), bodies_.end());
 }
 
 PathGeometry::Workspace PathGeometry::makeWorkspace() const {
@@ -101,6 +154,11 @@ PathGeometry::Workspace PathGeometry::makeWorkspace() const {
   ws.hasJacobian.reserve(ws.path.capacity());
   ws.qdot.resize(numCoordinates_);
   ws.tau.resize(numCoordinates_);
+  ws.dual.path.reserve(ws.path.capacity());
+  ws.frameJacobians.resize(bodies_.size());
+  ws.dualPoses.resize(numBodies_);
+  ws.dualCoordinates.resize(numCoordinates_);
+  ws.lanes.reserve(kDualLanes);
   return ws;
 }
 
@@ -111,13 +169,19 @@ bool PathGeometry::isActive(const Point& p, const BodyKinematics& kin) const {
   return p.lo - 1e-5 <= q && q <= p.hi + 1e-5;
 }
 
-Vector3d PathGeometry::localPosition(const Point& p, const BodyKinematics& kin) const {
-  if (p.type != PathPointSpec::Type::Moving) return p.location;
-  double q = 0.0;
-  if (p.coordinate >= 0) q = std::min(std::max(kin.coordinateValue(p.coordinate), p.lo), p.hi);
-  Vector3d v;
+template <class Source>
+Vector3T<typename Source::Scalar> PathGeometry::localPosition(const Point& p,
+                                                              const Source& src) const {
+  using T = typename Source::Scalar;
+  using std::max;
+  using std::min;
+  if (p.type != PathPointSpec::Type::Moving) return p.location.cast<T>();
+  T q = 0.0;
+  // A clamped q has no derivative: min/max pick the bound, a constant.
+  if (p.coordinate >= 0) q = min(max(T(src.coordinate(p.coordinate)), T(p.lo)), T(p.hi));
+  Vector3T<T> v;
   for (int k = 0; k < 3; ++k)
-    v[k] = p.functions[k].calcValue(p.componentHasCoordinate[k] ? q : 0.0);
+    v[k] = evalFunction(p.functions[k], p.componentHasCoordinate[k] ? q : T(0.0));
   return v;
 }
 
@@ -130,49 +194,60 @@ Vector3d PathGeometry::localDerivative(const Point& p, const BodyKinematics& kin
   return d;
 }
 
-bool PathGeometry::sameWrapObject(const Entry& a, const Entry& b) const {
+template <class T>
+bool PathGeometry::sameWrapObject(const EntryT<T>& a, const EntryT<T>& b) const {
   return a.pathWrap >= 0 && b.pathWrap >= 0 &&
          wraps_[a.pathWrap].object == wraps_[b.pathWrap].object;
 }
 
-const Vector3d& PathGeometry::reportedGround(Workspace& ws, const Entry& e) const {
+template <class T>
+const Vector3T<T>& PathGeometry::reportedGround(PathStateT<T>& st, const EntryT<T>& e) const {
   if (e.slot < 0) return e.ground;
-  if (!ws.reported[e.slot]) {
-    ws.reported[e.slot] = 1;
-    ws.reportedGround[e.slot] = e.ground;
+  if (!st.reported[e.slot]) {
+    st.reported[e.slot] = 1;
+    st.reportedGround[e.slot] = e.ground;
   }
-  return ws.reportedGround[e.slot];
+  return st.reportedGround[e.slot];
 }
 
-double PathGeometry::pathLength(Workspace& ws) const {
-  double L = 0.0;
-  for (size_t i = 0; i + 1 < ws.path.size(); ++i) {
-    const Entry& a = ws.path[i];
-    const Entry& b = ws.path[i + 1];
+template <class T>
+T PathGeometry::pathLength(PathStateT<T>& st) const {
+  T L = 0.0;
+  for (size_t i = 0; i + 1 < st.path.size(); ++i) {
+    const EntryT<T>& a = st.path[i];
+    const EntryT<T>& b = st.path[i + 1];
     if (sameWrapObject(a, b))
       L += b.arc;
     else
-      L += (reportedGround(ws, b) - reportedGround(ws, a)).norm();
+      L += (reportedGround(st, b) - reportedGround(st, a)).norm();
   }
   return L;
 }
 
-double PathGeometry::calcLength(const BodyKinematics& kin, Workspace& ws) const {
-  ws.path.clear();
+template <class Source>
+typename Source::Scalar PathGeometry::evaluateLength(
+    const Source& src, PathStateT<typename Source::Scalar>& st) const {
+  using T = typename Source::Scalar;
+  st.path.clear();
   for (int i = 0; i < static_cast<int>(points_.size()); ++i) {
     const Point& p = points_[i];
-    if (!isActive(p, kin)) continue;
-    Entry e;
+    if (!isActive(p, src.kin)) continue;
+    EntryT<T> e;
     e.point = i;
     e.body = p.body;
-    e.local = localPosition(p, kin);
-    e.ground = kin.poseInGround(p.body) * e.local;
-    ws.path.push_back(e);
+    e.local = localPosition(p, src);
+    e.ground = apply(src.pose(p.body), e.local);
+    st.path.push_back(e);
   }
-  applyWrapObjects(kin, ws);
+  applyWrapObjects(src, st);
+  return pathLength(st);
+}
+
+double PathGeometry::calcLength(const BodyKinematics& kin, Workspace& ws) const {
+  const double L = evaluateLength(DoubleSource{kin}, ws);
   ws.hasJacobian.assign(ws.path.size(), 0);
   if (ws.jacobians.size() < ws.path.size()) ws.jacobians.resize(ws.path.size());
-  return pathLength(ws);
+  return L;
 }
 
 const Eigen::Matrix3Xd& PathGeometry::entryJacobian(const BodyKinematics& kin, Workspace& ws,
@@ -185,7 +260,12 @@ const Eigen::Matrix3Xd& PathGeometry::entryJacobian(const BodyKinematics& kin, W
   return ws.jacobians[i];
 }
 
-void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) const {
+template <class Source>
+void PathGeometry::applyWrapObjects(const Source& src,
+                                    PathStateT<typename Source::Scalar>& ws) const {
+  using T = typename Source::Scalar;
+  using std::abs;
+  const BodyKinematics& kin = src.kin;
   const int W = static_cast<int>(wraps_.size());
   if (W == 0) return;
   ws.order.resize(W);
@@ -195,7 +275,7 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
   for (int i = 0; i < W; ++i) ws.order[i] = i;
   const int maxIter = W < 2 ? 1 : 8;
   const bool singleWrap = W == 1;
-  double lastLength = std::numeric_limits<double>::infinity();
+  T lastLength = std::numeric_limits<double>::infinity();
   auto removeWrapPoints = [&ws](int pathWrap) {
     for (size_t j = 0; j < ws.path.size(); ++j)
       if (ws.path[j].pathWrap == pathWrap) {
@@ -232,17 +312,18 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
       if (first < 0 || last < 0) return;  // OpenSim returns from applyWrapObjects here
       const int js = findPoint(first), je = findPoint(last);
 
-      const Eigen::Isometry3d X_GB = kin.poseInGround(obj.body());
-      const Eigen::Isometry3d X_GW = X_GB * obj.poseInBody();
-      const Eigen::Isometry3d X_WG = X_GW.inverse();
-      WrapResult best;
+      const auto X_GB = src.pose(obj.body());
+      const auto X_GW = compose(X_GB, obj.poseInBody());
+      const auto X_WG = inverse(X_GW);
+      WrapResultT<T> best;
       int bestSegment = -1;
-      double minExtra = std::numeric_limits<double>::infinity();
+      T minExtra = std::numeric_limits<double>::infinity();
       for (int j = js; j < je; ++j) {
-        const Entry& a = ws.path[j];
-        const Entry& b = ws.path[j + 1];
+        const EntryT<T>& a = ws.path[j];
+        const EntryT<T>& b = ws.path[j + 1];
         if (sameWrapObject(a, b)) continue;
-        const WrapResult res = obj.wrapLine(X_WG * a.ground, X_WG * b.ground, singleWrap, w.method);
+        const WrapResultT<T> res = obj.template wrapLine<T>(
+            apply(X_WG, a.ground), apply(X_WG, b.ground), singleWrap, w.method);
         ws.codes[i] = res.code;
         if (res.code == WrapCode::mandatoryWrap) {
           best = res;
@@ -251,9 +332,9 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
         }
         if (res.code == WrapCode::wrapped) {
           // _calc_path_length_change: the segment ends as getLocationInGround reports them.
-          const Vector3d r1 = X_GW * res.r1, r2 = X_GW * res.r2;
-          const Vector3d pa = reportedGround(ws, a), pb = reportedGround(ws, b);
-          const double extra = (pa - r1).norm() + res.arc + (r2 - pb).norm() - (pa - pb).norm();
+          const Vector3T<T> r1 = apply(X_GW, res.r1), r2 = apply(X_GW, res.r2);
+          const Vector3T<T> pa = reportedGround(ws, a), pb = reportedGround(ws, b);
+          const T extra = (pa - r1).norm() + res.arc + (r2 - pb).norm() - (pa - pb).norm();
           if (extra < minExtra) {
             minExtra = extra;
             best = res;
@@ -262,21 +343,21 @@ void PathGeometry::applyWrapObjects(const BodyKinematics& kin, Workspace& ws) co
         }
       }
       if (bestSegment < 0 || !best.hasSurface) continue;
-      Entry e1, e2;
+      EntryT<T> e1, e2;
       e1.pathWrap = e2.pathWrap = wi;
       e1.body = e2.body = obj.body();
-      e1.local = obj.poseInBody() * best.r1;
-      e2.local = obj.poseInBody() * best.r2;
-      e1.ground = X_GB * e1.local;
-      e2.ground = X_GB * e2.local;
+      e1.local = apply(obj.poseInBody(), best.r1);
+      e2.local = apply(obj.poseInBody(), best.r2);
+      e1.ground = apply(X_GB, e1.local);
+      e2.ground = apply(X_GB, e2.local);
       e2.arc = best.arc;
       e1.slot = 2 * wi;
       e2.slot = 2 * wi + 1;
       ws.path.insert(ws.path.begin() + bestSegment + 1, {e1, e2});
     }
 
-    const double L = pathLength(ws);
-    if (std::abs(L - lastLength) < 0.0005) return;
+    const T L = pathLength(ws);
+    if (abs(L - lastLength) < 0.0005) return;
     lastLength = L;
 
     if (kk == 0 && W > 1 && ws.codes[0] == WrapCode::noWrap &&
@@ -358,6 +439,95 @@ void PathGeometry::calcMomentArms(const BodyKinematics& kin, Workspace& ws,
     const Eigen::MatrixXd C = kin.coordinateCoupling();
     r.noalias() = C.transpose() * tau;
   }
+}
+
+bool PathGeometry::isRigidMotion(const BodyKinematics& kin, const Workspace& ws,
+                                 const Eigen::Ref<const Eigen::VectorXd>& dq) const {
+  for (const Point& p : points_)
+    if (p.type == PathPointSpec::Type::Moving && p.coordinate >= 0 && dq[p.coordinate] != 0.0)
+      return false;
+  // The motion of body b is the rigid field v(x) = v0_b + ω_b × x (v0_b: the velocity of the
+  // point at G's origin); the path moves as one body iff all (ω_b, v0_b) agree. The bound is
+  // far below any moment arm of interest and far above the Jacobians' rounding.
+  constexpr double kTolerance = 1e-12;
+  Eigen::Matrix<double, 6, 1> first;
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const Eigen::Matrix<double, 6, 1> V = ws.frameJacobians[i] * dq;
+    Eigen::Matrix<double, 6, 1> field;
+    field.head<3>() = V.head<3>();
+    field.tail<3>() = V.tail<3>() - V.head<3>().cross(kin.poseInGround(bodies_[i]).translation());
+    if (i == 0)
+      first = field;
+    else if ((field - first).cwiseAbs().maxCoeff() > kTolerance)
+      return false;
+  }
+  return true;
+}
+
+void PathGeometry::calcLengthDerivatives(const BodyKinematics& kin, Workspace& ws,
+                                         const Eigen::MatrixXd& directions,
+                                         Eigen::Ref<Eigen::VectorXd> dL) const {
+  MUSCO_ASSERT(directions.rows() == numCoordinates_ && dL.size() == directions.cols());
+  if (ws.frameJacobians.size() != bodies_.size()) ws.frameJacobians.resize(bodies_.size());
+  ws.dualPoses.resize(numBodies_);
+  ws.dualCoordinates.resize(numCoordinates_);
+  for (size_t i = 0; i < bodies_.size(); ++i) ws.frameJacobians[i] = kin.frameJacobian(bodies_[i]);
+  dL.setZero();
+  const auto evaluateLanes = [&] {
+    // X_GB(ε) = (R + Σ_l ε_l [ω_l]× R, p + Σ_l ε_l v_l), q(ε) = q + Σ_l ε_l δq_l.
+    for (size_t i = 0; i < bodies_.size(); ++i) {
+      const int b = bodies_[i];
+      const Eigen::Isometry3d X = kin.poseInGround(b);
+      DualPose& P = ws.dualPoses[b];
+      P.R = X.linear().cast<DualL>();
+      P.p = X.translation().cast<DualL>();
+      for (size_t l = 0; l < ws.lanes.size(); ++l) {
+        const Eigen::Matrix<double, 6, 1> V = ws.frameJacobians[i] * directions.col(ws.lanes[l]);
+        Eigen::Matrix3d W;  // [ω]×
+        W << 0, -V[2], V[1], V[2], 0, -V[0], -V[1], V[0], 0;
+        const Eigen::Matrix3d dR = W * X.linear();
+        for (int r = 0; r < 3; ++r) {
+          P.p[r].d[l] = V[3 + r];
+          for (int c = 0; c < 3; ++c) P.R(r, c).d[l] = dR(r, c);
+        }
+      }
+    }
+    for (int k = 0; k < numCoordinates_; ++k) {
+      DualL& q = ws.dualCoordinates[k];
+      q = DualL(kin.coordinateValue(k));
+      for (size_t l = 0; l < ws.lanes.size(); ++l) q.d[l] = directions(k, ws.lanes[l]);
+    }
+    const DualL L = evaluateLength(DualSource{kin, ws.dualPoses, ws.dualCoordinates}, ws.dual);
+    for (size_t l = 0; l < ws.lanes.size(); ++l) dL[ws.lanes[l]] = L.d[l];
+    ws.lanes.clear();
+  };
+  ws.lanes.clear();
+  for (Eigen::Index j = 0; j < directions.cols(); ++j) {
+    if (directions.col(j).isZero(0.0) || isRigidMotion(kin, ws, directions.col(j))) continue;
+    ws.lanes.push_back(static_cast<int>(j));
+    if (static_cast<int>(ws.lanes.size()) == kDualLanes) evaluateLanes();
+  }
+  if (!ws.lanes.empty()) evaluateLanes();
+}
+
+void PathGeometry::calcLengthDerivativeMomentArms(const BodyKinematics& kin, Workspace& ws,
+                                                  Eigen::Ref<Eigen::VectorXd> r,
+                                                  const Eigen::MatrixXd* coupling) const {
+  MUSCO_ASSERT(r.size() == numCoordinates_);
+  if (coupling)
+    ws.directions = *coupling;
+  else
+    ws.directions = kin.coordinateCoupling();
+  calcLengthDerivatives(kin, ws, ws.directions, r);
+  r = -r;
+}
+
+double PathGeometry::calcLengthRate(const BodyKinematics& kin, Workspace& ws) const {
+  ws.directions.resize(numCoordinates_, 1);
+  for (int k = 0; k < numCoordinates_; ++k) ws.directions(k, 0) = kin.coordinateSpeed(k);
+  ws.derivatives.resize(1);
+  calcLengthDerivatives(kin, ws, ws.directions, ws.derivatives);
+  return ws.derivatives[0];
 }
 
 }  // namespace musco

@@ -24,14 +24,27 @@
 //             of J_aᵀ ê − J_bᵀ ê, ê = n̂(p_b − p_a), plus ±(R_GB dP/dq)·ê on a moving point's
 //             coordinate; same-body pairs are skipped entirely (an OpenSim omission, reproduced)
 //   r         moment arms r = Cᵀ τ (m, or dimensionless for translations), n = numCoordinates
+//   dL/dε     the exact directional derivative of this very L (stale cache and all) along
+//             q(ε) = q + ε δq: the path is evaluated once more in dual numbers (model/dual.hpp;
+//             every branch, pass count and iteration count decided on the value part), with
+//             X_GB(ε) = (R + ε[ω]×R, p + ε v), (ω; v) = J_B δq from frameJacobian, and moving
+//             points P(clamp(q + ε δq)). It is undefined only where L jumps (a conditional point
+//             or a pass-count switch). Hence the length-derivative moment arms
+//             r_k = −dL/dε along δq = C_k (calcLengthDerivativeMomentArms), which differ from
+//             the unit-tension ones on wrapped paths (OpenSim's tangent points are not
+//             geodesics; the stale cache), and the exact L̇ = dL/dε along δq = u
+//             (calcLengthRate). Directions that move every body of the path as one rigid body
+//             (and no moving point) leave L unchanged and are not evaluated: dL/dε = 0 exactly.
 //
-// Workspace holds the evaluated path; evaluation allocates only inside BodyKinematics.
+// Workspace holds the evaluated path; evaluation allocates only inside BodyKinematics (and on
+// first use of the dual evaluation's buffers).
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
 
 #include "io/model_spec.hpp"
 #include "model/body_kinematics.hpp"
+#include "model/dual.hpp"
 #include "model/wrap_ellipsoid.hpp"
 #include "model/wrap_object.hpp"
 #include "signal/function_eval.hpp"
@@ -40,29 +53,48 @@ namespace musco {
 
 class PathGeometry {
  public:
-  /// One entry of the evaluated path.
-  struct Entry {
+  /// One entry of the evaluated path, in T = double (the evaluation) or DualL (derivatives).
+  template <class T>
+  struct EntryT {
     int point = -1;     ///< index into the path's points; −1 for a tangent point
     int pathWrap = -1;  ///< tangent point: the PathWrap that inserted it
     int body = 0;
-    Eigen::Vector3d local = Eigen::Vector3d::Zero();   ///< in the body frame
-    Eigen::Vector3d ground = Eigen::Vector3d::Zero();  ///< X_GB·local, in G
-    double arc = 0.0;  ///< second tangent point: the arc from the first
-    int slot = -1;     ///< tangent point: 2·pathWrap (+1 for the second), see reportedGround
+    Vector3T<T> local = Vector3T<T>::Zero();   ///< in the body frame
+    Vector3T<T> ground = Vector3T<T>::Zero();  ///< X_GB·local, in G
+    T arc = 0.0;                               ///< second tangent point: the arc from the first
+    int slot = -1;  ///< tangent point: 2·pathWrap (+1 for the second), see reportedGround
   };
-  struct Workspace {
-    std::vector<Entry> path;
+  using Entry = EntryT<double>;
+  /// The evaluated path of one calcLength in T.
+  template <class T>
+  struct PathStateT {
+    std::vector<EntryT<T>> path;
     std::vector<int> order;
     std::vector<WrapCode> codes;
     /// Per tangent-point slot: the position OpenSim's getLocationInGround reports (p_i above).
-    std::vector<Eigen::Vector3d> reportedGround;
+    std::vector<Vector3T<T>> reportedGround;
     std::vector<char> reported;
+  };
+  /// A body pose with its derivatives along the dual lanes.
+  struct DualPose {
+    Matrix3T<DualL> R;
+    Vector3T<DualL> p;
+  };
+  struct Workspace : PathStateT<double> {
     Eigen::Matrix3Xd jacobianA, jacobianB;
     /// Per entry of `path`: its station Jacobian, once computed since calcLength (the same
     /// BodyKinematics::stationJacobian call serves L̇ and τ).
     std::vector<Eigen::Matrix3Xd> jacobians;
     std::vector<char> hasJacobian;
     Eigen::VectorXd qdot, tau;
+    // The dual evaluation (calcLengthDerivatives).
+    PathStateT<DualL> dual;
+    std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> frameJacobians;  ///< per bodies_
+    std::vector<DualPose> dualPoses;                                       ///< per model body
+    std::vector<DualL> dualCoordinates;
+    std::vector<int> lanes;  ///< columns of the directions evaluated together
+    Eigen::MatrixXd directions;
+    Eigen::VectorXd derivatives;
   };
 
   /// `model` supplies wrap objects and coordinate ranges; `name` names the muscle in messages.
@@ -82,6 +114,17 @@ class PathGeometry {
   /// After calcLength: r = Cᵀ τ with C = kin.coordinateCoupling() (or `coupling` if given).
   void calcMomentArms(const BodyKinematics& kin, Workspace& ws, Eigen::Ref<Eigen::VectorXd> r,
                       const Eigen::MatrixXd* coupling = nullptr) const;
+  /// At the state of `kin` (calcLength need not precede): dL/dε along each column δq of
+  /// `directions` (numCoordinates × k, coordinate space), into dL (size k).
+  void calcLengthDerivatives(const BodyKinematics& kin, Workspace& ws,
+                             const Eigen::MatrixXd& directions,
+                             Eigen::Ref<Eigen::VectorXd> dL) const;
+  /// r_k = −dL/dε along C_k, C = kin.coordinateCoupling() (or `coupling` if given).
+  void calcLengthDerivativeMomentArms(const BodyKinematics& kin, Workspace& ws,
+                                      Eigen::Ref<Eigen::VectorXd> r,
+                                      const Eigen::MatrixXd* coupling = nullptr) const;
+  /// The exact L̇ = dL/dε along δq = u (m/s); calcLengtheningSpeed is OpenSim's vMT.
+  double calcLengthRate(const BodyKinematics& kin, Workspace& ws) const;
 
  private:
   struct Point {
@@ -100,15 +143,28 @@ class PathGeometry {
   };
 
   bool isActive(const Point& p, const BodyKinematics& kin) const;
-  Eigen::Vector3d localPosition(const Point& p, const BodyKinematics& kin) const;
+  /// P(clamp(q)) of a moving point, the location otherwise; `src` gives q in its scalar.
+  template <class Source>
+  Vector3T<typename Source::Scalar> localPosition(const Point& p, const Source& src) const;
   /// dP/dq of a moving point in its body frame (unclamped q), zero otherwise.
   Eigen::Vector3d localDerivative(const Point& p, const BodyKinematics& kin) const;
-  void applyWrapObjects(const BodyKinematics& kin, Workspace& ws) const;
+  /// L of the path at the poses and coordinates of `src` (double or dual), into st.
+  template <class Source>
+  typename Source::Scalar evaluateLength(const Source& src,
+                                         PathStateT<typename Source::Scalar>& st) const;
+  template <class Source>
+  void applyWrapObjects(const Source& src, PathStateT<typename Source::Scalar>& st) const;
   /// p_i of an entry: its current position for a path point; for a tangent point the position
   /// it had when first asked for since calcLength began (recorded now if not yet).
-  const Eigen::Vector3d& reportedGround(Workspace& ws, const Entry& e) const;
-  double pathLength(Workspace& ws) const;
-  bool sameWrapObject(const Entry& a, const Entry& b) const;
+  template <class T>
+  const Vector3T<T>& reportedGround(PathStateT<T>& st, const EntryT<T>& e) const;
+  template <class T>
+  T pathLength(PathStateT<T>& st) const;
+  template <class T>
+  bool sameWrapObject(const EntryT<T>& a, const EntryT<T>& b) const;
+  /// Whether direction δq moves the path's bodies as one rigid body and no moving point.
+  bool isRigidMotion(const BodyKinematics& kin, const Workspace& ws,
+                     const Eigen::Ref<const Eigen::VectorXd>& dq) const;
   /// The station Jacobian of ws.path[i], computed on first use after calcLength.
   const Eigen::Matrix3Xd& entryJacobian(const BodyKinematics& kin, Workspace& ws, size_t i) const;
 
@@ -118,6 +174,8 @@ class PathGeometry {
   std::vector<Point> points_;
   std::vector<Wrap> wraps_;
   std::vector<WrapObject> objects_;
+  int numBodies_ = 0;
+  std::vector<int> bodies_;  ///< every body of a point or wrap object of the path
 };
 
 }  // namespace musco

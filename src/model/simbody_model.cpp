@@ -133,6 +133,14 @@ class SimbodyKinematics final : public BodyKinematics {
       for (int r = 0; r < 3; ++r) J(r, k) = jacobian_(r, model_.slots[k].u);
     return J;
   }
+  Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(int body) const override {
+    model_.matter.calcFrameJacobian(state_, model_.bodyMobod.at(body), SimTK::Vec3(0), jacobian_);
+    const int n = numCoordinates();
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
+    for (int k = 0; k < n; ++k)
+      for (int r = 0; r < 6; ++r) J(r, k) = jacobian_(r, model_.slots[k].u);
+    return J;
+  }
   Eigen::MatrixXd coordinateCoupling() const override {
     const int n = numCoordinates();
     Eigen::VectorXd q(n);

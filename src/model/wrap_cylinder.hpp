@@ -21,5 +21,9 @@ namespace musco {
 /// P1, P2 in W (m). Returns code and, for wrapped / mandatoryWrap, r1, r2 and arc.
 WrapResult wrapCylinder(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2, double radius,
                         double length, const WrapQuadrant& quadrant, bool singleWrap);
+/// The same for T = double or DualL (wrap_common.hpp).
+template <class T>
+WrapResultT<T> wrapCylinder(const Vector3T<T>& P1, const Vector3T<T>& P2, double radius,
+                            double length, const WrapQuadrant& quadrant, bool singleWrap);
 
 }  // namespace musco

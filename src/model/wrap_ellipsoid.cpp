@@ -23,39 +23,53 @@ constexpr double kSegmentLength = 0.001;  // arc chord length, unscaled (m)
 
 // Graphics Gems IV 2-D case: closest point of x²/a² + y²/b² = 1 to (u, v). A point on an axis
 // goes to that axis' vertex on its side.
-void closestPointOnEllipse(double a, double b, double u, double v, double& x, double& y) {
-  if (std::abs(u) <= kRoundoff) {
+template <class T>
+void closestPointOnEllipse(double a, double b, const T& u, const T& v, T& x, T& y) {
+  using std::abs;
+  using std::max;
+  if (abs(u) <= kRoundoff) {
     x = 0.0;
     y = v >= 0.0 ? b : -b;
     return;
   }
-  if (std::abs(v) <= kRoundoff) {
+  if (abs(v) <= kRoundoff) {
     x = u >= 0.0 ? a : -a;
     y = 0.0;
     return;
   }
-  const double a2 = a * a, b2 = b * b, a2u2 = a2 * u * u, b2v2 = b2 * v * v;
+  const double a2 = a * a, b2 = b * b;
+  const T a2u2 = a2 * u * u, b2v2 = b2 * v * v;
   // Start where one term of f is 1: f(t0) ≥ 0 lies left of the root of the convex, decreasing
   // f, so Newton converges monotonically.
-  double t = std::max(a * std::abs(u) - a2, b * std::abs(v) - b2);
+  T t = max(T(a * abs(u) - a2), T(b * abs(v) - b2));
   for (int i = 0; i < 64; ++i) {
-    const double P = t + a2, Q = t + b2;
-    const double f = a2u2 / (P * P) + b2v2 / (Q * Q) - 1.0;
+    const T P = t + a2, Q = t + b2;
+    const T f = a2u2 / (P * P) + b2v2 / (Q * Q) - 1.0;
     x = a2 * u / P;
     y = b2 * v / Q;
-    if (std::abs(f) < 1e-9) return;
-    const double fp = 2.0 * (a2u2 / (P * P * P) + b2v2 / (Q * Q * Q));
+    if (abs(f) < 1e-9) return;
+    const T fp = 2.0 * (a2u2 / (P * P * P) + b2v2 / (Q * Q * Q));
     t += f / fp;
   }
 }
 
-double ssqOf(const Vector4d& e) { return e.squaredNorm(); }
+template <class T>
+using Vector4T = Eigen::Matrix<T, 4, 1>;
+template <class T>
+using Matrix4T = Eigen::Matrix<T, 4, 4>;
+
+template <class T>
+T ssqOf(const Vector4T<T>& e) {
+  return e.squaredNorm();
+}
 
 // Residuals of the tangent-point system at (r, δ) for end P, plane (v, v4), ellipsoid (m, a).
-Vector4d tangentResiduals(const Vector3d& r, double delta, const Vector3d& P, const Vector3d& m,
-                          const Vector3d& a, const Vector3d& v, double v4) {
-  const Vector3d nr = 2.0 * (r - m).cwiseQuotient(a.cwiseProduct(a));
-  Vector4d e;
+template <class T>
+Vector4T<T> tangentResiduals(const Vector3T<T>& r, const T& delta, const Vector3T<T>& P,
+                             const Vector3d& m, const Vector3d& a, const Vector3T<T>& v,
+                             const T& v4) {
+  const Vector3T<T> nr = 2.0 * (r - m).cwiseQuotient(a.cwiseProduct(a));
+  Vector4T<T> e;
   e[0] = v.dot(r) + v4;
   e[1] = (r - m).cwiseQuotient(a).squaredNorm() - 1.0;
   e[2] = nr.dot(r) + delta;
@@ -64,43 +78,46 @@ Vector4d tangentResiduals(const Vector3d& r, double delta, const Vector3d& P, co
 }
 
 // OpenSim's calcTangentPoint: r starts at the caller's value (c1 or a piercing point).
-void calcTangentPoint(double pe, Vector3d& r, const Vector3d& P, const Vector3d& m,
-                      const Vector3d& a, const Vector3d& v, double v4, double tolerance) {
-  if (std::abs(pe) < 0.0001) {
+template <class T>
+void calcTangentPoint(const T& pe, Vector3T<T>& r, const Vector3T<T>& P, const Vector3d& m,
+                      const Vector3d& a, const Vector3T<T>& v, const T& v4, double tolerance) {
+  using std::abs;
+  using std::pow;
+  if (abs(pe) < 0.0001) {
     r = P;
     return;
   }
   const Vector3d a2 = a.cwiseProduct(a);
-  double delta = -(2.0 * (r - m).cwiseQuotient(a2)).dot(r);
-  Vector4d e = tangentResiduals(r, delta, P, m, a, v, v4);
-  double ssq = ssqOf(e), ssqo = ssq;
+  T delta = -(2.0 * (r - m).cwiseQuotient(a2)).dot(r);
+  Vector4T<T> e = tangentResiduals<T>(r, delta, P, m, a, v, v4);
+  T ssq = ssqOf<T>(e), ssqo = ssq;
   double alpha = 0.01;  // damping, carried across iterations
   for (int nit = 0; ssq > tolerance && nit < 50; ++nit) {
     // J^T: rows are the unknowns (r_x, r_y, r_z, δ), columns the residuals.
-    Matrix4d Jt;
+    Matrix4T<T> Jt;
     for (int i = 0; i < 3; ++i) {
       Jt(i, 0) = v[i];
       Jt(i, 1) = 2.0 * (r[i] - m[i]) / a2[i];
       Jt(i, 2) = 2.0 * (2.0 * r[i] - m[i]) / a2[i];
       Jt(i, 3) = 2.0 * P[i] / a2[i];
     }
-    Jt.row(3) << 0.0, 0.0, 1.0, 1.0;
-    const double pcos = unitOrZero(r - P).dot(unitOrZero(m - P));
-    const double dd = pcos > 0.1 ? 1.0 - std::pow(pcos, 100) : 1.0;
-    const Vector4d g = -Jt * e;
-    Matrix4d H = Jt * Jt.transpose();
+    Jt.row(3) << T(0.0), T(0.0), T(1.0), T(1.0);
+    const T pcos = unitOrZero(r - P).dot(unitOrZero(m - P));
+    const T dd = pcos > 0.1 ? T(1.0 - pow(pcos, 100)) : T(1.0);
+    const Vector4T<T> g = -Jt * e;
+    Matrix4T<T> H = Jt * Jt.transpose();
 
     // Damping: raise the diagonal by α (compounding, α ×4 per try) until the SSQ drops; every
     // trial step is kept, as in OpenSim.
-    Vector4d step = Vector4d::Zero();
+    Vector4T<T> step = Vector4T<T>::Zero();
     for (int nit2 = 0; ssq >= ssqo && nit2 < 1000; ++nit2) {
       for (int i = 0; i < 4; ++i) H(i, i) *= 1.0 + alpha;
       step = dd * H.inverse() * g / 16.0;
-      r += step.head<3>();
+      r += step.template head<3>();
       delta += step[3];
-      e = tangentResiduals(r, delta, P, m, a, v, v4);
+      e = tangentResiduals<T>(r, delta, P, m, a, v, v4);
       ssqo = ssq;
-      ssq = ssqOf(e);
+      ssq = ssqOf<T>(e);
       alpha *= 4.0;
     }
     alpha /= 8.0;
@@ -109,28 +126,35 @@ void calcTangentPoint(double pe, Vector3d& r, const Vector3d& P, const Vector3d&
     double fakt = 0.5;
     for (int nit2 = 0; ssq <= ssqo && nit2 < 1000; ++nit2) {
       fakt *= 2.0;
-      r += fakt * step.head<3>();
+      r += fakt * step.template head<3>();
       delta += fakt * step[3];
-      e = tangentResiduals(r, delta, P, m, a, v, v4);
+      e = tangentResiduals<T>(r, delta, P, m, a, v, v4);
       ssqo = ssq;
-      ssq = ssqOf(e);
+      ssq = ssqOf<T>(e);
     }
-    r -= fakt * step.head<3>();
+    r -= fakt * step.template head<3>();
     delta -= fakt * step[3];
-    e = tangentResiduals(r, delta, P, m, a, v, v4);
-    ssq = ssqOf(e);
+    e = tangentResiduals<T>(r, delta, P, m, a, v, v4);
+    ssq = ssqOf<T>(e);
     ssqo = ssq;
   }
 }
 
 // OpenSim's calcDistanceOnEllipsoid: the surface polygon r1 → r2 in the plane (v, v4) and its
 // length, all scaled; `factor` converts the chord to metres for the segment count.
-std::vector<Vector3d> arcPolygon(const Vector3d& r1, const Vector3d& r2, const Vector3d& m,
-                                 const Vector3d& a, const Vector3d& v, double v4, bool farSide,
-                                 double factor, double& length) {
-  std::vector<Vector3d> pts;
-  const double chord = (r1 - r2).norm();
-  int numSegments = static_cast<int>(chord / factor / kSegmentLength);
+template <class T>
+std::vector<Vector3T<T>> arcPolygon(const Vector3T<T>& r1, const Vector3T<T>& r2, const Vector3d& m,
+                                    const Vector3d& a, const Vector3T<T>& v, const T& v4,
+                                    bool farSide, double factor, T& length) {
+  using std::abs;
+  using std::acos;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  using V = Vector3T<T>;
+  std::vector<V> pts;
+  const T chord = (r1 - r2).norm();
+  int numSegments = static_cast<int>(value(chord) / factor / kSegmentLength);
   if (numSegments < 1) {
     length = chord;
     pts = {r1, r2};
@@ -140,27 +164,27 @@ std::vector<Vector3d> arcPolygon(const Vector3d& r1, const Vector3d& r2, const V
 
   int imax = 0;
   for (int i = 1; i < 3; ++i)
-    if (std::abs(v[i]) > std::abs(v[imax])) imax = i;
-  Vector3d ux = Vector3d::Zero();
+    if (abs(v[i]) > abs(v[imax])) imax = i;
+  V ux = V::Zero();
   ux[imax] = 1.0;
-  const double mu = (-v.dot(m) - v4) / v.dot(ux);
-  const Vector3d a0 = m + mu * ux;
+  const T mu = (-v.dot(m) - v4) / v.dot(ux);
+  const V a0 = m + mu * ux;
 
-  const Vector3d ar1 = unitOrZero(r1 - a0), ar2 = unitOrZero(r2 - a0);
-  const double phi0 = std::acos(ar1.dot(ar2));
-  const double dphi = farSide ? -(2.0 * M_PI - phi0) / numSegments : phi0 / numSegments;
-  const Vector3d vsz = unitOrZero(ar1.cross(ar2));
-  const Vector3d vsy = vsz.cross(ar1);
+  const V ar1 = unitOrZero(r1 - a0), ar2 = unitOrZero(r2 - a0);
+  const T phi0 = acos(ar1.dot(ar2));
+  const T dphi = farSide ? T(-(2.0 * M_PI - phi0) / numSegments) : T(phi0 / numSegments);
+  const V vsz = unitOrZero(ar1.cross(ar2));
+  const V vsy = vsz.cross(ar1);
 
   pts.reserve(numSegments + 1);
   pts.push_back(r1);
-  const Vector3d f2 = (a0 - m).cwiseQuotient(a);
+  const V f2 = (a0 - m).cwiseQuotient(a);
   for (int i = 1; i < numSegments; ++i) {
-    const double phi = i * dphi;
-    const Vector3d dir = std::cos(phi) * ar1 + std::sin(phi) * vsy;
-    const Vector3d f1 = dir.cwiseQuotient(a);
-    const double aa = f1.dot(f1), bb = 2.0 * f1.dot(f2), cc = f2.dot(f2) - 1.0;
-    const double mu3 = (-bb + std::sqrt(bb * bb - 4.0 * aa * cc)) / (2.0 * aa);
+    const T phi = i * dphi;
+    const V dir = cos(phi) * ar1 + sin(phi) * vsy;
+    const V f1 = dir.cwiseQuotient(a);
+    const T aa = f1.dot(f1), bb = 2.0 * f1.dot(f2), cc = f2.dot(f2) - 1.0;
+    const T mu3 = (-bb + sqrt(bb * bb - 4.0 * aa * cc)) / (2.0 * aa);
     pts.push_back(a0 + mu3 * dir);
   }
   pts.push_back(r2);
@@ -184,11 +208,14 @@ WrapMethod parseWrapMethod(const std::string& text, const std::string& file,
 
 namespace internal {
 
-Vector3d closestPointOnEllipsoid(const Vector3d& a, const Vector3d& p, int specialCaseAxis) {
+template <class T>
+Vector3T<T> closestPointOnEllipsoid(const Vector3d& a, const Vector3T<T>& p, int specialCaseAxis) {
+  using std::abs;
+  using V = Vector3T<T>;
   if (specialCaseAxis < 0) {
     double minSum = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 3; ++i) {
-      if (std::abs(p[i]) > kRoundoff) continue;
+      if (abs(p[i]) > kRoundoff) continue;
       const double sum = a.sum() - a[i];
       if (sum < minSum) {
         minSum = sum;
@@ -196,75 +223,84 @@ Vector3d closestPointOnEllipsoid(const Vector3d& a, const Vector3d& p, int speci
       }
     }
   }
-  Vector3d x = Vector3d::Zero();
+  V x = V::Zero();
   if (specialCaseAxis >= 0) {
     const int j = (specialCaseAxis + 1) % 3, k = (specialCaseAxis + 2) % 3;
     const int lo = std::min(j, k), hi = std::max(j, k);
-    closestPointOnEllipse(a[lo], a[hi], p[lo], p[hi], x[lo], x[hi]);
+    closestPointOnEllipse<T>(a[lo], a[hi], p[lo], p[hi], x[lo], x[hi]);
     return x;
   }
   const Vector3d a2 = a.cwiseProduct(a);
-  const Vector3d a2u2 = a2.cwiseProduct(p.cwiseProduct(p));
-  double t = (a.cwiseProduct(p.cwiseAbs()) - a2).maxCoeff();
+  const V a2u2 = a2.cwiseProduct(p.cwiseProduct(p));
+  T t = (a.cwiseProduct(p.cwiseAbs()) - a2).maxCoeff();
   for (int i = 0; i < 64; ++i) {
-    const Vector3d P = Vector3d::Constant(t) + a2;
-    const double f = a2u2.cwiseQuotient(P.cwiseProduct(P)).sum() - 1.0;
+    const V P = V::Constant(t) + a2;
+    const T f = a2u2.cwiseQuotient(P.cwiseProduct(P)).sum() - 1.0;
     x = a2.cwiseProduct(p).cwiseQuotient(P);
-    if (std::abs(f) < 1e-9) break;
-    const double fp = 2.0 * a2u2.cwiseQuotient(P.cwiseProduct(P).cwiseProduct(P)).sum();
+    if (abs(f) < 1e-9) break;
+    const T fp = 2.0 * a2u2.cwiseQuotient(P.cwiseProduct(P).cwiseProduct(P)).sum();
     t += f / fp;
   }
   return x;
 }
 
-WrapResult wrapEllipsoid(const Vector3d& P1, const Vector3d& P2, const Vector3d& dimensions,
-                         const WrapQuadrant& quadrant, WrapMethod method,
-                         double tangentSsqTolerance) {
-  WrapResult res;
+Vector3d closestPointOnEllipsoid(const Vector3d& a, const Vector3d& p, int specialCaseAxis) {
+  return closestPointOnEllipsoid<double>(a, p, specialCaseAxis);
+}
+
+template <class T>
+WrapResultT<T> wrapEllipsoid(const Vector3T<T>& P1, const Vector3T<T>& P2,
+                             const Vector3d& dimensions, const WrapQuadrant& quadrant,
+                             WrapMethod method, double tangentSsqTolerance) {
+  using std::abs;
+  using std::sqrt;
+  using V = Vector3T<T>;
+  WrapResultT<T> res;
   // 1. Scale so that the coordinates are near 1.
   const double factor = 3.0 / dimensions.sum();
-  const Vector3d p1 = P1 * factor, p2 = P2 * factor, a = dimensions * factor;
+  const V p1 = P1 * factor, p2 = P2 * factor;
+  const Vector3d a = dimensions * factor;
   const Vector3d m = Vector3d::Zero();
 
   // 2. Early exits.
-  const double p1e = (p1 - m).cwiseQuotient(a).squaredNorm() - 1.0;
-  const double p2e = (p2 - m).cwiseQuotient(a).squaredNorm() - 1.0;
+  const T p1e = (p1 - m).cwiseQuotient(a).squaredNorm() - 1.0;
+  const T p2e = (p2 - m).cwiseQuotient(a).squaredNorm() - 1.0;
   if (p1e < -0.0001 || p2e < -0.0001) {
     res.code = WrapCode::insideRadius;
     return res;
   }
-  const Vector3d p1p2 = p1 - p2;
-  if (std::abs(unitOrZero(p1 - m).dot(unitOrZero(p2 - m)) - 1.0) < 0.0001) return res;
-  const Vector3d f1 = p1p2.cwiseQuotient(a), f2 = (p2 - m).cwiseQuotient(a);
-  const double aa = f1.dot(f1), bb = 2.0 * f1.dot(f2), cc = f2.dot(f2) - 1.0;
-  const double disc = bb * bb - 4.0 * aa * cc;
+  const V p1p2 = p1 - p2;
+  if (abs(unitOrZero(p1 - m).dot(unitOrZero(p2 - m)) - 1.0) < 0.0001) return res;
+  const V f1 = p1p2.cwiseQuotient(a), f2 = (p2 - m).cwiseQuotient(a);
+  const T aa = f1.dot(f1), bb = 2.0 * f1.dot(f2), cc = f2.dot(f2) - 1.0;
+  const T disc = bb * bb - 4.0 * aa * cc;
   if (disc < 0.0) return res;
-  const double l1 = (-bb + std::sqrt(disc)) / (2.0 * aa), l2 = (-bb - std::sqrt(disc)) / (2.0 * aa);
+  const T l1 = (-bb + sqrt(disc)) / (2.0 * aa), l2 = (-bb - sqrt(disc)) / (2.0 * aa);
   if (!(0.0 < l1 && l1 < 1.0) || !(0.0 < l2 && l2 < 1.0)) return res;
-  Vector3d r1 = p2 + l1 * p1p2, r2 = p2 + l2 * p1p2;
+  V r1 = p2 + l1 * p1p2, r2 = p2 + l2 * p1p2;
 
   // 3. A point c1 of the wrapping plane. Frans: where the chord crosses each coordinate plane,
   // the closest point of that plane's ellipse.
-  const Vector3d r1r2 = r2 - r1;
-  Vector3d t, tSv[3], tC1[3];
+  const V r1r2 = r2 - r1;
+  V t, tSv[3], tC1[3];
   for (int i = 0; i < 3; ++i) {
     t[i] = (m[i] - r1[i]) / r1r2[i];
     tSv[i] = r1 + t[i] * r1r2;
-    tC1[i] = closestPointOnEllipsoid(a, tSv[i], i);
+    tC1[i] = closestPointOnEllipsoid<T>(a, tSv[i], i);
   }
-  Vector3d mu = unitOrZero(p1p2).cwiseAbs();
+  V mu = unitOrZero(p1p2).cwiseAbs();
   int best = 0;
   for (int i = 1; i < 3; ++i)
     if (mu[i] > mu[best]) best = i;
 
-  Vector3d c1 = Vector3d::Zero();
-  double fanWeight = -std::numeric_limits<double>::infinity();
+  V c1 = V::Zero();
+  T fanWeight = -std::numeric_limits<double>::infinity();
   if (method == WrapMethod::hybrid || method == WrapMethod::axial) {
     if (method == WrapMethod::hybrid && mu[best] > kMuBlendMin) {
       // A Frans point off the chord lies outside the ellipsoid: fade μ toward the blend limit
       // as t leaves the middle of the chord, so Frans → fan is continuous.
-      const double tt = t[best];
-      double fade = 1.0;
+      const T tt = t[best];
+      T fade = 1.0;
       if (tt < 0.0 || tt > 1.0)
         fade = 0.0;
       else if (tt < 0.3)
@@ -277,16 +313,16 @@ WrapResult wrapEllipsoid(const Vector3d& P1, const Vector3d& P2, const Vector3d&
 
     if (method == WrapMethod::hybrid && mu[best] < kMuBlendMax) {
       // Fan: the mean direction from chord samples to their closest surface points.
-      Vector3d vSum = Vector3d::Zero();
+      V vSum = V::Zero();
       for (int i = 1; i < kFanSamples - 1; ++i) {
-        const Vector3d sv = r1 + (static_cast<double>(i) / kFanSamples) * r1r2;
-        vSum += unitOrZero(closestPointOnEllipsoid(a, sv) - sv);
+        const V sv = r1 + (static_cast<double>(i) / kFanSamples) * r1r2;
+        vSum += unitOrZero(closestPointOnEllipsoid<T>(a, sv) - sv);
       }
       vSum /= kFanSamples - 2;
-      const Vector3d fanC1 = closestPointOnEllipsoid(a, r1 + 0.5 * r1r2 + vSum);
+      const V fanC1 = closestPointOnEllipsoid<T>(a, r1 + 0.5 * r1r2 + vSum);
       if (mu[best] > kMuBlendMin) {
-        const double s = (mu[best] - kMuBlendMin) / (kMuBlendMax - kMuBlendMin);
-        c1 = closestPointOnEllipsoid(a, s * c1 + (1.0 - s) * fanC1);
+        const T s = (mu[best] - kMuBlendMin) / (kMuBlendMax - kMuBlendMin);
+        c1 = closestPointOnEllipsoid<T>(a, s * c1 + (1.0 - s) * fanC1);
         fanWeight = 1.0 - s;
       } else {
         c1 = fanC1;
@@ -295,7 +331,7 @@ WrapResult wrapEllipsoid(const Vector3d& P1, const Vector3d& P2, const Vector3d&
     }
     if (method == WrapMethod::hybrid || (t[best] > 0.0 && t[best] < 1.0)) r1 = r2 = c1;
   } else {
-    c1 = closestPointOnEllipsoid(a, r1 + 0.5 * r1r2);
+    c1 = closestPointOnEllipsoid<T>(a, r1 + 0.5 * r1r2);
     r1 = r2 = c1;
   }
 
@@ -306,29 +342,29 @@ WrapResult wrapEllipsoid(const Vector3d& P1, const Vector3d& P2, const Vector3d&
     r1 = r2 = c1;
     if (fanWeight > 0.0) {
       c1[quadrant.axis] *= 1.0 - fanWeight;
-      c1 = closestPointOnEllipsoid(a, c1);
+      c1 = closestPointOnEllipsoid<T>(a, c1);
     }
   }
 
   // 4. The wrapping plane through P1, P2 and c1.
-  const Vector3d v = unitOrZero(p1p2.cross(p1 - c1));
-  const double v4 = -v.dot(c1);
+  const V v = unitOrZero(p1p2.cross(p1 - c1));
+  const T v4 = -v.dot(c1);
 
   // 5. Tangent points, starting from c1 (or the piercing points).
-  calcTangentPoint(p1e, r1, p1, m, a, v, v4, tangentSsqTolerance);
-  calcTangentPoint(p2e, r2, p2, m, a, v, v4, tangentSsqTolerance);
+  calcTangentPoint<T>(p1e, r1, p1, m, a, v, v4, tangentSsqTolerance);
+  calcTangentPoint<T>(p2e, r2, p2, m, a, v, v4, tangentSsqTolerance);
 
   // 6. The arc, forced round the far side if a constrained wrap leaves toward its end points.
-  double length = 0.0;
+  T length = 0.0;
   bool farSide = false;
-  std::vector<Vector3d> pts = arcPolygon(r1, r2, m, a, v, v4, farSide, factor, length);
+  std::vector<V> pts = arcPolygon<T>(r1, r2, m, a, v, v4, farSide, factor, length);
   if (quadrant.constrained && pts.size() > 2) {
-    const Vector3d& w1 = pts[1];
-    const Vector3d& w2 = pts[pts.size() - 2];
+    const V& w1 = pts[1];
+    const V& w2 = pts[pts.size() - 2];
     if (unitOrZero(p1 - r1).dot(unitOrZero(w1 - r1)) > 0.0 ||
         unitOrZero(p2 - r2).dot(unitOrZero(w2 - r2)) > 0.0) {
       farSide = true;
-      pts = arcPolygon(r1, r2, m, a, v, v4, farSide, factor, length);
+      pts = arcPolygon<T>(r1, r2, m, a, v, v4, farSide, factor, length);
     }
   }
 
@@ -341,12 +377,37 @@ WrapResult wrapEllipsoid(const Vector3d& P1, const Vector3d& P2, const Vector3d&
   return res;
 }
 
+WrapResult wrapEllipsoid(const Vector3d& P1, const Vector3d& P2, const Vector3d& dimensions,
+                         const WrapQuadrant& quadrant, WrapMethod method,
+                         double tangentSsqTolerance) {
+  return wrapEllipsoid<double>(P1, P2, dimensions, quadrant, method, tangentSsqTolerance);
+}
+
+template Vector3T<DualL> closestPointOnEllipsoid<DualL>(const Vector3d&, const Vector3T<DualL>&,
+                                                        int);
+template WrapResultT<DualL> wrapEllipsoid<DualL>(const Vector3T<DualL>&, const Vector3T<DualL>&,
+                                                 const Vector3d&, const WrapQuadrant&, WrapMethod,
+                                                 double);
+
 }  // namespace internal
+
+template <class T>
+WrapResultT<T> wrapEllipsoid(const Vector3T<T>& P1, const Vector3T<T>& P2,
+                             const Vector3d& dimensions, const WrapQuadrant& quadrant,
+                             WrapMethod method) {
+  return internal::wrapEllipsoid<T>(P1, P2, dimensions, quadrant, method,
+                                    internal::kEllipsoidTangentSsq);
+}
 
 WrapResult wrapEllipsoid(const Vector3d& P1, const Vector3d& P2, const Vector3d& dimensions,
                          const WrapQuadrant& quadrant, WrapMethod method) {
-  return internal::wrapEllipsoid(P1, P2, dimensions, quadrant, method,
-                                 internal::kEllipsoidTangentSsq);
+  return wrapEllipsoid<double>(P1, P2, dimensions, quadrant, method);
 }
+
+template WrapResultT<double> wrapEllipsoid<double>(const Vector3T<double>&, const Vector3T<double>&,
+                                                   const Vector3d&, const WrapQuadrant&,
+                                                   WrapMethod);
+template WrapResultT<DualL> wrapEllipsoid<DualL>(const Vector3T<DualL>&, const Vector3T<DualL>&,
+                                                 const Vector3d&, const WrapQuadrant&, WrapMethod);
 
 }  // namespace musco

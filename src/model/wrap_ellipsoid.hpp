@@ -31,6 +31,11 @@ WrapMethod parseWrapMethod(const std::string& text, const std::string& file,
 WrapResult wrapEllipsoid(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2,
                          const Eigen::Vector3d& dimensions, const WrapQuadrant& quadrant,
                          WrapMethod method);
+/// The same for T = double or DualL (wrap_common.hpp).
+template <class T>
+WrapResultT<T> wrapEllipsoid(const Vector3T<T>& P1, const Vector3T<T>& P2,
+                             const Eigen::Vector3d& dimensions, const WrapQuadrant& quadrant,
+                             WrapMethod method);
 
 namespace internal {
 
@@ -42,6 +47,10 @@ constexpr double kEllipsoidTangentSsq = 1e-8;
 WrapResult wrapEllipsoid(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2,
                          const Eigen::Vector3d& dimensions, const WrapQuadrant& quadrant,
                          WrapMethod method, double tangentSsqTolerance);
+template <class T>
+WrapResultT<T> wrapEllipsoid(const Vector3T<T>& P1, const Vector3T<T>& P2,
+                             const Eigen::Vector3d& dimensions, const WrapQuadrant& quadrant,
+                             WrapMethod method, double tangentSsqTolerance);
 
 /// Closest point of the ellipsoid Σ(x_j/a_j)² = 1 to p (Graphics Gems IV, Hart: Newton on the
 /// Lagrange parameter t with x_j = a_j² p_j / (t + a_j²), ≤ 64 iterations, |f| < 1e-9). With
@@ -49,6 +58,9 @@ WrapResult wrapEllipsoid(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2,
 /// sum least), the 2-D ellipse problem in the plane x_j = 0 is solved and x_j = 0.
 Eigen::Vector3d closestPointOnEllipsoid(const Eigen::Vector3d& a, const Eigen::Vector3d& p,
                                         int specialCaseAxis = -1);
+template <class T>
+Vector3T<T> closestPointOnEllipsoid(const Eigen::Vector3d& a, const Vector3T<T>& p,
+                                    int specialCaseAxis = -1);
 
 }  // namespace internal
 }  // namespace musco

@@ -46,19 +46,32 @@ WrapObject::WrapObject(const WrapObjectSpec& spec, const std::string& file)
       Eigen::Vector3d(spec.translation[0], spec.translation[1], spec.translation[2]);
 }
 
-WrapResult WrapObject::wrapLine(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2,
-                                bool singleWrap, WrapMethod method) const {
+template <class T>
+WrapResultT<T> WrapObject::wrapLine(const Vector3T<T>& P1, const Vector3T<T>& P2, bool singleWrap,
+                                    WrapMethod method) const {
   switch (type_) {
     case WrapObjectSpec::Type::Sphere:
-      return wrapSphere(P1, P2, radius_, quadrant_);
+      return wrapSphere<T>(P1, P2, radius_, quadrant_);
     case WrapObjectSpec::Type::Ellipsoid:
-      return wrapEllipsoid(P1, P2, dimensions_, quadrant_, method);
+      return wrapEllipsoid<T>(P1, P2, dimensions_, quadrant_, method);
     case WrapObjectSpec::Type::Torus:
-      return wrapTorus(P1, P2, innerRadius_, outerRadius_, quadrant_, singleWrap);
+      return wrapTorus<T>(P1, P2, innerRadius_, outerRadius_, quadrant_, singleWrap);
     case WrapObjectSpec::Type::Cylinder:
       break;
   }
-  return wrapCylinder(P1, P2, radius_, length_, quadrant_, singleWrap);
+  return wrapCylinder<T>(P1, P2, radius_, length_, quadrant_, singleWrap);
 }
+
+WrapResult WrapObject::wrapLine(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2,
+                                bool singleWrap, WrapMethod method) const {
+  return wrapLine<double>(P1, P2, singleWrap, method);
+}
+
+template WrapResultT<double> WrapObject::wrapLine<double>(const Vector3T<double>&,
+                                                          const Vector3T<double>&, bool,
+                                                          WrapMethod) const;
+template WrapResultT<DualL> WrapObject::wrapLine<DualL>(const Vector3T<DualL>&,
+                                                        const Vector3T<DualL>&, bool,
+                                                        WrapMethod) const;
 
 }  // namespace musco

@@ -27,6 +27,10 @@ class WrapObject {
   /// reads it.
   WrapResult wrapLine(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2, bool singleWrap,
                       WrapMethod method = WrapMethod::hybrid) const;
+  /// The same for T = double or DualL (wrap_common.hpp).
+  template <class T>
+  WrapResultT<T> wrapLine(const Vector3T<T>& P1, const Vector3T<T>& P2, bool singleWrap,
+                          WrapMethod method = WrapMethod::hybrid) const;
 
  private:
   std::string name_;

@@ -16,5 +16,9 @@ namespace musco {
 
 WrapResult wrapSphere(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2, double radius,
                       const WrapQuadrant& quadrant);
+/// The same for T = double or DualL (wrap_common.hpp).
+template <class T>
+WrapResultT<T> wrapSphere(const Vector3T<T>& P1, const Vector3T<T>& P2, double radius,
+                          const WrapQuadrant& quadrant);
 
 }  // namespace musco

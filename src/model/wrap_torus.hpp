@@ -21,6 +21,10 @@ namespace musco {
 /// P1, P2 in W (m). singleWrap is passed to the cylinder (its tangency refinement).
 WrapResult wrapTorus(const Eigen::Vector3d& P1, const Eigen::Vector3d& P2, double innerRadius,
                      double outerRadius, const WrapQuadrant& quadrant, bool singleWrap);
+/// The same for T = double or DualL (wrap_common.hpp).
+template <class T>
+WrapResultT<T> wrapTorus(const Vector3T<T>& P1, const Vector3T<T>& P2, double innerRadius,
+                         double outerRadius, const WrapQuadrant& quadrant, bool singleWrap);
 
 namespace internal {
 
@@ -28,11 +32,18 @@ namespace internal {
 /// epsfcn = 0, mode 1 scaling); returns the final x. `evaluations` receives nfev.
 double lmdif1(const std::function<double(double)>& f, double x, double ftol, double xtol,
               int maxfev, double stepFactor, int* evaluations = nullptr);
+/// The same in T = double or DualL (every quantity of the iteration in T, so the result's
+/// derivative is that of the computed minimiser).
+template <class T>
+T lmdif1(const std::function<T(const T&)>& f, T x, double ftol, double xtol, int maxfev,
+         double stepFactor, int* evaluations = nullptr);
 
 /// The lmdif result from Pa = `from` along the line toward `to`: the line point closest to the
 /// circle of radius `radius` in z = 0.
 Eigen::Vector3d torusClosestLinePoint(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                       double radius);
+template <class T>
+Vector3T<T> torusClosestLinePoint(const Vector3T<T>& from, const Vector3T<T>& to, double radius);
 
 }  // namespace internal
 }  // namespace musco

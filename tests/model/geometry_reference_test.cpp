@@ -3,8 +3,10 @@
 // conditional-point switches included). Every comparison prints the largest difference.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
@@ -244,6 +246,263 @@ TEST(GeometryReference, Rajagopal18MomentArmsAreMinusLengthDerivative) {
   checkMomentArmsByDifferences(load("models/rajagopal18/subject_walk_armless_18musc.osim",
                                     "data/rajagopal18/subject_walk_armless_coordinates.mot"),
                                7, "rajagopal18");
+}
+
+// The path's shape at a state: which points and wraps make it up (a change between two states
+// is a wrap engaging or leaving, or a conditional point switching).
+std::vector<int> pathSignature(const MuscleGeometry::Workspace& gws, int m) {
+  std::vector<int> sig;
+  for (const PathGeometry::Entry& e : gws.paths[m].path)
+    sig.push_back(e.point >= 0 ? e.point : -1 - e.pathWrap);
+  return sig;
+}
+
+// The states of the check: every `stride`-th frame, and for every pair of consecutive frames
+// between which some path changes shape, the states just before and after the change (located
+// by bisection along the straight line between the two frames' q).
+std::vector<Eigen::VectorXd> statesNearSwitches(const Case& c, const SimbodyModel& model,
+                                                const MuscleGeometry& geometry, int stride,
+                                                int& numSwitches) {
+  SimbodyModel::Workspace sws = model.makeWorkspace();
+  MuscleGeometry::Workspace gws = geometry.makeWorkspace();
+  const int n = geometry.numCoordinates(), nm = geometry.numMuscles();
+  Eigen::VectorXd lengths(nm), speeds(nm), zero = Eigen::VectorXd::Zero(n);
+  auto signatures = [&](const Eigen::VectorXd& q) {
+    model.setState(sws, 0.0, q, zero);
+    geometry.calcFrame(model.kinematics(sws), gws, lengths, speeds, nullptr);
+    std::vector<std::vector<int>> sig;
+    for (int m = 0; m < nm; ++m) sig.push_back(pathSignature(gws, m));
+    return sig;
+  };
+  std::vector<Eigen::VectorXd> states;
+  numSwitches = 0;
+  for (int i = 0; i < static_cast<int>(c.time.size()); ++i) {
+    if (i % stride == 0) states.push_back(c.q.row(i).transpose());
+    if (i + 1 == static_cast<int>(c.time.size())) continue;
+    const Eigen::VectorXd q0 = c.q.row(i).transpose(), q1 = c.q.row(i + 1).transpose();
+    const auto s0 = signatures(q0), s1 = signatures(q1);
+    for (int m = 0; m < nm; ++m) {
+      if (s0[m] == s1[m]) continue;
+      ++numSwitches;
+      double lo = 0, hi = 1;
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        const Eigen::VectorXd q = q0 + mid * (q1 - q0);
+        model.setState(sws, 0.0, q, zero);
+        geometry.calcFrame(model.kinematics(sws), gws, lengths, speeds, nullptr);
+        (pathSignature(gws, m) == s0[m] ? lo : hi) = mid;
+      }
+      for (double offset : {1e-3, 1e-2}) {
+        states.push_back(q0 + std::max(0.0, lo - offset) * (q1 - q0));
+        states.push_back(q0 + std::min(1.0, hi + offset) * (q1 - q0));
+      }
+    }
+  }
+  return states;
+}
+
+// An exact dL/dε against differences of L(q + ε δ) at ε = 0, ±h (and ±h/2 from `halfSteps`,
+// evaluated only when needed). `error` is |exact − central difference|, unless that is ≥ 1e-6
+// and L switches within ±h: a kink (both one-sided differences consistent at h and h/2 but
+// apart by > 1e-5) or a jump (one side inconsistent). Such a comparison is `atSwitch` only if
+// `exact` agrees with a consistent side's second-order one-sided difference to 1e-6; `note`
+// describes every comparison that missed the central difference.
+struct DifferenceCheck {
+  double error = 0;
+  bool atSwitch = false;
+  std::string note;
+};
+DifferenceCheck checkAgainstDifferences(double exact, double L0, double Lp, double Lm,
+                                        const std::function<Eigen::Vector2d()>& halfSteps,
+                                        double h) {
+  DifferenceCheck check;
+  const double central = (Lp - Lm) / (2 * h);
+  check.error = std::abs(exact - central);
+  if (check.error < 1e-6) return check;
+  const Eigen::Vector2d half = halfSteps();  // L(q + h/2 δ), L(q − h/2 δ)
+  const double fwd1 = (Lp - L0) / h, fwd2 = (half[0] - L0) / (0.5 * h);
+  const double bwd1 = (L0 - Lm) / h, bwd2 = (L0 - half[1]) / (0.5 * h);
+  const bool fwdOk = std::abs(fwd1 - fwd2) < 1e-5, bwdOk = std::abs(bwd1 - bwd2) < 1e-5;
+  const double fwd = (-3 * L0 + 4 * half[0] - Lp) / h;
+  const double bwd = (3 * L0 - 4 * half[1] + Lm) / h;
+  const bool isSwitch = (fwdOk && bwdOk && std::abs(fwd - bwd) > 1e-5) || (fwdOk != bwdOk);
+  const double side =
+      std::min(fwdOk ? std::abs(exact - fwd) : INFINITY, bwdOk ? std::abs(exact - bwd) : INFINITY);
+  check.atSwitch = isSwitch && side < 1e-6;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "dL/de central %.6e, one-sided %.6e (%s) / %.6e (%s), exact %.6e: %s", central, fwd,
+                fwdOk ? "consistent" : "jump", bwd, bwdOk ? "consistent" : "jump", exact,
+                check.atSwitch ? "L switches within h (counted)" : "FAIL");
+  check.note = text;
+  return check;
+}
+
+// r_k = −dL/dε along C_k by the LengthDerivative definition against central differences of L
+// (h = 1e-6) on every path, at the states of statesNearSwitches; and the exact L̇ against the
+// difference of L along u. A state at which OpenSim's L itself switches within ±h (a kink: both
+// one-sided differences consistent at h and h/2 but apart by > 1e-5; or a jump: one side
+// inconsistent) has no meaningful central difference: it is counted and printed, and accepted
+// only if r agrees with a consistent one-sided difference (second order).
+void checkLengthDerivativeMomentArms(const Case& c, int stride, const char* label) {
+  const SimbodyModel model(c.spec);
+  const MuscleGeometry geometry(c.spec, MomentArmDefinition::LengthDerivative);
+  const MuscleGeometry opensim(c.spec, MomentArmDefinition::UnitTension);
+  ASSERT_EQ(geometry.momentArmDefinition(), MomentArmDefinition::LengthDerivative);
+  int numSwitches = 0;
+  const std::vector<Eigen::VectorXd> states =
+      statesNearSwitches(c, model, geometry, stride, numSwitches);
+  SimbodyModel::Workspace sws = model.makeWorkspace();
+  MuscleGeometry::Workspace gws = geometry.makeWorkspace();
+  const int n = geometry.numCoordinates(), nm = geometry.numMuscles();
+  Eigen::VectorXd lengths(nm), speeds(nm), zero = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd arms, armsOpenSim;
+  MuscleGeometry::Workspace ows = opensim.makeWorkspace();
+  const double h = 1e-6;
+  auto lengthsAt = [&](const Eigen::VectorXd& q) {
+    model.setState(sws, 0.0, q, zero);
+    geometry.calcFrame(model.kinematics(sws), gws, lengths, speeds, nullptr);
+    return Eigen::VectorXd(lengths);
+  };
+  double worst = 0, worstWrapped = 0, worstRate = 0, worstVsOpenSim = 0;
+  std::string where, whereWrapped, whereVsOpenSim;
+  int compared = 0, switchStates = 0;
+  for (size_t s = 0; s < states.size(); ++s) {
+    const Eigen::VectorXd& q = states[s];
+    model.setState(sws, 0.0, q, zero);
+    geometry.calcFrame(model.kinematics(sws), gws, lengths, speeds, &arms);
+    const Eigen::MatrixXd C = model.kinematics(sws).coordinateCoupling();
+    opensim.calcFrame(model.kinematics(sws), ows, lengths, speeds, &armsOpenSim);
+    const Eigen::VectorXd L0 = lengthsAt(q);
+    for (int k = 0; k < n; ++k) {
+      if (C.col(k).isZero()) continue;
+      const Eigen::VectorXd Lp = lengthsAt(q + h * C.col(k)), Lm = lengthsAt(q - h * C.col(k));
+      Eigen::VectorXd Lp2, Lm2;  // at ±h/2, only where needed
+      for (int m = 0; m < nm; ++m) {
+        ++compared;
+        const bool wrapped = !c.spec.muscles[m].path.wraps.empty();
+        if (wrapped) {
+          const double dv = std::abs(arms(k, m) - armsOpenSim(k, m));
+          if (!(dv <= worstVsOpenSim)) {
+            worstVsOpenSim = dv;
+            whereVsOpenSim = c.spec.muscles[m].name + "/" + c.spec.coordinates[k].name;
+          }
+        }
+        const DifferenceCheck check = checkAgainstDifferences(
+            -arms(k, m), L0[m], Lp[m], Lm[m],
+            [&] {
+              if (Lp2.size() == 0) {
+                Lp2 = lengthsAt(q + 0.5 * h * C.col(k));
+                Lm2 = lengthsAt(q - 0.5 * h * C.col(k));
+              }
+              return Eigen::Vector2d(Lp2[m], Lm2[m]);
+            },
+            h);
+        if (!check.note.empty())
+          std::printf("%s: %s/%s at state %zu: %s\n", label, c.spec.muscles[m].name.c_str(),
+                      c.spec.coordinates[k].name.c_str(), s, check.note.c_str());
+        if (check.atSwitch) {
+          ++switchStates;
+          continue;
+        }
+        const double d = check.error;
+        double& w = wrapped ? worstWrapped : worst;
+        if (!(d <= w)) {
+          w = d;
+          (wrapped ? whereWrapped : where) = c.spec.muscles[m].name + "/" +
+                                             c.spec.coordinates[k].name + " at state " +
+                                             std::to_string(s);
+        }
+      }
+    }
+    // The exact L̇ along a speed u with every coordinate moving (and the couplers followed).
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
+    for (int k = 0; k < n; ++k)
+      if (!C.col(k).isZero()) u += (0.1 + 0.01 * k) * C.col(k);
+    const Eigen::VectorXd Lp = lengthsAt(q + h * u), Lm = lengthsAt(q - h * u);
+    Eigen::VectorXd Lp2, Lm2;
+    model.setState(sws, 0.0, q, u);
+    for (int m = 0; m < nm; ++m) {
+      const double rate = geometry.path(m).calcLengthRate(model.kinematics(sws), gws.paths[m]);
+      const DifferenceCheck check = checkAgainstDifferences(
+          rate, L0[m], Lp[m], Lm[m],
+          [&] {
+            if (Lp2.size() == 0) {
+              Lp2 = lengthsAt(q + 0.5 * h * u);
+              Lm2 = lengthsAt(q - 0.5 * h * u);
+              model.setState(sws, 0.0, q, u);
+            }
+            return Eigen::Vector2d(Lp2[m], Lm2[m]);
+          },
+          h);
+      if (!check.note.empty())
+        std::printf("%s: %s dL/dt at state %zu: %s\n", label, c.spec.muscles[m].name.c_str(), s,
+                    check.note.c_str());
+      if (check.atSwitch)
+        ++switchStates;
+      else if (!(check.error <= worstRate))
+        worstRate = check.error;
+    }
+  }
+  std::printf(
+      "%s (length-derivative moment arms): %zu states (%d path switches between frames), %d "
+      "comparisons: max |r + dL/dq by central differences| = %.3e (unwrapped paths, %s), %.3e "
+      "(wrapped paths, %s); max |dL/dt exact - central| = %.3e m/s; %d comparisons at a switch "
+      "of L within h\n",
+      label, states.size(), numSwitches, compared, worst, where.c_str(), worstWrapped,
+      whereWrapped.c_str(), worstRate, switchStates);
+  std::printf(
+      "%s: max |r_length-derivative - r_unit-tension (OpenSim)| on wrapped paths = %.3e m "
+      "(%s)\n",
+      label, worstVsOpenSim, whereVsOpenSim.c_str());
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worstWrapped, 1e-6);
+  EXPECT_LT(worstRate, 1e-6);
+}
+
+TEST(GeometryReference, Gait1018LengthDerivativeMomentArmsMatchCentralDifferences) {
+  checkLengthDerivativeMomentArms(
+      load("data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_subject01.osim",
+           "data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_state_reference.mot"),
+      10, "gait10dof18musc");
+}
+
+TEST(GeometryReference, Rajagopal18LengthDerivativeMomentArmsMatchCentralDifferences) {
+  checkLengthDerivativeMomentArms(load("models/rajagopal18/subject_walk_armless_18musc.osim",
+                                       "data/rajagopal18/subject_walk_armless_coordinates.mot"),
+                                  7, "rajagopal18");
+}
+
+// Time per frame of the two definitions (lengths, speeds and moment arms of every muscle).
+TEST(GeometryReference, Rajagopal18MomentArmDefinitionTimes) {
+  const Case c = load("models/rajagopal18/subject_walk_armless_18musc.osim",
+                      "data/rajagopal18/subject_walk_armless_coordinates.mot");
+  const SimbodyModel model(c.spec);
+  double seconds[2] = {0, 0};
+  MuscleGeometryFrames g[2];
+  const MomentArmDefinition definitions[2] = {MomentArmDefinition::UnitTension,
+                                              MomentArmDefinition::LengthDerivative};
+  for (int d = 0; d < 2; ++d) {
+    const MuscleGeometry geometry(c.spec, definitions[d]);
+    const auto start = std::chrono::steady_clock::now();
+    g[d] = calcMuscleGeometry(model, geometry, c.time, c.q, c.u, true);
+    seconds[d] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  const double nf = static_cast<double>(c.time.size());
+  std::printf(
+      "rajagopal18 (%zu frames, 18 muscles): %.1f us/frame unit-tension, %.1f us/frame "
+      "length-derivative moment arms\n",
+      c.time.size(), 1e6 * seconds[0] / nf, 1e6 * seconds[1] / nf);
+  // Same lengths and speeds; the moment arms agree on unwrapped paths.
+  EXPECT_EQ((g[0].length - g[1].length).cwiseAbs().maxCoeff(), 0.0);
+  double unwrapped = 0;
+  for (size_t m = 0; m < c.spec.muscles.size(); ++m)
+    if (c.spec.muscles[m].path.wraps.empty())
+      unwrapped =
+          std::max(unwrapped, (g[0].momentArms[m] - g[1].momentArms[m]).cwiseAbs().maxCoeff());
+  std::printf("rajagopal18: max |r_length-derivative - r_unit-tension| on unwrapped paths = %.3e\n",
+              unwrapped);
+  EXPECT_LT(unwrapped, 1e-9);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "wrap_derivative_check.hpp"
 
 namespace musco {
 namespace {
@@ -163,6 +164,39 @@ TEST(WrapQuadrant, ParsesOpenSimSpellings) {
   }
   EXPECT_TRUE(quadrant("+y").onActiveSide(Vector3d(0, 0.0, 0)));  // sgn(0) = +1
   EXPECT_FALSE(quadrant("-y").onActiveSide(Vector3d(0, 0.0, 0)));
+}
+
+TEST(WrapCylinder, DerivativesMatchCentralDifferences) {
+  // Tangent points, arc and wrapped length along each coordinate of P1, P2: planar, helical
+  // (with and without the multi-wrap refinement), quadrant-mandatory and forced round the far
+  // side. No end point at z = 0: there OpenSim's slide test (which
+  // takes the axis foot a2 as a direction, step 9) degenerates and the function jumps.
+  struct Config {
+    const char* name;
+    Vector3d P1, P2;
+    const char* quadrant;
+    bool single;
+  };
+  const Config configs[] = {
+      {"planar", Vector3d(-0.3, 0.02, 0.01), Vector3d(0.3, 0.02, 0.004), "all", true},
+      {"helix", Vector3d(-0.3, 0.02, -0.1), Vector3d(0.25, 0.01, 0.12), "all", true},
+      {"helix refined", Vector3d(-0.3, 0.02, -0.1), Vector3d(0.25, 0.01, 0.12), "all", false},
+      {"+y mandatory", Vector3d(-0.3, 0.02, 0.03), Vector3d(0.3, 0.025, -0.02), "+y", true},
+      {"-y far side", Vector3d(-0.3, 0.08, 0.03), Vector3d(0.3, 0.07, -0.02), "-y", true},
+      {"-y far side refined", Vector3d(-0.3, 0.02, 0.03), Vector3d(0.3, 0.025, -0.02), "-y", false},
+  };
+  double worst = 0;
+  for (const Config& c : configs) {
+    const WrapQuadrant q = quadrant(c.quadrant);
+    const auto wrap = [&](const auto& a, const auto& b) {
+      return wrapCylinder(a, b, 0.05, 1.0, q, c.single);
+    };
+    const double e = test::maxDerivativeError(wrap, c.P1, c.P2);
+    std::printf("cylinder %s: max |exact - central difference| = %.2e\n", c.name, e);
+    EXPECT_LT(e, 1e-6) << c.name;
+    worst = std::max(worst, e);
+  }
+  std::printf("cylinder: derivatives within %.2e of central differences\n", worst);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <cstdio>
 
 #include "common/error.hpp"
+#include "wrap_derivative_check.hpp"
 
 namespace musco {
 namespace {
@@ -337,6 +338,41 @@ TEST(WrapEllipsoid, MethodNames) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("'spiral' is not one of hybrid, midpoint, axial"),
               std::string::npos);
+  }
+}
+
+TEST(WrapEllipsoid, DerivativesMatchCentralDifferences) {
+  // Every method (hybrid through the fan, the blend and Frans), a quadrant;
+  // OpenSim's loose tangent-point solve included (its iteration counts do not change within h).
+  struct Config {
+    const char* name;
+    Vector3d P1, P2, dims;
+    const char* quadrant;
+    WrapMethod method;
+  };
+  const Vector3d dims(0.06, 0.035, 0.05);
+  const Config configs[] = {
+      {"hybrid Frans (mu* 0.997)", Vector3d(-0.25, 0.01, 0.02), Vector3d(0.2, 0.02, -0.01), dims,
+       "all", WrapMethod::hybrid},
+      {"midpoint", Vector3d(-0.25, 0.01, 0.02), Vector3d(0.2, 0.02, -0.01), dims, "all",
+       WrapMethod::midpoint},
+      {"axial", Vector3d(-0.25, 0.01, 0.02), Vector3d(0.2, 0.02, -0.01), dims, "all",
+       WrapMethod::axial},
+      {"hybrid fan (mu* 0.684)", Vector3d(-0.15, -0.12, 0.1), Vector3d(0.15, 0.13, -0.1), dims,
+       "all", WrapMethod::hybrid},
+      {"hybrid blend (mu* 0.815)", Vector3d(-0.2, -0.13, 0.03), Vector3d(0.2, 0.15, -0.02), dims,
+       "all", WrapMethod::hybrid},
+      {"quadrant -y", Vector3d(-0.25, 0.03, 0.02), Vector3d(0.2, 0.02, -0.01), dims, "-y",
+       WrapMethod::hybrid},
+  };
+  for (const Config& c : configs) {
+    const WrapQuadrant q = quadrant(c.quadrant);
+    const auto wrap = [&](const auto& a, const auto& b) {
+      return wrapEllipsoid(a, b, c.dims, q, c.method);
+    };
+    const double e = test::maxDerivativeError(wrap, c.P1, c.P2);
+    std::printf("ellipsoid %s: max |exact - central difference| = %.2e\n", c.name, e);
+    EXPECT_LT(e, 1e-6) << c.name;
   }
 }
 

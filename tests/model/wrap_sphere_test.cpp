@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "wrap_derivative_check.hpp"
+
 namespace musco {
 namespace {
 
@@ -57,6 +59,27 @@ TEST(WrapSphere, FarSideArcIsNegativeAsInOpenSim) {
   // One end on the active side: mandatory.
   EXPECT_EQ(wrapSphere(Vector3d(-0.3, -0.02, 0), Vector3d(0.3, 0.03, 0), R, quadrant("-y")).code,
             WrapCode::mandatoryWrap);
+}
+
+TEST(WrapSphere, DerivativesMatchCentralDifferences) {
+  // Unconstrained and with a quadrant on either side.
+  struct Config {
+    const char* name;
+    Vector3d P1, P2;
+    const char* quadrant;
+  };
+  const Config configs[] = {
+      {"unconstrained", Vector3d(-0.3, 0.02, 0.01), Vector3d(0.25, 0.01, -0.03), "all"},
+      {"quadrant +y", Vector3d(-0.3, 0.02, 0.01), Vector3d(0.25, 0.01, -0.03), "+y"},
+      {"quadrant -y", Vector3d(-0.3, 0.02, 0.01), Vector3d(0.25, 0.01, -0.03), "-y"},
+  };
+  for (const Config& c : configs) {
+    const WrapQuadrant q = quadrant(c.quadrant);
+    const auto wrap = [&](const auto& a, const auto& b) { return wrapSphere(a, b, 0.05, q); };
+    const double e = test::maxDerivativeError(wrap, c.P1, c.P2);
+    std::printf("sphere %s: max |exact - central difference| = %.2e\n", c.name, e);
+    EXPECT_LT(e, 1e-6) << c.name;
+  }
 }
 
 }  // namespace

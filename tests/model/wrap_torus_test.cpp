@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "model/wrap_cylinder.hpp"
+#include "wrap_derivative_check.hpp"
 
 namespace musco {
 namespace {
@@ -145,6 +146,34 @@ TEST(WrapTorus, QuadrantNeedsTheNearestPointOnTheActiveSide) {
   const WrapResult m =
       wrapTorus(Vector3d(0.09, 0, 0.1), Vector3d(0.09, 0, -0.1), ri, ro, quadrant("all"), true);
   EXPECT_NEAR(r.arc, m.arc, 1e-12);
+}
+
+TEST(WrapTorus, DerivativesMatchCentralDifferences) {
+  // Through the ring and skew; lmdif's iterations (and its own forward differences) are
+  // differentiated as they are computed. Central differences with h = 1e-5 m: lmdif's forward
+  // difference (step 1.5e-8·|u|) makes the computed line point noisy at the 1e-13 m level, which
+  // central differences at h = 1e-6 amplify to ~5e-6 (at h = 1e-5 they agree with the exact
+  // derivative to ~1e-7, and at 1e-4 the truncation error shows).
+  const double ro = 0.1, ri = 0.02;
+  struct Config {
+    const char* name;
+    Vector3d P1, P2;
+    const char* quadrant;
+  };
+  const Config configs[] = {
+      {"through the ring", Vector3d(0.09, 0.003, 0.1), Vector3d(0.088, -0.002, -0.1), "all"},
+      {"skew", Vector3d(0.07, -0.05, 0.1), Vector3d(0.1, 0.04, -0.08), "all"},
+      {"-x", Vector3d(-0.09, 0.002, 0.1), Vector3d(-0.091, 0.0, -0.1), "-x"},
+  };
+  for (const Config& c : configs) {
+    const WrapQuadrant q = quadrant(c.quadrant);
+    const auto wrap = [&](const auto& a, const auto& b) {
+      return wrapTorus(a, b, ri, ro, q, true);
+    };
+    const double e = test::maxDerivativeError(wrap, c.P1, c.P2, 1e-5);
+    std::printf("torus %s: max |exact - central difference| = %.2e\n", c.name, e);
+    EXPECT_LT(e, 1e-6) << c.name;
+  }
 }
 
 }  // namespace
