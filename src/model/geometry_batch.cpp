@@ -6,7 +6,9 @@
 namespace musco {
 
 MuscleGeometry::MuscleGeometry(const ModelSpec& spec, MomentArmDefinition definition)
-    : numCoordinates_(static_cast<int>(spec.coordinates.size())), definition_(definition) {
+    : numCoordinates_(static_cast<int>(spec.coordinates.size())),
+      numBodies_(static_cast<int>(spec.bodies.size())),
+      definition_(definition) {
   paths_.reserve(spec.muscles.size());
   for (const MuscleSpec& m : spec.muscles) paths_.emplace_back(spec, m.path, m.name);
 }
@@ -27,12 +29,14 @@ void MuscleGeometry::calcFrame(const BodyKinematics& kin, Workspace& ws,
   if (momentArms) {
     coupling = kin.coordinateCoupling();
     momentArms->resize(numCoordinates_, numMuscles());
+    ws.frameJacobians.reset(numBodies_);
   }
   for (int m = 0; m < numMuscles(); ++m) {
     lengths[m] = paths_[m].calcLength(kin, ws.paths[m]);
     speeds[m] = paths_[m].calcLengtheningSpeed(kin, ws.paths[m]);
     if (momentArms && definition_ == MomentArmDefinition::LengthDerivative) {
-      paths_[m].calcLengthDerivativeMomentArms(kin, ws.paths[m], momentArms->col(m), &coupling);
+      paths_[m].calcLengthDerivativeMomentArms(kin, ws.paths[m], momentArms->col(m), &coupling,
+                                               &ws.frameJacobians);
     } else if (momentArms) {
       paths_[m].calcUnitTensionForce(kin, ws.paths[m], ws.tau);
       momentArms->col(m).noalias() = coupling.transpose() * ws.tau;

@@ -42,6 +42,7 @@ class MuscleGeometry {
   struct Workspace {
     std::vector<PathGeometry::Workspace> paths;
     Eigen::VectorXd tau;
+    FrameJacobianCache frameJacobians;  ///< of the current frame, shared by the paths
   };
   Workspace makeWorkspace() const;
 
@@ -52,6 +53,7 @@ class MuscleGeometry {
 
  private:
   int numCoordinates_ = 0;
+  int numBodies_ = 0;
   MomentArmDefinition definition_ = MomentArmDefinition::UnitTension;
   std::vector<PathGeometry> paths_;
 };

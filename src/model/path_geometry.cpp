@@ -155,7 +155,7 @@ PathGeometry::Workspace PathGeometry::makeWorkspace() const {
   ws.qdot.resize(numCoordinates_);
   ws.tau.resize(numCoordinates_);
   ws.dual.path.reserve(ws.path.capacity());
-  ws.frameJacobians.resize(bodies_.size());
+  ws.bodyJacobians.resize(bodies_.size());
   ws.dualPoses.resize(numBodies_);
   ws.dualCoordinates.resize(numCoordinates_);
   ws.lanes.reserve(kDualLanes);
@@ -441,37 +441,45 @@ void PathGeometry::calcMomentArms(const BodyKinematics& kin, Workspace& ws,
   }
 }
 
-bool PathGeometry::isRigidMotion(const BodyKinematics& kin, const Workspace& ws,
-                                 const Eigen::Ref<const Eigen::VectorXd>& dq) const {
+bool PathGeometry::isRigidMotion(Workspace& ws, const Eigen::Ref<const Eigen::VectorXd>& dq) const {
   for (const Point& p : points_)
     if (p.type == PathPointSpec::Type::Moving && p.coordinate >= 0 && dq[p.coordinate] != 0.0)
       return false;
-  // The motion of body b is the rigid field v(x) = v0_b + ω_b × x (v0_b: the velocity of the
-  // point at G's origin); the path moves as one body iff all (ω_b, v0_b) agree. The bound is
-  // far below any moment arm of interest and far above the Jacobians' rounding.
+  // relativeFields · δq: the differences of the rigid fields (ω_b, v0_b) from the first body's;
+  // the bound is far below any moment arm of interest and far above the Jacobians' rounding.
   constexpr double kTolerance = 1e-12;
-  Eigen::Matrix<double, 6, 1> first;
-  for (size_t i = 0; i < bodies_.size(); ++i) {
-    const Eigen::Matrix<double, 6, 1> V = ws.frameJacobians[i] * dq;
-    Eigen::Matrix<double, 6, 1> field;
-    field.head<3>() = V.head<3>();
-    field.tail<3>() = V.tail<3>() - V.head<3>().cross(kin.poseInGround(bodies_[i]).translation());
-    if (i == 0)
-      first = field;
-    else if ((field - first).cwiseAbs().maxCoeff() > kTolerance)
-      return false;
-  }
-  return true;
+  ws.relativeField.setZero(ws.relativeFields.rows());
+  for (Eigen::Index k = 0; k < dq.size(); ++k)
+    if (dq[k] != 0.0) ws.relativeField.noalias() += dq[k] * ws.relativeFields.col(k);
+  return ws.relativeField.size() == 0 || ws.relativeField.cwiseAbs().maxCoeff() <= kTolerance;
 }
 
 void PathGeometry::calcLengthDerivatives(const BodyKinematics& kin, Workspace& ws,
                                          const Eigen::MatrixXd& directions,
-                                         Eigen::Ref<Eigen::VectorXd> dL) const {
+                                         Eigen::Ref<Eigen::VectorXd> dL,
+                                         FrameJacobianCache* shared) const {
   MUSCO_ASSERT(directions.rows() == numCoordinates_ && dL.size() == directions.cols());
-  if (ws.frameJacobians.size() != bodies_.size()) ws.frameJacobians.resize(bodies_.size());
+  FrameJacobianCache& cache = shared ? *shared : ws.frameJacobians;
+  if (!shared) cache.reset(numBodies_);
+  ws.bodyJacobians.resize(bodies_.size());
   ws.dualPoses.resize(numBodies_);
   ws.dualCoordinates.resize(numCoordinates_);
-  for (size_t i = 0; i < bodies_.size(); ++i) ws.frameJacobians[i] = kin.frameJacobian(bodies_[i]);
+  // The motion of body b is the rigid field v(x) = v0_b + ω_b × x, v0_b = v_b + p_b × ω_b the
+  // velocity of the point at G's origin; the path moves as one body iff all (ω_b, v0_b) agree.
+  ws.relativeFields.resize(6 * (static_cast<Eigen::Index>(bodies_.size()) - 1), numCoordinates_);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> first, field(6, numCoordinates_);
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    ws.bodyJacobians[i] = &cache.get(kin, bodies_[i]);
+    const FrameJacobianCache::Jacobian& J = *ws.bodyJacobians[i];
+    const Eigen::Vector3d p = kin.poseInGround(bodies_[i]).translation();
+    field.topRows<3>() = J.topRows<3>();
+    for (int k = 0; k < numCoordinates_; ++k)
+      field.block<3, 1>(3, k) = J.block<3, 1>(3, k) + p.cross(J.block<3, 1>(0, k));
+    if (i == 0)
+      first = field;
+    else
+      ws.relativeFields.middleRows<6>(6 * (i - 1)) = field - first;
+  }
   dL.setZero();
   const auto evaluateLanes = [&] {
     // X_GB(ε) = (R + Σ_l ε_l [ω_l]× R, p + Σ_l ε_l v_l), q(ε) = q + Σ_l ε_l δq_l.
@@ -482,7 +490,7 @@ void PathGeometry::calcLengthDerivatives(const BodyKinematics& kin, Workspace& w
       P.R = X.linear().cast<DualL>();
       P.p = X.translation().cast<DualL>();
       for (size_t l = 0; l < ws.lanes.size(); ++l) {
-        const Eigen::Matrix<double, 6, 1> V = ws.frameJacobians[i] * directions.col(ws.lanes[l]);
+        const Eigen::Matrix<double, 6, 1> V = *ws.bodyJacobians[i] * directions.col(ws.lanes[l]);
         Eigen::Matrix3d W;  // [ω]×
         W << 0, -V[2], V[1], V[2], 0, -V[0], -V[1], V[0], 0;
         const Eigen::Matrix3d dR = W * X.linear();
@@ -503,7 +511,7 @@ void PathGeometry::calcLengthDerivatives(const BodyKinematics& kin, Workspace& w
   };
   ws.lanes.clear();
   for (Eigen::Index j = 0; j < directions.cols(); ++j) {
-    if (directions.col(j).isZero(0.0) || isRigidMotion(kin, ws, directions.col(j))) continue;
+    if (directions.col(j).isZero(0.0) || isRigidMotion(ws, directions.col(j))) continue;
     ws.lanes.push_back(static_cast<int>(j));
     if (static_cast<int>(ws.lanes.size()) == kDualLanes) evaluateLanes();
   }
@@ -512,13 +520,14 @@ void PathGeometry::calcLengthDerivatives(const BodyKinematics& kin, Workspace& w
 
 void PathGeometry::calcLengthDerivativeMomentArms(const BodyKinematics& kin, Workspace& ws,
                                                   Eigen::Ref<Eigen::VectorXd> r,
-                                                  const Eigen::MatrixXd* coupling) const {
+                                                  const Eigen::MatrixXd* coupling,
+                                                  FrameJacobianCache* shared) const {
   MUSCO_ASSERT(r.size() == numCoordinates_);
   if (coupling)
     ws.directions = *coupling;
   else
     ws.directions = kin.coordinateCoupling();
-  calcLengthDerivatives(kin, ws, ws.directions, r);
+  calcLengthDerivatives(kin, ws, ws.directions, r, shared);
   r = -r;
 }
 

@@ -51,6 +51,29 @@
 
 namespace musco {
 
+/// Frame Jacobians (BodyKinematics::frameJacobian) of a model's bodies at one state, each
+/// computed on first use: one per body per frame however many paths use it.
+class FrameJacobianCache {
+ public:
+  using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+  /// Forget every Jacobian (a new state); `numBodies` bodies.
+  void reset(int numBodies) {
+    jacobians_.resize(numBodies);
+    has_.assign(numBodies, 0);
+  }
+  const Jacobian& get(const BodyKinematics& kin, int body) {
+    if (!has_[body]) {
+      jacobians_[body] = kin.frameJacobian(body);
+      has_[body] = 1;
+    }
+    return jacobians_[body];
+  }
+
+ private:
+  std::vector<Jacobian> jacobians_;
+  std::vector<char> has_;
+};
+
 class PathGeometry {
  public:
   /// One entry of the evaluated path, in T = double (the evaluation) or DualL (derivatives).
@@ -89,9 +112,13 @@ class PathGeometry {
     Eigen::VectorXd qdot, tau;
     // The dual evaluation (calcLengthDerivatives).
     PathStateT<DualL> dual;
-    std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> frameJacobians;  ///< per bodies_
-    std::vector<DualPose> dualPoses;                                       ///< per model body
+    FrameJacobianCache frameJacobians;  ///< used when the caller shares none
+    std::vector<const FrameJacobianCache::Jacobian*> bodyJacobians;  ///< per bodies_
+    std::vector<DualPose> dualPoses;                                 ///< per model body
     std::vector<DualL> dualCoordinates;
+    /// Rows 6(i−1)…: (ω, v0) of body bodies_[i] minus that of bodies_[0], per unit q̇_k.
+    Eigen::MatrixXd relativeFields;
+    Eigen::VectorXd relativeField;
     std::vector<int> lanes;  ///< columns of the directions evaluated together
     Eigen::MatrixXd directions;
     Eigen::VectorXd derivatives;
@@ -115,14 +142,16 @@ class PathGeometry {
   void calcMomentArms(const BodyKinematics& kin, Workspace& ws, Eigen::Ref<Eigen::VectorXd> r,
                       const Eigen::MatrixXd* coupling = nullptr) const;
   /// At the state of `kin` (calcLength need not precede): dL/dε along each column δq of
-  /// `directions` (numCoordinates × k, coordinate space), into dL (size k).
+  /// `directions` (numCoordinates × k, coordinate space), into dL (size k). `shared`: frame
+  /// Jacobians at this state shared with other paths (else computed here).
   void calcLengthDerivatives(const BodyKinematics& kin, Workspace& ws,
-                             const Eigen::MatrixXd& directions,
-                             Eigen::Ref<Eigen::VectorXd> dL) const;
+                             const Eigen::MatrixXd& directions, Eigen::Ref<Eigen::VectorXd> dL,
+                             FrameJacobianCache* shared = nullptr) const;
   /// r_k = −dL/dε along C_k, C = kin.coordinateCoupling() (or `coupling` if given).
   void calcLengthDerivativeMomentArms(const BodyKinematics& kin, Workspace& ws,
                                       Eigen::Ref<Eigen::VectorXd> r,
-                                      const Eigen::MatrixXd* coupling = nullptr) const;
+                                      const Eigen::MatrixXd* coupling = nullptr,
+                                      FrameJacobianCache* shared = nullptr) const;
   /// The exact L̇ = dL/dε along δq = u (m/s); calcLengtheningSpeed is OpenSim's vMT.
   double calcLengthRate(const BodyKinematics& kin, Workspace& ws) const;
 
@@ -163,8 +192,8 @@ class PathGeometry {
   template <class T>
   bool sameWrapObject(const EntryT<T>& a, const EntryT<T>& b) const;
   /// Whether direction δq moves the path's bodies as one rigid body and no moving point.
-  bool isRigidMotion(const BodyKinematics& kin, const Workspace& ws,
-                     const Eigen::Ref<const Eigen::VectorXd>& dq) const;
+  /// (ws.relativeFields of calcLengthDerivatives.)
+  bool isRigidMotion(Workspace& ws, const Eigen::Ref<const Eigen::VectorXd>& dq) const;
   /// The station Jacobian of ws.path[i], computed on first use after calcLength.
   const Eigen::Matrix3Xd& entryJacobian(const BodyKinematics& kin, Workspace& ws, size_t i) const;
 
