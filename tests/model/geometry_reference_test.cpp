@@ -179,7 +179,8 @@ void checkMomentArmsByDifferences(const Case& c, int stride, const char* label) 
   // geodesics, so the unit-tension moment arm (which equals OpenSim's, tested above) is not
   // exactly −dL/dq there; on two-wrap paths OpenSim's L also mixes first-pass tangent-point
   // positions with last-pass arcs (path_geometry.hpp), which puts r and L̇ further (~1e-2) from
-  // the derivatives of L. Measured and printed; asserted on unwrapped paths only.
+  // the derivatives of L. Measured and printed; asserted on unwrapped paths only (the
+  // LengthDerivative definition is asserted on every path: checkLengthDerivativeMomentArms).
   double worst = 0, worstSpeed = 0, worstWrapped = 0, worstSpeedWrapped = 0;
   std::string where;
   const double h = 1e-6;
