@@ -8,6 +8,7 @@
 // of the 18 exact-solver runs had frames whose gravity was lost or doubled (b off by m·g).
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <iostream>
 
 #include "inverse/so_kinematics.hpp"
@@ -26,10 +27,13 @@ std::string dataPath(const std::string& file) {
          file;
 }
 
-// Whether row i of a and b differ in any bit (== is false for NaN, so NaN counts as differing).
+// Whether row i of a and b differ in any bit (a NaN equals only the same NaN: the opensim-ipopt
+// mode reports NaN multipliers).
 bool rowDiffers(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, Eigen::Index i) {
-  for (Eigen::Index j = 0; j < a.cols(); ++j)
-    if (!(a(i, j) == b(i, j))) return true;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    const double x = a(i, j), y = b(i, j);
+    if (std::memcmp(&x, &y, sizeof x) != 0) return true;
+  }
   return false;
 }
 
