@@ -124,13 +124,29 @@ class SimbodyKinematics final : public BodyKinematics {
     const auto& mobod = model_.matter.getMobilizedBody(model_.bodyMobod.at(body));
     return toIsometry(mobod.getBodyTransform(state_));
   }
+  // SimbodyMatterSubsystem::calcStationJacobian's own steps (row r = Jᵀ applied to a unit force
+  // e_r at the station, with its moment p_G × e_r about the body origin), without the body-force
+  // and column vectors it allocates and zeroes on every call: the same arithmetic, the same bits,
+  // in a path-geometry hot spot (several stations per muscle per frame).
   Eigen::Matrix3Xd stationJacobian(int body, const Eigen::Vector3d& s) const override {
-    model_.matter.calcStationJacobian(state_, model_.bodyMobod.at(body),
-                                      SimTK::Vec3(s[0], s[1], s[2]), jacobian_);
+    const SimTK::MobilizedBodyIndex mobod = model_.bodyMobod.at(body);
+    const SimTK::Vec3 p_G = model_.matter.getMobilizedBody(mobod).getBodyRotation(state_) *
+                            SimTK::Vec3(s[0], s[1], s[2]);
+    if (unitForce_.size() != model_.matter.getNumBodies()) {
+      unitForce_.resize(model_.matter.getNumBodies());
+      unitForce_.setToZero();
+    }
+    SimTK::SpatialVec& F = unitForce_[mobod];
     const int n = numCoordinates();
     Eigen::Matrix3Xd J(3, n);
-    for (int k = 0; k < n; ++k)
-      for (int r = 0; r < 3; ++r) J(r, k) = jacobian_(r, model_.slots[k].u);
+    for (int r = 0; r < 3; ++r) {
+      F[1][r] = 1;
+      F[0] = p_G % F[1];
+      model_.matter.multiplyBySystemJacobianTranspose(state_, unitForce_, column_);
+      for (int k = 0; k < n; ++k) J(r, k) = column_[model_.slots[k].u];
+      F[1][r] = 0;
+    }
+    F[0] = 0;
     return J;
   }
   Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(int body) const override {
@@ -152,6 +168,8 @@ class SimbodyKinematics final : public BodyKinematics {
   const SimbodyModel::Impl& model_;
   const SimTK::State& state_;
   mutable SimTK::Matrix jacobian_;
+  mutable SimTK::Vector_<SimTK::SpatialVec> unitForce_;  ///< zero but at the station's body
+  mutable SimTK::Vector column_;
 };
 
 }  // namespace
