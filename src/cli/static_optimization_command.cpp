@@ -24,6 +24,7 @@
 #include "io/table_reader.hpp"
 #include "io/table_writer.hpp"
 #include "model/applied_loads.hpp"
+#include "model/joint_welds.hpp"
 #include "model/simbody_model.hpp"
 
 namespace musco::cli {

@@ -15,6 +15,7 @@
 #include "io/table_reader.hpp"
 #include "model/applied_loads.hpp"
 #include "model/geometry_batch.hpp"
+#include "model/joint_welds.hpp"
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"
 #include "muscle/muscle_conversion.hpp"

@@ -3,6 +3,7 @@
 
 #include <Simbody.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -10,6 +11,7 @@
 #include "common/error.hpp"
 #include "model/applied_loads.hpp"
 #include "model/coupled_coordinates.hpp"
+#include "model/joint_transform.hpp"
 #include "model/simbody_function.hpp"
 
 namespace musco {
@@ -47,39 +49,6 @@ SimTK::Body::Rigid toSimbodyBody(const ModelSpec& spec, const BodySpec& b) {
         spec.file, "Body '" + b.name + "'",
         std::string("invalid mass properties (mass, mass_center, inertia): ") + e.what());
   }
-}
-
-/// OpenSim's rule for a CustomJoint's rotation (start 0) or translation (start 3) axes: if the
-/// three axes are not independent, the axes driven by coordinates are kept, in order, and the
-/// others are replaced by cross products of them.
-void makeAxesIndependent(const JointSpec& joint, std::vector<SimTK::Vec3>& axes, int start,
-                         const std::string& file) {
-  auto isIndependent = [&] {
-    const SimTK::Mat33 M(axes[start], axes[start + 1], axes[start + 2]);
-    return std::abs(SimTK::det(M)) > 1e-9;
-  };
-  if (isIndependent()) return;
-  std::vector<int> driven, free;
-  for (int i = start; i < start + 3; ++i)
-    (joint.spatialTransform[i].coordinates.empty() ? free : driven).push_back(i);
-  if (driven.size() == 3 || driven.empty())
-    throw InputError(file, "CustomJoint '" + joint.name + "'",
-                     std::string("the ") + (start == 0 ? "rotation" : "translation") +
-                         " axes are not linearly independent");
-  std::vector<SimTK::Vec3> basis;
-  for (int i : driven) basis.push_back(axes[i]);
-  if (basis.size() == 1) {
-    const SimTK::Vec3 a = basis[0];
-    SimTK::Vec3 b = a % SimTK::Vec3(1, 0, 0);
-    if (b.norm() < 1e-3) b = a % SimTK::Vec3(0, 1, 0);
-    basis.push_back(b / b.norm());
-  }
-  const SimTK::Vec3 c = basis[0] % basis[1];
-  basis.push_back(c / c.norm());
-  for (std::size_t k = 0; k < free.size(); ++k) axes[free[k]] = basis[driven.size() + k];
-  if (!isIndependent())
-    throw InputError(file, "CustomJoint '" + joint.name + "'",
-                     "the coordinate-driven axes are parallel");
 }
 
 }  // namespace
@@ -197,63 +166,34 @@ SimTK::MobilizedBody SimbodyModel::Impl::addJoint(const JointSpec& joint) {
   const Transform X_PF = toTransform(joint.parentOffset);
   const Transform X_BM = toTransform(joint.childOffset);
   const Body::Rigid body = toSimbodyBody(spec, spec.bodies[joint.childBody]);
-  const int nc = static_cast<int>(joint.coordinates.size());
-  auto expectCoordinates = [&](int expected, const char* type) {
-    if (nc != expected)
-      throw InputError(spec.file, where,
-                       std::string("a ") + type + " has " + std::to_string(expected) +
-                           " coordinates, found " + std::to_string(nc));
-  };
+  checkJointCoordinates(spec, joint);
   switch (joint.type) {
     case JointSpec::Type::Weld:
-      expectCoordinates(0, "WeldJoint");
       return MobilizedBody::Weld(parent, X_PF, body, X_BM);
     case JointSpec::Type::Pin:
-      expectCoordinates(1, "PinJoint");
       return MobilizedBody::Pin(parent, X_PF, body, X_BM);
     case JointSpec::Type::Slider:
-      expectCoordinates(1, "SliderJoint");
       return MobilizedBody::Slider(parent, X_PF, body, X_BM);
     case JointSpec::Type::Universal:
-      expectCoordinates(2, "UniversalJoint");
       return MobilizedBody::Universal(parent, X_PF, body, X_BM);
     case JointSpec::Type::Ball:
-      expectCoordinates(3, "BallJoint");
       return MobilizedBody::Ball(parent, X_PF, body, X_BM);
     case JointSpec::Type::Planar:
-      expectCoordinates(3, "PlanarJoint");
       return MobilizedBody::Planar(parent, X_PF, body, X_BM);
     case JointSpec::Type::Free:
-      expectCoordinates(6, "FreeJoint");
       return MobilizedBody::Free(parent, X_PF, body, X_BM);
     case JointSpec::Type::Custom:
       break;
   }
-  if (nc > 6) throw InputError(spec.file, where, "a CustomJoint has at most 6 coordinates");
+  const int nc = static_cast<int>(joint.coordinates.size());
+  const std::array<int, 6> mobility = customAxisMobilities(spec, joint);
+  const std::array<Eigen::Vector3d, 6> unitAxes = calcCustomJointAxes(spec, joint);
   std::vector<const SimTK::Function*> functions;
   std::vector<std::vector<int>> coordIndices(6);
   std::vector<Vec3> axes(6);
   for (int i = 0; i < 6; ++i) {
-    const TransformAxisSpec& axis = joint.spatialTransform[i];
-    if (axis.coordinates.size() > 1)
-      throw InputError(spec.file, where,
-                       "TransformAxis " + std::to_string(i + 1) +
-                           ": functions of more than one coordinate are not supported");
-    for (int c : axis.coordinates) {
-      int m = 0;
-      while (m < nc && joint.coordinates[m] != c) ++m;
-      if (m == nc)
-        throw InputError(spec.file, where,
-                         "TransformAxis " + std::to_string(i + 1) +
-                             " uses a coordinate that is not one of the joint's coordinates");
-      coordIndices[i].push_back(m);
-    }
-    const Vec3 a = toVec3(axis.axis);
-    axes[i] = a.norm() > 0 ? a / a.norm() : a;
-  }
-  makeAxesIndependent(joint, axes, 0, spec.file);
-  makeAxesIndependent(joint, axes, 3, spec.file);
-  for (int i = 0; i < 6; ++i) {
+    if (mobility[i] >= 0) coordIndices[i].push_back(mobility[i]);
+    axes[i] = Vec3(unitAxes[i][0], unitAxes[i][1], unitAxes[i][2]);
     const std::string what = where + " TransformAxis " + std::to_string(i + 1);
     try {
       functions.push_back(new internal::SpecFunction(

@@ -1,4 +1,5 @@
-// Model edits (weld, remove muscles, reserves, appended ForceSet actuators) and the summary.
+// Model edits (remove muscles, reserves, appended ForceSet actuators) and the summary; the weld
+// edit is model/joint_welds (tests/model/joint_welds_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,104 +16,9 @@ namespace musco {
 namespace {
 
 using test::indexOf;
+using test::messageOf;
 using test::named;
 using test::samplePath;
-
-ModelSpec tiny() { return readOsimString(test::kTinyModel, "tiny.osim"); }
-
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-/// Every index in the spec points at the right thing after an edit.
-void expectConsistent(const ModelSpec& spec) {
-  const int nq = static_cast<int>(spec.coordinates.size());
-  int q = 0;
-  for (std::size_t j = 0; j < spec.joints.size(); ++j)
-    for (int c : spec.joints[j].coordinates) {
-      EXPECT_EQ(c, q++);
-      EXPECT_EQ(spec.coordinates[c].joint, static_cast<int>(j));
-    }
-  EXPECT_EQ(q, nq);
-  for (const MuscleSpec& m : spec.muscles)
-    for (const PathPointSpec& p : m.path.points) {
-      EXPECT_LT(p.coordinate, nq);
-      for (int c : p.movingCoordinate) EXPECT_LT(c, nq);
-    }
-  for (const ActuatorSpec& a : spec.actuators) EXPECT_LT(a.coordinate, nq);
-  for (const CouplerSpec& c : spec.couplers) EXPECT_LT(c.dependentCoordinate, nq);
-}
-
-TEST(ModelEdits, WeldRajagopalFeetAtIdentity) {
-  ModelSpec spec = readOsim(samplePath("models/rajagopal18/subject_walk_armless_18musc.osim"));
-  const ModelSpec before = spec;
-  weldJoints(spec, {"subtalar_r", "subtalar_l", "mtp_r", "mtp_l"});
-  EXPECT_EQ(spec.coordinates.size(), before.coordinates.size() - 4);
-  EXPECT_EQ(indexOf(spec.coordinates, "mtp_angle_r"), -1);
-  const JointSpec& mtp = named(spec.joints, "mtp_r");
-  EXPECT_EQ(mtp.type, JointSpec::Type::Weld);
-  EXPECT_TRUE(mtp.coordinates.empty());
-  const JointSpec& old = named(before.joints, "mtp_r");
-  EXPECT_EQ(mtp.parentOffset.translation, old.parentOffset.translation);  // default 0: identity
-  EXPECT_EQ(mtp.parentOffset.orientation, old.parentOffset.orientation);
-  EXPECT_EQ(spec.coordinates[spec.couplers[0].dependentCoordinate].name, "knee_angle_r_beta");
-  const ActuatorSpec& hip = named(spec.actuators, "reserve_hip_flexion_r");
-  EXPECT_EQ(spec.coordinates[hip.coordinate].name, "hip_flexion_r");
-  expectConsistent(spec);
-}
-
-TEST(ModelEdits, WeldPinAtNonzeroDefaultFreezesDependents) {
-  ModelSpec spec = tiny();
-  weldJoints(spec, {"j1"});
-  const JointSpec& j1 = named(spec.joints, "j1");
-  EXPECT_EQ(j1.type, JointSpec::Type::Weld);
-  EXPECT_NEAR(j1.parentOffset.orientation[2], 0.5, 1e-15);  // Rz(q1 default) folded into F
-  EXPECT_NEAR(j1.parentOffset.orientation[0], 0.0, 1e-15);
-  EXPECT_EQ(j1.parentOffset.translation, (Vec3d{0, 0, 0}));
-  EXPECT_EQ(j1.childOffset.translation, (Vec3d{0, 0.1, 0}));
-  // p2 is active at q1 = 0.5 ∈ [0, 1]: now a fixed point.
-  EXPECT_EQ(spec.muscles[0].path.points[1].type, PathPointSpec::Type::Fixed);
-  EXPECT_EQ(indexOf(spec.actuators, "act1"), -1);
-  EXPECT_NE(spec.skipped.back().find("CoordinateActuator 'act1' (removed"), std::string::npos);
-  ASSERT_EQ(spec.couplers.size(), 1u);
-  EXPECT_EQ(spec.coordinates[spec.couplers[0].dependentCoordinate].name, "q3");
-  expectConsistent(spec);
-}
-
-TEST(ModelEdits, WeldConditionalPointInactiveAtDefault) {
-  ModelSpec spec =
-      readOsimString(test::tinyWith("<range>0 1</range>", "<range>0.6 1</range>"), "t");
-  weldJoints(spec, {"j1"});
-  const PathPointSpec& p2 = spec.muscles[0].path.points[1];
-  EXPECT_EQ(p2.type, PathPointSpec::Type::Conditional);
-  EXPECT_EQ(p2.coordinate, -1);  // never active
-}
-
-TEST(ModelEdits, WeldCustomJointUsesItsTransform) {
-  ModelSpec spec = tiny();
-  weldJoints(spec, {"j2"});
-  const JointSpec& j2 = named(spec.joints, "j2");
-  // translation1 = 0.5·q2² + 0.1 along x at q2 = 0.
-  EXPECT_EQ(j2.parentOffset.translation, (Vec3d{0.1, 0, 0}));
-  EXPECT_EQ(spec.coordinates.size(), 1u);
-  EXPECT_TRUE(spec.couplers.empty());  // its dependent coordinate q3 was welded
-  expectConsistent(spec);
-}
-
-TEST(ModelEdits, WeldErrors) {
-  ModelSpec spec = tiny();
-  EXPECT_EQ(messageOf([&] { weldJoints(spec, {"nope"}); }),
-            "weldJoints: the model has no joint named 'nope'");
-  ModelSpec gait = readOsim(samplePath("models/gait10dof18musc/gait10dof18musc.osim"));
-  EXPECT_EQ(messageOf([&] { weldJoints(gait, {"knee_r"}); }),
-            "weldJoints: cannot weld joint 'knee_r': its axis 4 uses a SimmSpline, which model "
-            "edits cannot evaluate");
-}
 
 TEST(ModelEdits, RemoveMuscles) {
   ModelSpec spec = readOsim(samplePath("models/gait10dof18musc/gait10dof18musc.osim"));
@@ -174,7 +80,7 @@ TEST(ModelEdits, AppendActuatorsUnknownCoordinate) {
       "  <CoordinateActuator name=\"r1\">\n    <coordinate>no_such_q</coordinate>\n"
       "  </CoordinateActuator>\n</objects>\n</ForceSet>\n</OpenSimDocument>\n";
   const std::string path = test::writeTemp("bad_actuators.xml", xml);
-  ModelSpec spec = tiny();
+  ModelSpec spec = test::tinyModel();
   EXPECT_EQ(messageOf([&] { appendActuators(spec, path); }),
             path +
                 ":5: <CoordinateActuator name='r1'>: <coordinate> refers to coordinate "
@@ -183,7 +89,7 @@ TEST(ModelEdits, AppendActuatorsUnknownCoordinate) {
 
 TEST(ModelSummary, ListsEverything) {
   std::ostringstream out;
-  printModelSummary(tiny(), out);
+  printModelSummary(test::tinyModel(), out);
   const std::string s = out.str();
   for (const char* expected :
        {"Model 'tiny' (tiny.osim, document version 40000)", "  b  mass 2 kg",

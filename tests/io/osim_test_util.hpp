@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
+#include "common/error.hpp"
 #include "io/model_spec.hpp"
 
 namespace musco::test {
@@ -43,6 +45,16 @@ inline std::string writeTemp(const std::string& name, const std::string& text) {
   const std::filesystem::path p = dir / name;
   std::ofstream(p) << text;
   return p.string();
+}
+
+/// The message of the InputError `f` throws, "" if it throws none.
+inline std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 template <class T>

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/osim_reader.hpp"
+
 namespace musco::test {
 
 inline const char* const kTinyModel = R"(<?xml version="1.0" encoding="UTF-8" ?>
@@ -131,6 +133,8 @@ inline const char* const kTinyModel = R"(<?xml version="1.0" encoding="UTF-8" ?>
 </Model>
 </OpenSimDocument>
 )";
+
+inline ModelSpec tinyModel() { return readOsimString(kTinyModel, "tiny.osim"); }
 
 /// kTinyModel with the first occurrence of `from` replaced by `to` (which must exist).
 inline std::string tinyWith(const std::string& from, const std::string& to) {
