@@ -523,11 +523,11 @@ void PathGeometry::calcLengthDerivativeMomentArms(const BodyKinematics& kin, Wor
                                                   const Eigen::MatrixXd* coupling,
                                                   FrameJacobianCache* shared) const {
   MUSCO_ASSERT(r.size() == numCoordinates_);
-  if (coupling)
-    ws.directions = *coupling;
-  else
+  if (!coupling) {
     ws.directions = kin.coordinateCoupling();
-  calcLengthDerivatives(kin, ws, ws.directions, r, shared);
+    coupling = &ws.directions;
+  }
+  calcLengthDerivatives(kin, ws, *coupling, r, shared);
   r = -r;
 }
 
