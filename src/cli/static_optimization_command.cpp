@@ -36,7 +36,7 @@ struct SoOptions {
   std::vector<std::string> weld;
   double filter = -1.0, exponent = 2.0, convergenceTolerance = 1e-4;
   std::optional<double> t0, t1, reserves, reserveBound;
-  int stepInterval = 1, threads = 1, maxIterations = 100;
+  int stepInterval = 1, threads = 0, maxIterations = 100;
   bool allowExtraColumns = false, quiet = false;
 };
 
@@ -197,7 +197,9 @@ void addStaticOptimizationCommand(CLI::App& app) {
   c->add_option("--max-iterations", o->maxIterations,
                 "opensim-ipopt: OpenSim's optimizer_max_iterations")
       ->default_val(100);
-  c->add_option("--threads", o->threads, "Worker threads (default 1; more is faster but can race: see static_optimization.hpp)");
+  c->add_option("--threads", o->threads,
+                "Worker threads (default 0: one per hardware thread; results are the same bit "
+                "for bit for any count)");
   c->add_option("--output-prefix", o->outputPrefix,
                 "Writes PREFIX_activation.sto and PREFIX_force.sto")
       ->required();

@@ -43,10 +43,9 @@ struct StaticOptimizationOptions {
   double convergenceTolerance = 1e-4;  ///< OpenSimIpopt: optimizer_convergence_criterion
   int maxIterations = 100;             ///< OpenSimIpopt: optimizer_max_iterations
   bool useMusclePhysiology = true;
-  /// ≤ 0: the hardware threads. Default 1: with 2 threads, frames of the gait10dof18musc
-  /// reference occasionally came out wrong (a race in shared model evaluation, not yet found;
-  /// suspected in Simbody's FunctionBased mobilizers or the GCVSPL evaluator).
-  int threads = 1;
+  /// Worker threads; ≤ 0: one per hardware thread (defaultWorkerCount). The results are the
+  /// same bit for bit for any count (tests/inverse/static_optimization_threads_test.cpp).
+  int threads = 0;
 };
 
 struct StaticOptimizationResult {
