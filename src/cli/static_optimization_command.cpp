@@ -82,8 +82,10 @@ int runStaticOptimization(const SoOptions& o) {
   const auto start = std::chrono::steady_clock::now();
 
   ModelSpec spec = readOsim(o.model);
-  if (!o.weld.empty()) weldJoints(spec, o.weld);
+  // Actuators before welds: the weld then drops (with a warning) a file's reserves on the
+  // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuatorsSkippingDuplicates(spec, o.actuators);
+  if (!o.weld.empty()) weldJoints(spec, o.weld);
   if (o.reserves) addReserveActuators(spec, *o.reserves, o.reserveBound);
   for (const std::string& s : spec.skipped) warning("{}: not modelled: {}", o.model, s);
   const SimbodyModel model(spec);

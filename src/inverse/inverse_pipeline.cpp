@@ -55,13 +55,17 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   if (!(o.meshInterval > 0)) throw InputError("--mesh-interval must be positive");
 
   c->spec = readOsim(o.model);
-  if (!o.weld.empty()) weldJoints(c->spec, o.weld);
+  // Actuators before welds: the weld then drops (with a warning) a file's reserves on the
+  // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuators(c->spec, o.actuators);
+  if (!o.weld.empty()) weldJoints(c->spec, o.weld);
   const size_t modelActuators = c->spec.actuators.size();
   if (o.reserves) {
     if (!(*o.reserves > 0)) throw InputError("--reserves must be a positive optimal force");
     addReserveActuators(c->spec, *o.reserves, o.reserveBound);
   }
+  // Never a silent drop: what the reader or the edits left out (io/model_spec.hpp).
+  for (const std::string& s : c->spec.skipped) warning("{}: not modelled: {}", o.model, s);
   const Table table = readTable(o.kinematics);
   KinematicsOptions kinematicsOptions;
   kinematicsOptions.lowpassCutoffHz = o.filterHz;

@@ -90,6 +90,18 @@ TEST(StaticOptimizationCommand, OpenSimIpoptSolverRunsTheReferenceSetup) {
   EXPECT_EQ(labelsAndRows(dir.file("walk_activation.sto")).second, 84);
 }
 
+// --actuators are appended before --weld: welding knee_r drops the file's knee_angle_r_reserve,
+// with a warning, instead of failing on a reserve whose coordinate is gone.
+TEST(StaticOptimizationCommand, WeldDropsTheActuatorsFileReservesOfWeldedCoordinates) {
+  TempDir dir;
+  const SoRun run = runMusco(dir, referenceArguments(dir) + " --weld knee_r --allow-extra-columns");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.err.find("knee_angle_r_reserve"), std::string::npos) << run.err;
+  const std::string labels = labelsAndRows(dir.file("walk_activation.sto")).first;
+  EXPECT_EQ(labels.find("knee_angle_r_reserve"), std::string::npos) << labels;
+  EXPECT_NE(labels.find("knee_angle_l_reserve"), std::string::npos) << labels;
+}
+
 TEST(StaticOptimizationCommand, BadOptionsExitTwoAndWriteNothing) {
   TempDir dir;
   for (const std::string& bad :
