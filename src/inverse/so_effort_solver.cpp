@@ -21,6 +21,12 @@ constexpr double kRoundingResidual = 1e-6;
 // near λ = 0 and a Newton step can jump to the mirror point with almost the same φ; a weak
 // test accepts such jumps and the iterates oscillate.
 constexpr double kArmijo = 0.1;
+// Ascent predicted by the Newton step, gᵀΔ, relative to |φ|, below which φ's rounding decides
+// the Armijo test: with large A W Aᵀ (muscles of F̂ in the thousands of N) a residual g moves φ
+// by only ~gᵀ(A W Aᵀ)⁻¹g, so the residual can still be 1e-4 of b where every step looks flat in
+// φ. The smaller equality residual is the test there, as near the optimum. (Measured: a
+// rajagopal80 frame stalled at ‖Ax − b‖ = 1.2e-4 for 5000 iterations; now 4 iterations.)
+constexpr double kPhiRounding = 1e-10;
 
 struct Effort {
   double p;
@@ -127,10 +133,11 @@ EffortSolverStatus solveEffortProblem(const Eigen::MatrixXd& A, const Eigen::Vec
           evaluateDual(A, b, lower, upper, f, ws.trialLambda, ws.s, ws.trialX, nullptr);
       ws.ax.noalias() = A * ws.trialX;
       const double trialResidual = (b - ws.ax).lpNorm<Eigen::Infinity>();
-      // Armijo on φ; near the optimum φ changes below its rounding, where a smaller equality
-      // residual is the better test.
+      // Armijo on φ; near the optimum, or wherever φ changes below its rounding, a smaller
+      // equality residual is the better test.
       if (trialPhi >= phi + kArmijo * t * slope ||
-          (status.residual <= nearTol && trialResidual < status.residual)) {
+          ((status.residual <= nearTol || slope <= kPhiRounding * (1.0 + std::abs(phi))) &&
+           trialResidual < status.residual)) {
         accepted = true;
         break;
       }

@@ -93,38 +93,23 @@ class SimbodyKinematics final : public BodyKinematics {
     const auto& mobod = model_.matter.getMobilizedBody(model_.bodyMobod.at(body));
     return toIsometry(mobod.getBodyTransform(state_));
   }
-  // SimbodyMatterSubsystem::calcStationJacobian's own steps (row r = Jᵀ applied to a unit force
-  // e_r at the station, with its moment p_G × e_r about the body origin), without the body-force
-  // and column vectors it allocates and zeroes on every call: the same arithmetic, the same bits,
-  // in a path-geometry hot spot (several stations per muscle per frame).
+  // ∂p_G/∂q_k = v_k + ω_k × (R_GB s), columns of the body's frame Jacobian (about its origin),
+  // which is computed once per body and State (invalidate()): path geometry asks for several
+  // stations per body per frame, and Simbody's calcStationJacobian costs three Jᵀ passes over
+  // the tree per station. Equal to calcStationJacobian to rounding.
   Eigen::Matrix3Xd stationJacobian(int body, const Eigen::Vector3d& s) const override {
-    const SimTK::MobilizedBodyIndex mobod = model_.bodyMobod.at(body);
-    const SimTK::Vec3 p_G = model_.matter.getMobilizedBody(mobod).getBodyRotation(state_) *
-                            SimTK::Vec3(s[0], s[1], s[2]);
-    if (unitForce_.size() != model_.matter.getNumBodies()) {
-      unitForce_.resize(model_.matter.getNumBodies());
-      unitForce_.setToZero();
-    }
-    SimTK::SpatialVec& F = unitForce_[mobod];
-    const int n = numCoordinates();
-    Eigen::Matrix3Xd J(3, n);
-    for (int r = 0; r < 3; ++r) {
-      F[1][r] = 1;
-      F[0] = p_G % F[1];
-      model_.matter.multiplyBySystemJacobianTranspose(state_, unitForce_, column_);
-      for (int k = 0; k < n; ++k) J(r, k) = column_[model_.slots[k].u];
-      F[1][r] = 0;
-    }
-    F[0] = 0;
+    const Eigen::Matrix<double, 6, Eigen::Dynamic>& F = cachedFrameJacobian(body);
+    const SimTK::Vec3 p_G =
+        model_.matter.getMobilizedBody(model_.bodyMobod.at(body)).getBodyRotation(state_) *
+        SimTK::Vec3(s[0], s[1], s[2]);
+    const Eigen::Vector3d p(p_G[0], p_G[1], p_G[2]);
+    Eigen::Matrix3Xd J(3, F.cols());
+    for (Eigen::Index k = 0; k < F.cols(); ++k)
+      J.col(k) = F.block<3, 1>(3, k) + F.block<3, 1>(0, k).cross(p);
     return J;
   }
   Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(int body) const override {
-    model_.matter.calcFrameJacobian(state_, model_.bodyMobod.at(body), SimTK::Vec3(0), jacobian_);
-    const int n = numCoordinates();
-    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
-    for (int k = 0; k < n; ++k)
-      for (int r = 0; r < 6; ++r) J(r, k) = jacobian_(r, model_.slots[k].u);
-    return J;
+    return cachedFrameJacobian(body);
   }
   Eigen::MatrixXd coordinateCoupling() const override {
     const int n = numCoordinates();
@@ -134,11 +119,35 @@ class SimbodyKinematics final : public BodyKinematics {
   }
 
  private:
+  /// Rows 0–2 angular, 3–5 linear velocity of the body (origin) per unit speed of each
+  /// coordinate, in ModelSpec coordinate order.
+  const Eigen::Matrix<double, 6, Eigen::Dynamic>& cachedFrameJacobian(int body) const {
+    if (frameCached_.size() != model_.bodyMobod.size()) {
+      frameCached_.assign(model_.bodyMobod.size(), 0);
+      frames_.resize(model_.bodyMobod.size());
+    }
+    Eigen::Matrix<double, 6, Eigen::Dynamic>& J = frames_.at(body);
+    if (!frameCached_[body]) {
+      model_.matter.calcFrameJacobian(state_, model_.bodyMobod.at(body), SimTK::Vec3(0), jacobian_);
+      const int n = numCoordinates();
+      J.resize(6, n);
+      for (int k = 0; k < n; ++k)
+        for (int r = 0; r < 6; ++r) J(r, k) = jacobian_(r, model_.slots[k].u);
+      frameCached_[body] = 1;
+    }
+    return J;
+  }
+
+ public:
+  /// The State changed (SimbodyModel::setState): forget the frame Jacobians.
+  void invalidate() { std::fill(frameCached_.begin(), frameCached_.end(), 0); }
+
+ private:
   const SimbodyModel::Impl& model_;
   const SimTK::State& state_;
   mutable SimTK::Matrix jacobian_;
-  mutable SimTK::Vector_<SimTK::SpatialVec> unitForce_;  ///< zero but at the station's body
-  mutable SimTK::Vector column_;
+  mutable std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> frames_;  ///< per ModelSpec body
+  mutable std::vector<char> frameCached_;
 };
 
 }  // namespace
@@ -316,6 +325,7 @@ void SimbodyModel::setState(Workspace& ws, double t, const Eigen::VectorXd& q,
     U[impl_->slots[k].u] = u[k];
   }
   impl_->system.realize(s, SimTK::Stage::Velocity);
+  ws.impl_->kinematics.invalidate();
 }
 
 void SimbodyModel::completeCoupledCoordinates(Eigen::VectorXd& q, Eigen::VectorXd* u,

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <random>
+#include <string>
 
 #include "common/error.hpp"
 
@@ -271,6 +273,40 @@ TEST(EffortSolver, RandomProblemsOtherExponentsAreOptimal) {
     EXPECT_LT(worstKkt, 1e-8);
     EXPECT_LT(worstDecrease, 1e-12);
   }
+}
+
+// A real frame (tests/inverse/data/so_flat_dual_frame.txt, rajagopal80 at 1.235 s) on which the
+// Newton ascent stalled at ‖Ax − b‖ = 1.2e-4: with A W Aᵀ ~ 2.5e4 every remaining step changes
+// φ ≈ 4669 by less than its rounding, so Armijo on φ rejected them all. Solved to the
+// tolerance, KKT included.
+TEST(EffortSolver, FrameWhereTheDualIsFlatToRoundingConverges) {
+  std::ifstream in(std::string(MUSCO_SOURCE_DIR) + "/tests/inverse/data/so_flat_dual_frame.txt");
+  ASSERT_TRUE(in.good());
+  std::string comment;
+  std::getline(in, comment);
+  int E = 0, n = 0;
+  in >> E >> n;
+  ASSERT_EQ(E, 16);
+  ASSERT_EQ(n, 102);
+  RandomProblem P{Eigen::MatrixXd(E, n), Eigen::VectorXd(E), Eigen::VectorXd(n),
+                  Eigen::VectorXd(n)};
+  for (int i = 0; i < E; ++i)
+    for (int j = 0; j < n; ++j) in >> P.A(i, j);
+  for (int i = 0; i < E; ++i) in >> P.b[i];
+  for (int j = 0; j < n; ++j) {
+    std::string lo, hi;  // "inf" / "-inf" are not read by operator>> into a double
+    in >> lo >> hi;
+    P.lo[j] = std::stod(lo);
+    P.hi[j] = std::stod(hi);
+  }
+  ASSERT_FALSE(in.fail());
+  const Solved s = solve(P.A, P.b, P.lo, P.hi);
+  const double kkt = kktViolation(P, s, 2.0);
+  std::cout << "flat-dual frame: " << s.status.iterations << " iterations, |Ax - b| "
+            << s.status.residual << ", KKT violation " << kkt << "\n";
+  EXPECT_TRUE(s.status.converged);
+  EXPECT_LT(s.status.residual, 1e-10 * (1 + P.b.lpNorm<Eigen::Infinity>()));
+  EXPECT_LT(kkt, 1e-8);
 }
 
 }  // namespace
