@@ -111,29 +111,22 @@ WrapResultT<T> wrapCylinder(const Vector3T<T>& P1, const Vector3T<T>& P2, double
     code = WrapCode::mandatoryWrap;
   }
 
-  // 4. Planar tangent-point candidates.
+  // 4. Planar tangent-point candidates: from the end point P (axial offset a removed), the two
+  // tangent points ra, rb of the circle of radius R; returns ρ = |P − a|.
+  const auto tangentPair = [&](const V& P, const V& a, V& ra, V& rb) {
+    V e;
+    const T rho = wrapmath::normalizeOrZero<T>(P - a, e);
+    T dist = R * (R / rho);
+    const V b = a + dist * e;
+    dist = sqrt(R2 - dist * dist);
+    const V tt = kAxis.cross(e);
+    ra = b + dist * tt;
+    rb = b - dist * tt;
+    return rho;
+  };
   V r1a, r1b, r2a, r2b;
-  T rho1, rho2;
-  {
-    V e;
-    rho1 = wrapmath::normalizeOrZero<T>(P1 - a1, e);
-    T dist = R * (R / rho1);
-    const V b = a1 + dist * e;
-    dist = sqrt(R2 - dist * dist);
-    const V tt = kAxis.cross(e);
-    r1a = b + dist * tt;
-    r1b = b - dist * tt;
-  }
-  {
-    V e;
-    rho2 = wrapmath::normalizeOrZero<T>(P2 - a2, e);
-    T dist = R * (R / rho2);
-    const V b = a2 + dist * e;
-    dist = sqrt(R2 - dist * dist);
-    const V tt = kAxis.cross(e);
-    r2a = b + dist * tt;
-    r2b = b - dist * tt;
-  }
+  const T rho1 = tangentPair(P1, a1, r1a, r1b);
+  const T rho2 = tangentPair(P2, a2, r2a, r2b);
 
   V r1, r2;
   bool far = false, longWrap = false;
