@@ -182,7 +182,10 @@ TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
 // and b (fitting the same splines by the fast fixed-parameter GCV fit instead of OpenSim's
 // search, equal to rounding, moves 3 frames in and 1 out). Our b differs from OpenSim's by
 // ~4e-6 relative (the pelvis residual MZ, which only inverse dynamics sets, is 6e-5–9e-5 N·m off
-// at every frame), enough to flip the frames that sit near a stop.
+// at every frame), enough to flip the frames that sit near a stop: multiplying b by 1 + 1e-7·N(0,1)
+// per entry gives 4–7 frames over 3 N (3 seeds), 1e-6 gives 6–9. The model files carry 6
+// significant digits (path points, mass centers), i.e. ~1e-6 relative, so this looks like the
+// floor for any implementation fed these files.
 TEST_F(StaticOptimizationReference, DISABLED_OpenSimIpoptSolverForcesWithin3NAtEveryFrame) {
   EXPECT_LT(solveWithOpenSimIpopt(*model_, *kinematics_, *loads_).force.frame.value,
             kForceTolerance);
