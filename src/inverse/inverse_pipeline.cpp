@@ -90,9 +90,6 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
 
   c->model = std::make_unique<SimbodyModel>(c->spec);
   c->geometry = std::make_unique<MuscleGeometry>(c->spec);
-  if (!c->spec.limitForces.empty())
-    warning("{} CoordinateLimitForce(s) in the model are not included in the inverse problem",
-            c->spec.limitForces.size());
 
   std::vector<DeGrooteFregly2016Muscle> muscles;
   const DeGrooteFregly2016Overrides overrides = overridesFrom(o);

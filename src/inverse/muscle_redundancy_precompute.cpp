@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "inverse/so_actuator_forces.hpp"
+#include "inverse/so_coordinate_limit_force.hpp"
 #include "model/applied_loads.hpp"
 #include "model/geometry_batch.hpp"
 #include "model/kinematics_prescription.hpp"
@@ -29,20 +31,13 @@ MuscleRedundancyData computeMuscleRedundancyData(
     const MuscleGeometry& geometry, const std::vector<int>& muscles,
     const std::vector<int>& actuators, const std::vector<double>& times) {
   const ModelSpec& spec = model.spec();
-  const int nc = model.numCoordinates();
   const int G = static_cast<int>(times.size());
   const int M = static_cast<int>(muscles.size());
   const int A = static_cast<int>(actuators.size());
 
-  // Generalized force of one unit of control, before projection (nc × A).
-  Eigen::MatrixXd unitForces = Eigen::MatrixXd::Zero(nc, A);
-  for (int a = 0; a < A; ++a) {
-    const ActuatorSpec& act = spec.actuators[actuators[a]];
-    if (act.type != ActuatorSpec::Type::Coordinate)
-      throw InputError(spec.file, "actuator '" + act.name + "'",
-                       "only CoordinateActuators are supported by the inverse solver so far");
-    unitForces(act.coordinate, a) = act.optimalForce;
-  }
+  std::vector<CoordinateLimitForce> limits;
+  for (const CoordinateLimitForceSpec& f : spec.limitForces)
+    if (f.appliesForce) limits.emplace_back(f, spec);
 
   MuscleRedundancyData data;
   data.times = times;
@@ -58,11 +53,16 @@ MuscleRedundancyData computeMuscleRedundancyData(
   SimbodyModel::Workspace ws = model.makeWorkspace();
   MuscleGeometry::Workspace gws = geometry.makeWorkspace();
   Eigen::VectorXd q, u, udot, lengths(geometry.numMuscles()), speeds(geometry.numMuscles());
-  Eigen::MatrixXd arms;
+  Eigen::MatrixXd arms, unitForces;  // unitForces: generalized force per unit control, nc × A
   for (int k = 0; k < G; ++k) {
     kinematics.calc(times[k], q, u, udot);
-    const Eigen::VectorXd tau = model.calcInverseDynamics(ws, times[k], q, u, udot, loads);
+    Eigen::VectorXd tau = model.calcInverseDynamics(ws, times[k], q, u, udot, loads);
+    for (const CoordinateLimitForce& f : limits) {
+      const int c = f.getCoordinate();
+      tau[c] -= f.calcGeneralizedForce(q[c], u[c]);
+    }
     const BodyKinematics& kin = model.kinematics(ws);
+    calcActuatorUnitForces(spec, actuators, kin, unitForces);
     geometry.calcFrame(kin, gws, lengths, speeds, &arms);  // arms: nc × all muscles, projected
     const Eigen::MatrixXd coupling = kin.coordinateCoupling();
     const Eigen::VectorXd projected = coupling.transpose() * tau;

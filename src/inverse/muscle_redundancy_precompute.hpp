@@ -3,12 +3,14 @@
 // time t_k, from the splines of the (optionally filtered) coordinates,
 //   q, u, u̇                 (PrescribedKinematics; coupler dependents from their couplers)
 //   τ_ID = M u̇ + C − Jᵀ F    (SimbodyModel, gravity and external loads, muscles excluded)
+//   τ_lim                     (the model's CoordinateLimitForces at q, u: passive, known)
 //   lMT, vMT, r = Cᵀτ_unit    (MuscleGeometry, OpenSim's path and moment-arm rules)
 // and, for each balanced coordinate e (unlocked, not a coupler dependent),
-//   τ_net,e = (Cᵀ τ_ID)_e,   g_ea = (Cᵀ ĝ_a)_e
+//   τ_net,e = (Cᵀ (τ_ID − τ_lim))_e,   g_ea = (Cᵀ ĝ_a)_e
 // where C is the coupling matrix (column e: 1 at e, s·f'(q_e) at a coordinate it drives) and
-// ĝ_a the generalized force of one unit of actuator a's control (a CoordinateActuator: its
-// optimal force on its coordinate). Projecting by C eliminates the coupler multipliers exactly.
+// ĝ_a the generalized force of one unit of actuator a's control at the state (Coordinate,
+// Point and TorqueActuators: so_actuator_forces.hpp). Projecting by C eliminates the coupler
+// multipliers exactly.
 #include <vector>
 
 #include "inverse/muscle_redundancy_data.hpp"
@@ -21,8 +23,7 @@ class AppliedLoads;
 class MuscleGeometry;
 
 /// `muscles` and `actuators` are indices into the model's ModelSpec muscles and actuators, in
-/// the order the problem uses them. Only CoordinateActuators are supported as actuators (a
-/// PointActuator or TorqueActuator is an InputError naming it). `loads` may be null.
+/// the order the problem uses them. `loads` may be null.
 MuscleRedundancyData computeMuscleRedundancyData(
     const SimbodyModel& model, const PrescribedKinematics& kinematics, const AppliedLoads* loads,
     const MuscleGeometry& geometry, const std::vector<int>& muscles,

@@ -11,6 +11,8 @@
 
 #include "common/error.hpp"
 #include "inverse/inverse_pipeline.hpp"
+#include "inverse/so_actuator_forces.hpp"
+#include "inverse/so_coordinate_limit_force.hpp"
 #include "model/forward_dynamics.hpp"
 #include "model/geometry_batch.hpp"
 #include "model/kinematics_prescription.hpp"
@@ -52,6 +54,8 @@ class ForwardOde final : public ExplicitOdeSystem {
       actuatorControls_.push_back(Z.col(layout.actuatorColumns[a]));
     lengths_.resize(c.geometry->numMuscles());
     speeds_.resize(c.geometry->numMuscles());
+    for (const CoordinateLimitForceSpec& f : c.spec.limitForces)
+      if (f.appliesForce) limits_.emplace_back(f, c.spec);
   }
 
   int numStates() const override { return n_; }
@@ -87,10 +91,17 @@ class ForwardOde final : public ExplicitOdeSystem {
                            keepMomentArms_ ? nullptr : &arms_);
     const std::vector<DeGrooteFregly2016Muscle>& muscles = problem_.getMuscles();
     const ModelSpec& spec = c_.spec;
+    // Actuators (any type: a unit control's generalized force at this state) and the passive
+    // CoordinateLimitForces, as in the inverse problem's precompute.
+    const BodyKinematics& kin = dynamics_.kinematics();
+    calcActuatorUnitForces(spec, c_.actuatorIndices, kin, unitForces_);
     tau_ = Eigen::VectorXd::Zero(c_.model->numCoordinates());
-    for (size_t a = 0; a < actuatorControls_.size(); ++a) {
-      const ActuatorSpec& act = spec.actuators[c_.actuatorIndices[a]];
-      tau_[act.coordinate] += act.optimalForce * grid_.interpolateControl(actuatorControls_[a], t);
+    for (size_t a = 0; a < actuatorControls_.size(); ++a)
+      tau_ += unitForces_.col(static_cast<Eigen::Index>(a)) *
+              grid_.interpolateControl(actuatorControls_[a], t);
+    for (const CoordinateLimitForce& f : limits_) {
+      const int k = f.getCoordinate();
+      tau_[k] += f.calcGeneralizedForce(kin.coordinateValue(k), kin.coordinateSpeed(k));
     }
     applied_ = dynamics_.projectToIndependent(tau_);
     for (size_t m = 0; m < muscles.size(); ++m) {
@@ -188,7 +199,8 @@ class ForwardOde final : public ExplicitOdeSystem {
   std::vector<int> activationIndex_, tendonIndex_;
   mutable Eigen::VectorXd lengths_, speeds_, tau_, applied_, f0_, f1_, yp_, q_, u_, udot_, qRef_,
       uRef_;
-  mutable Eigen::MatrixXd arms_;
+  mutable Eigen::MatrixXd arms_, unitForces_;
+  std::vector<CoordinateLimitForce> limits_;
   mutable long fdEvaluations_ = 0;
   mutable bool keepMomentArms_ = false;
   mutable Eigen::VectorXd baseLengths_, baseSpeeds_;

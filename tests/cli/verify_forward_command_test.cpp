@@ -68,6 +68,29 @@ TEST(VerifyForwardCommand, Gait10dofDriftsOpenLoopAndTracksWithGains) {
   EXPECT_LT(worstAbs(t, "balance_residual_max"), 1e-6);
 }
 
+// OpenSim's static-optimization reference model carries non-muscle forces the inverse problem
+// now includes: PointActuators FX/FY and TorqueActuator MZ on the pelvis (their generalized
+// force per unit control depends on the state) and the ankle CoordinateLimitForce (passive, up
+// to ~200 N·m here). The forward model recomputes them its own way at every grid point; the
+// solution must balance it there too.
+TEST(VerifyForwardCommand, PointTorqueActuatorsAndLimitForceBalanceInBothModels) {
+  TempDir dir;
+  const std::string d = sourcePath("data/gait10dof18musc/reference/static_optimization/");
+  const std::string options = "--model " + d + "subject01_adjusted_spring.osim --kinematics " + d +
+                              "walk_subject01_Kinematics_q.sto --external-loads " + d +
+                              "externalForces.xml --t0 0.5 --t1 1.3";
+  const std::string report = dir.file("r.json");
+  const MuscoRun run = runMusco("inverse " + options + " --output " + dir.file("sol.sto") +
+                                " --verify " + report + " --forward --quiet");
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("18 muscles, 10 other actuators"), std::string::npos) << run.out;
+  EXPECT_EQ(run.err.find("CoordinateLimitForce"), std::string::npos) << run.err;
+  const nlohmann::json f = nlohmann::json::parse(test::slurp(report)).at("forward");
+  std::cout << "spring model: forward model vs force balance at the grid points: "
+            << worstAbs(f, "balance_residual_max") << " (N·m or N)\n";
+  EXPECT_LT(worstAbs(f, "balance_residual_max"), 1e-6);
+}
+
 TEST(VerifyForwardCommand, BadGainsAreACommandLineError) {
   TempDir dir;
   const MuscoRun run =
