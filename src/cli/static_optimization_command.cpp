@@ -10,7 +10,6 @@
 #include <chrono>
 #include <memory>
 #include <optional>
-#include <set>
 
 #include "cli/command_registry.hpp"
 #include "common/error.hpp"
@@ -18,7 +17,6 @@
 #include "inverse/so_kinematics.hpp"
 #include "inverse/static_optimization.hpp"
 #include "io/external_loads.hpp"
-#include "io/force_set_reader.hpp"
 #include "io/model_edits.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
@@ -39,25 +37,6 @@ struct SoOptions {
   int stepInterval = 1, threads = 0, maxIterations = 100;
   bool allowExtraColumns = false, quiet = false;
 };
-
-// OpenSim's AnalyzeTool appends a ForceSet file with ForceSet::append, which skips a force whose
-// name the model already has; do the same, with a warning.
-void appendActuatorsSkippingDuplicates(ModelSpec& spec, const std::string& path) {
-  std::vector<ActuatorSpec> added = readForceSetActuators(path, spec, spec.skipped);
-  std::set<std::string> names;
-  for (const ActuatorSpec& a : spec.actuators) names.insert(a.name);
-  std::string skipped;
-  for (const ActuatorSpec& a : added) {
-    if (!names.insert(a.name).second) {
-      skipped += (skipped.empty() ? "" : ", ") + a.name;
-      continue;
-    }
-    spec.actuators.push_back(a);
-  }
-  if (!skipped.empty())
-    warning("{}: the model already has actuators named {}: kept the model's (as OpenSim does)",
-            path, skipped);
-}
 
 int runStaticOptimization(const SoOptions& o) {
   setQuiet(o.quiet);
@@ -84,7 +63,7 @@ int runStaticOptimization(const SoOptions& o) {
   ModelSpec spec = readOsim(o.model);
   // Actuators before welds: the weld then drops (with a warning) a file's reserves on the
   // coordinates it removes, instead of those reserves naming a coordinate that is gone.
-  if (!o.actuators.empty()) appendActuatorsSkippingDuplicates(spec, o.actuators);
+  if (!o.actuators.empty()) appendActuators(spec, o.actuators);
   if (!o.weld.empty()) weldJoints(spec, o.weld);
   if (o.reserves) addReserveActuators(spec, *o.reserves, o.reserveBound);
   for (const std::string& s : spec.skipped) warning("{}: not modelled: {}", o.model, s);

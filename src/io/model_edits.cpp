@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/error.hpp"
+#include "common/log.hpp"
 #include "io/force_set_reader.hpp"
 #include "io/model_summary.hpp"
 
@@ -54,16 +55,25 @@ void addReserveActuators(ModelSpec& spec, double optimalForce, std::optional<dou
   }
 }
 
-void appendActuators(ModelSpec& spec, const std::string& forceSetXmlPath) {
+std::vector<std::string> appendActuators(ModelSpec& spec, const std::string& forceSetXmlPath) {
   std::vector<ActuatorSpec> added = readForceSetActuators(forceSetXmlPath, spec, spec.skipped);
   std::set<std::string> names;
   for (const ActuatorSpec& a : spec.actuators) names.insert(a.name);
+  std::vector<std::string> kept;
   for (const ActuatorSpec& a : added) {
-    if (!names.insert(a.name).second)
-      throw InputError(forceSetXmlPath, std::string(actuatorTypeName(a.type)) + " '" + a.name + "'",
-                       "the model already has an actuator of this name");
+    if (!names.insert(a.name).second) {
+      kept.push_back(a.name);
+      continue;
+    }
     spec.actuators.push_back(a);
   }
+  if (!kept.empty()) {
+    std::string list;
+    for (const std::string& n : kept) list += (list.empty() ? "" : ", ") + n;
+    warning("{}: the model already has actuators named {}: kept the model's (as OpenSim does)",
+            forceSetXmlPath, list);
+  }
+  return kept;
 }
 
 }  // namespace musco

@@ -68,10 +68,12 @@ TEST(ModelEdits, AppendActuatorsFromForceSet) {
   EXPECT_EQ(fy.direction, (Vec3d{0, 1, 0}));
   const ActuatorSpec& knee = named(spec.actuators, "knee_angle_r_reserve");
   EXPECT_EQ(spec.coordinates[knee.coordinate].name, "knee_angle_r");
-  EXPECT_NE(messageOf([&] {
-              appendActuators(spec, file);
-            }).find(file + ": PointActuator 'FX': the model already has an actuator of this name"),
-            std::string::npos);
+  // A second time every name exists: all skipped (OpenSim's ForceSet::append), none replaced.
+  const size_t before = spec.actuators.size();
+  const std::vector<std::string> skipped = appendActuators(spec, file);
+  EXPECT_EQ(spec.actuators.size(), before);
+  EXPECT_EQ(skipped.size(), before);
+  EXPECT_EQ(skipped.front(), "FX");
 }
 
 TEST(ModelEdits, AppendActuatorsUnknownCoordinate) {
