@@ -7,6 +7,11 @@ packages=(
   libsimbody-dev coinor-libipopt-dev libeigen3-dev libsundials-dev
   libpugixml-dev libcli11-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev googletest
+  # OpenBLAS for libblas.so.3/liblapack.so.3 (Debian's alternatives pick it over the reference
+  # BLAS, which is the default): MUMPS spends about half of Ipopt's time in dgemm, and the
+  # rajagopal80 study solves in 1.1 s instead of 1.7 s. The serial build: musco runs its own
+  # worker threads, and BLAS threads on top of them would oversubscribe the cores.
+  libopenblas0-serial
 )
 missing=()
 for p in "${packages[@]}"; do
