@@ -77,24 +77,19 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   require(o->SetNumericValue("constr_viol_tol", options.constraintTolerance), "constr_viol_tol");
   require(o->SetIntegerValue("max_iter", options.maxIterations), "max_iter");
   require(o->SetIntegerValue("print_level", options.printLevel), "print_level");
-  // MUMPS fill-reducing order, measured on the benchmark cases (tools/bench/inverse_bench.py
-  // setups; 2-core machine shared with compiles, load average 4–6): total instructions of the
-  // whole `musco inverse` run (callgrind, repeatable) and median CPU time of interleaved runs.
-  //   case (NLP variables)      0 AMD            3 SCOTCH         5 METIS          7 auto
-  //   rajagopal18 (3195)        2.60 G, 0.34 s   2.94 G, 0.35 s   3.21 G, 0.36 s   0.36 s
-  //   gait10dof18musc (10250)   7.39 G, 1.05 s   7.30 G, 1.03 s   7.22 G, 1.07 s   1.37 s
-  //   rajagopal80 (18018)       5.2–5.3 s        2.0–2.8 s        2.1–3.0 s        2.8–3.5 s
-  // (rajagopal80: CPU times from three batches, too slow for callgrind except METIS, 28.3 G.)
-  // Iterations and objectives were identical for every order (20, 20, 16). AMF (2), PORD (4) and
-  // QAMD (6) were slower on rajagopal80 (2.8–3.5, 3.3, 5.1 s). So AMD for small NLPs, METIS for
-  // large ones; the threshold lies between the measured sizes. Not changed: mumps_permuting_scaling
-  // 0 costs more instructions on rajagopal18 (3.15 G with AMD, 3.34 G with METIS);
-  // mumps_scaling 0, mumps_mem_percent 50 and nlp_scaling_method none (same 16 iterations) ran
-  // 8–35 % below METIS's CPU time in one noisy 2-run batch on rajagopal80 only: not confirmed.
+  // MUMPS fill-reducing order, measured on the benchmark cases (tools/bench/inverse_bench.py,
+  // wall time end to end, medians of 5, three interleaved batches, 2-core machine at load ~1,
+  // OpenBLAS as tools/install-deps.sh installs it):
+  //   case (NLP variables)      0 AMD     3 SCOTCH   5 METIS
+  //   rajagopal18 (3195)        0.29 s    0.27 s     0.32 s
+  //   gait10dof18musc (10250)   0.67 s    0.62 s     0.63–0.65 s
+  //   rajagopal80 (18018)       1.76 s    1.13 s     1.14–1.42 s   (two batches of 3)
+  // Iterations and objectives are identical for every order (20, 20, 16). With the reference
+  // BLAS (session 1, callgrind and CPU time) AMD was best below ~6000 variables and METIS above,
+  // SCOTCH close to both; AMF, PORD and QAMD were slower on rajagopal80.
   const int pivotOrder = options.mumpsPivotOrder != IpoptOptions::kAutomaticPivotOrder
                              ? options.mumpsPivotOrder
-                         : transcription.numVariables() < IpoptOptions::kMetisFromVariables ? 0
-                                                                                            : 5;
+                             : IpoptOptions::kScotchPivotOrder;
   require(o->SetIntegerValue("mumps_pivot_order", pivotOrder), "mumps_pivot_order");
   require(o->SetIntegerValue("mumps_mem_percent", options.mumpsMemPercent), "mumps_mem_percent");
   require(o->SetStringValue("hessian_approximation", options.hessianApproximation),

@@ -22,11 +22,11 @@ struct IpoptOptions {
   int maxIterations = 3000;           // max_iter
   int printLevel = 0;                 // Ipopt's own output, 0..12
   bool progress = true;               // one stderr line per iteration (musco::progress)
-  /// mumps_pivot_order; kAutomaticPivotOrder = AMD (0) below kMetisFromVariables variables,
-  /// METIS (5) from there on. Measured on the three benchmark cases (ipopt_solver.cpp).
+  /// mumps_pivot_order; kAutomaticPivotOrder = SCOTCH (3), the fastest on the three benchmark
+  /// cases with OpenBLAS (measurements in ipopt_solver.cpp).
   int mumpsPivotOrder = kAutomaticPivotOrder;
   static constexpr int kAutomaticPivotOrder = -1;
-  static constexpr int kMetisFromVariables = 6000;
+  static constexpr int kScotchPivotOrder = 3;
   int mumpsMemPercent = 10;                    // mumps_mem_percent
   std::string hessianApproximation = "exact";  // or "limited-memory"
   /// Anything else, passed through as Ipopt options (never linear_solver: only MUMPS exists).
