@@ -91,6 +91,12 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
                              ? options.mumpsPivotOrder
                              : IpoptOptions::kScotchPivotOrder;
   require(o->SetIntegerValue("mumps_pivot_order", pivotOrder), "mumps_pivot_order");
+  // No MC64 permutation/scaling (default 7, automatic): with OpenBLAS and SCOTCH it costs a
+  // fifth of the run. Same conditions, two interleaved batches of 3: rajagopal18 0.23–0.29 s
+  // (0.27–0.28 with it), gait10dof18musc 0.51 s (0.61–0.71), rajagopal80 0.90–0.92 s
+  // (1.11–1.17); iterations, objectives and residuals identical. (With the reference BLAS and
+  // AMD it cost instructions on rajagopal18: session 1.)
+  require(o->SetIntegerValue("mumps_permuting_scaling", 0), "mumps_permuting_scaling");
   require(o->SetIntegerValue("mumps_mem_percent", options.mumpsMemPercent), "mumps_mem_percent");
   require(o->SetStringValue("hessian_approximation", options.hessianApproximation),
           "hessian_approximation");
