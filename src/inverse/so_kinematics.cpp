@@ -3,9 +3,7 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
-#include "io/labels.hpp"
 #include "model/coupled_coordinates.hpp"
-#include "signal/lowpass_filter.hpp"
 #include "signal/spline.hpp"
 
 namespace musco {
@@ -23,27 +21,10 @@ StaticOptimizationKinematics::StaticOptimizationKinematics(const Table& coordina
                                  coordinates.numRows()));
   const int nc = static_cast<int>(spec.coordinates.size());
   std::vector<int> read;
-  Table table;
-  table.sourceFile = sourceFile_;
-  table.inDegrees = coordinates.inDegrees;
-  table.time = coordinates.time;
   for (int k = 0; k < nc; ++k)
     if (columns_.source[k] == CoordinateColumns::Source::Column) read.push_back(k);
-  table.data.resize(coordinates.numRows(), static_cast<Eigen::Index>(read.size()));
-  for (std::size_t j = 0; j < read.size(); ++j) {
-    table.labels.push_back(spec.coordinates[read[j]].name);
-    table.data.col(static_cast<Eigen::Index>(j)) = coordinates.data.col(columns_.column[read[j]]);
-  }
-  if (options.lowpassCutoffHz > 0) {
-    FilteredSignal filtered = lowpassOpenSim(table.time, table.data, options.lowpassCutoffHz);
-    table.time = std::move(filtered.time);
-    table.data = std::move(filtered.data);
-  }
-  convertDegreesToRadians(table, [&spec](const std::string& name) {
-    for (const CoordinateSpec& c : spec.coordinates)
-      if (c.name == name) return c.motionType == CoordinateSpec::MotionType::Rotational;
-    return false;
-  });
+  const Table table =
+      extractCoordinateTable(coordinates, spec, columns_, read, options.lowpassCutoffHz);
   time_ = table.time;
   const int N = numRows();
   const int degree = interpolatingDegree(5, N);

@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "io/labels.hpp"
 #include "model/coupled_coordinates.hpp"
+#include "signal/lowpass_filter.hpp"
 
 namespace musco {
 
@@ -58,6 +59,31 @@ CoordinateColumns matchCoordinateColumns(const Table& table, const ModelSpec& sp
                          " (use --allow-extra-columns to ignore)");
   out.ignored.insert(out.ignored.end(), extra.begin(), extra.end());
   return out;
+}
+
+Table extractCoordinateTable(const Table& coordinates, const ModelSpec& spec,
+                             const CoordinateColumns& columns, const std::vector<int>& read,
+                             double lowpassCutoffHz) {
+  Table table;
+  table.sourceFile = coordinates.sourceFile;
+  table.inDegrees = coordinates.inDegrees;
+  table.time = coordinates.time;
+  table.data.resize(coordinates.numRows(), static_cast<Eigen::Index>(read.size()));
+  for (std::size_t j = 0; j < read.size(); ++j) {
+    table.labels.push_back(spec.coordinates[read[j]].name);
+    table.data.col(static_cast<Eigen::Index>(j)) = coordinates.data.col(columns.column[read[j]]);
+  }
+  if (lowpassCutoffHz > 0) {
+    FilteredSignal filtered = lowpassOpenSim(table.time, table.data, lowpassCutoffHz);
+    table.time = std::move(filtered.time);
+    table.data = std::move(filtered.data);
+  }
+  convertDegreesToRadians(table, [&spec](const std::string& name) {
+    for (const CoordinateSpec& c : spec.coordinates)
+      if (c.name == name) return c.motionType == CoordinateSpec::MotionType::Rotational;
+    return false;
+  });
+  return table;
 }
 
 }  // namespace musco

@@ -27,4 +27,12 @@ struct CoordinateColumns {
 CoordinateColumns matchCoordinateColumns(const Table& table, const ModelSpec& spec,
                                          bool allowExtraColumns);
 
+/// The columns of the coordinates `read` (indices into spec.coordinates, in that order) as a
+/// table labelled by coordinate name, low-pass filtered over the whole table when
+/// lowpassCutoffHz > 0 (signal/lowpass_filter: OpenSim's padding and IIR, padded rows kept),
+/// then rotational coordinates converted to radians if the table is in degrees.
+Table extractCoordinateTable(const Table& coordinates, const ModelSpec& spec,
+                             const CoordinateColumns& columns, const std::vector<int>& read,
+                             double lowpassCutoffHz);
+
 }  // namespace musco

@@ -4,8 +4,6 @@
 #include <string>
 
 #include "common/error.hpp"
-#include "io/labels.hpp"
-#include "signal/lowpass_filter.hpp"
 
 namespace musco {
 
@@ -28,27 +26,8 @@ PrescribedKinematics::PrescribedKinematics(const Table& coordinates, const Model
   fileStart_ = coordinates.time.front();
   fileEnd_ = coordinates.time.back();
 
-  // The read columns only, in coordinate order, labelled by coordinate name.
-  Table table;
-  table.sourceFile = sourceFile_;
-  table.inDegrees = coordinates.inDegrees;
-  table.time = coordinates.time;
-  table.data.resize(coordinates.numRows(), static_cast<Eigen::Index>(readCoordinates_.size()));
-  for (std::size_t j = 0; j < readCoordinates_.size(); ++j) {
-    const int k = readCoordinates_[j];
-    table.labels.push_back(spec.coordinates[k].name);
-    table.data.col(static_cast<Eigen::Index>(j)) = coordinates.data.col(columns_.column[k]);
-  }
-  if (options.lowpassCutoffHz > 0) {
-    FilteredSignal filtered = lowpassOpenSim(table.time, table.data, options.lowpassCutoffHz);
-    table.time = std::move(filtered.time);
-    table.data = std::move(filtered.data);
-  }
-  convertDegreesToRadians(table, [&spec](const std::string& name) {
-    for (const CoordinateSpec& c : spec.coordinates)
-      if (c.name == name) return c.motionType == CoordinateSpec::MotionType::Rotational;
-    return false;
-  });
+  const Table table = extractCoordinateTable(coordinates, spec, columns_, readCoordinates_,
+                                             options.lowpassCutoffHz);
   const int degree = interpolatingDegree(5, static_cast<int>(table.time.size()));
   spline_ = SplineSet(degree, table.time, table.data, sourceFile_);
   const auto m = static_cast<Eigen::Index>(readCoordinates_.size());
