@@ -13,7 +13,8 @@
 // Both splines are fitted by OpenSim's own variance-0 search (GcvFit::OpenSimSearch, bit for
 // bit), not the 100× faster fixed-parameter fit that agrees to rounding: OpenSim's optimizer
 // stops at 1e-4, where the answer is a discontinuous function of A and b, and rounding-level
-// changes of the targets flip frames (measured on the reference: 8 frames over 3 N with the
+// changes of the targets flip frames (measured on the reference when this was introduced, with
+// the reference BLAS and the station Jacobians of the time: 8 frames over 3 N with the
 // fast fit, 5 with the search). The search costs ~0.2 s on 2.5k rows × 10 columns.
 // Frames (selectFrames): i0 = last row with t ≤ t0, i1 = last row with t ≤ t1 (0 if none), and
 // of the rows in between those whose absolute index is a multiple of step_interval; i0 and i1

@@ -176,7 +176,8 @@ TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
 }
 
 // NOT MET (disabled so the suite stays green; run with --gtest_also_run_disabled_tests): forces
-// within 3 N at every frame. Measured: 5 of 84 frames over, worst 10.3 N (soleus_l, 0.543 s).
+// within 3 N at every frame. Measured: 9 of 84 frames over, worst 9.9 N (soleus_l, 0.513 s), with
+// OpenBLAS; 6 over, 10.3 N with the reference BLAS (SimTK's Ipopt factorizes with LAPACK).
 // OpenSim's optimizer stops at 1e-4, where its answer is a discontinuous function of the data:
 // whether the stop test passes after k or k+1 iterations flips with rounding-level changes of A
 // and b (fitting the same splines by the fast fixed-parameter GCV fit instead of OpenSim's
