@@ -99,8 +99,16 @@ int runStaticOptimization(const SoOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  int unconverged = 0;
-  for (char c : r.converged) unconverged += !c;
+  int unconverged = 0, unbalanced = 0, stoppedShort = 0;
+  std::string stopped;  // frames where the solver stopped short but x balances, and why
+  for (std::size_t f = 0; f < r.times.size(); ++f) {
+    unconverged += !r.converged[f];
+    unbalanced += !r.balanced[f];
+    if (r.converged[f] || !r.balanced[f]) continue;
+    ++stoppedShort;
+    stopped +=
+        fmt::format("{}{:.8g} s ({})", stopped.empty() ? "" : ", ", r.times[f], r.solverStatus[f]);
+  }
   Eigen::Index frame = 0, coord = 0;
   const double worst = r.residuals.size() ? r.residuals.cwiseAbs().maxCoeff(&frame, &coord) : 0.0;
   fmt::print("static optimization of model '{}': {} muscles, {} actuators, {} coordinates\n",
@@ -124,11 +132,16 @@ int runStaticOptimization(const SoOptions& o) {
              r.threads);
   fmt::print("time:      {:.3f} s\n", seconds);
   fmt::print("output:    {}\n           {}\n", activationPath, forcePath);
-  if (unconverged > 0) {
+  if (!stopped.empty())
+    warning(
+        "{} frame(s) where the optimizer stopped without converging but its last iterate meets "
+        "the equations of motion (recorded, as OpenSim does): {}",
+        stoppedShort, stopped);
+  if (unbalanced > 0) {
     warning(
         "{} frame(s) could not meet the equations of motion within the control bounds "
         "(last iterate recorded, as OpenSim does); add reserves (--reserves)",
-        unconverged);
+        unbalanced);
     return kFailed;
   }
   return kSuccess;

@@ -161,6 +161,9 @@ OpenSimIpoptStatus OpenSimIpoptSolver::solve(const Eigen::MatrixXd& A, const Eig
           result.statusText += *c;
         else if (!result.statusText.empty() && result.statusText.back() != ' ')
           result.statusText += ' ';
+      // "SimTK Exception thrown at InteriorPointOptimizer.cpp:264: Optimizer failed: Ipopt: …"
+      const std::size_t what = result.statusText.find("Optimizer failed: ");
+      if (what != std::string::npos) result.statusText.erase(0, what + 18);
     }
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

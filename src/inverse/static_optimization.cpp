@@ -41,6 +41,7 @@ struct Worker {
       o.convergenceTolerance = options.convergenceTolerance;
       o.maxIterations = options.maxIterations;
       ipopt = std::make_unique<OpenSimIpoptSolver>(o);
+      constraintTolerance = o.constraintTolerance;
     }
   }
   SimbodyModel::Workspace simbody;
@@ -50,6 +51,7 @@ struct Worker {
   Eigen::VectorXd q, u, udot, lengths, speeds, b, x, lambda;
   Eigen::MatrixXd arms, unitForces, A;
   double solverSeconds = 0.0;
+  double constraintTolerance = 0.0;  ///< opensim-ipopt: Ipopt's, on the accelerations
 };
 
 // M_r = C_bᵀ M C_b, the mass matrix of the balanced coordinates, from inverse dynamics (affine
@@ -130,6 +132,8 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
   r.multipliers.resize(F, E);
   r.iterations.assign(F, 0);
   r.converged.assign(F, 0);
+  r.balanced.assign(F, 0);
+  r.solverStatus.assign(F, std::string());
 
   const MuscleGeometry geometry(spec);
   EffortSolverOptions solverOptions;
@@ -192,6 +196,10 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
       w.lambda = ldlt.solve(w.lambda);  // M_r symmetric: λ_force = M_r⁻ᵀ λ_accel
       r.iterations[f] = status.iterations;
       r.converged[f] = status.converged;
+      if (!status.converged) r.solverStatus[f] = status.statusText;
+      // Ipopt can stop with an error (restoration failure) at an iterate that already meets
+      // the constraints to its own tolerance; OpenSim records it either way.
+      r.balanced[f] = (accelA * w.x - accelB).cwiseAbs().maxCoeff() <= w.constraintTolerance;
     } else {
       const auto solveStart = std::chrono::steady_clock::now();
       w.lambda.resize(0);  // every frame from scratch, as OpenSim: results independent of order
@@ -201,6 +209,8 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart).count();
       r.iterations[f] = status.iterations;
       r.converged[f] = status.converged;
+      r.balanced[f] = status.converged;
+      if (!status.converged) r.solverStatus[f] = "no feasible point within the control bounds";
     }
     r.controls.row(f) = w.x.transpose();
     r.forces.row(f) = (w.x.array() * fhat.array()).matrix().transpose();

@@ -63,8 +63,13 @@ struct StaticOptimizationResult {
   Eigen::MatrixXd multipliers;  ///< frames × balanced coordinates: λ, ∂(optimal Σ|x|^p)/∂b
   std::vector<Eigen::MatrixXd> balanceMatrices;  ///< per frame: A (coordinates × controls)
   std::vector<int> iterations;                   ///< solver iterations per frame
-  std::vector<char> converged;                   ///< per frame
-  double seconds = 0.0;        ///< wall time of the frame loop (ID, geometry, solve)
+  std::vector<char> converged;                   ///< per frame: the solver reported success
+  /// per frame: x meets the equations of motion — exact: = converged; opensim-ipopt:
+  /// |u̇(x) − q̈_target| ≤ Ipopt's constraint tolerance (1e-4), also when Ipopt stopped with an
+  /// error there (it records the last iterate, as OpenSim does).
+  std::vector<char> balanced;
+  std::vector<std::string> solverStatus;  ///< per frame: empty if converged, else why not
+  double seconds = 0.0;                   ///< wall time of the frame loop (ID, geometry, solve)
   double solverSeconds = 0.0;  ///< summed over frames, the per-frame solver alone (CPU time)
   int threads = 1;
 };

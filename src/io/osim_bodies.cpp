@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/osim_context.hpp"
+#include "io/osim_upgrade_precision.hpp"
 
 namespace musco::internal {
 
@@ -23,7 +24,9 @@ void readInertia(const XmlFile& xml, pugi::xml_node b, BodySpec& body) {
   }
   const char* names[6] = {"inertia_xx", "inertia_yy", "inertia_zz",
                           "inertia_xy", "inertia_xz", "inertia_yz"};
-  for (int i = 0; i < 6; ++i) body.inertia[i] = xml.getDouble(b, names[i], 0.0);
+  // OpenSim 4 carries these into the 4.x `inertia` at 6 significant digits (see the header).
+  for (int i = 0; i < 6; ++i)
+    body.inertia[i] = roundAsOpenSimUpgrade(xml.getDouble(b, names[i], 0.0));
 }
 
 void readWrapObjects(OsimContext& ctx, pugi::xml_node frame, int bodyIndex) {

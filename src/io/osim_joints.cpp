@@ -23,6 +23,7 @@
 
 #include "common/error.hpp"
 #include "io/osim_context.hpp"
+#include "io/osim_upgrade_precision.hpp"
 
 namespace musco::internal {
 
@@ -152,10 +153,14 @@ RawJoint readJoint(OsimContext& ctx, pugi::xml_node j, int owningBody) {
     if (owningBody < 0) xml.fail(j, "<parent_body> outside a Body");
     joint.parentBody = ctx.body(j, textOf(j.child("parent_body")), "parent_body");
     joint.childBody = owningBody;
-    joint.parentOffset.translation = xml.getVec3(j, "location_in_parent", {0, 0, 0});
-    joint.parentOffset.orientation = xml.getVec3(j, "orientation_in_parent", {0, 0, 0});
-    joint.childOffset.translation = xml.getVec3(j, "location", {0, 0, 0});
-    joint.childOffset.orientation = xml.getVec3(j, "orientation", {0, 0, 0});
+    // OpenSim 4 carries these into offset frames at 6 significant digits (see the header).
+    const auto upgraded = [&](const char* name) {
+      return roundAsOpenSimUpgrade(xml.getVec3(j, name, {0, 0, 0}));
+    };
+    joint.parentOffset.translation = upgraded("location_in_parent");
+    joint.parentOffset.orientation = upgraded("orientation_in_parent");
+    joint.childOffset.translation = upgraded("location");
+    joint.childOffset.orientation = upgraded("orientation");
     if (xml.getBool(j, "reverse", false))
       xml.fail(j.child("reverse"), "reversed joints (reverse=true) are not supported");
   } else {

@@ -83,10 +83,17 @@ TEST(StaticOptimizationCommand, OpenSimIpoptSolverRunsTheReferenceSetup) {
   TempDir dir;
   const SoRun run = runMusco(dir, referenceArguments(dir) + " --solver opensim-ipopt");
   ASSERT_EQ(run.exitCode, 0) << run.err;
-  EXPECT_NE(run.out.find("solver:    opensim-ipopt (tolerance 0.0001, at most 100 iterations): "
-                         "84 of 84 frames converged"),
+  EXPECT_NE(run.out.find("solver:    opensim-ipopt (tolerance 0.0001, at most 100 iterations): "),
             std::string::npos)
       << run.out;
+  // Ipopt stops with an error on a frame or so (restoration failure) whose last iterate meets
+  // the equations: recorded, as OpenSim does, named in a warning, and not a failure.
+  if (run.out.find("84 of 84 frames converged") == std::string::npos) {
+    EXPECT_NE(run.err.find("stopped without converging but its last iterate meets the equations "
+                           "of motion (recorded, as OpenSim does): "),
+              std::string::npos)
+        << run.err;
+  }
   EXPECT_EQ(labelsAndRows(dir.file("walk_activation.sto")).second, 84);
 }
 

@@ -85,6 +85,9 @@ TEST(GeometryReference, Gait1018LengthsMatchOpenSim) {
   std::printf("gait10dof18musc: max |lMT - OpenSim| = %.3e m (%s), %zu frames x 18 muscles\n",
               worst, where.c_str(), c.time.size());
   EXPECT_LT(worst, 1e-6);
+  // Unwrapped paths on a 3.x file: exact once the joint frames are rounded as OpenSim's
+  // upgrade rounds them (1.5e-7 m at the ankle without it).
+  EXPECT_LT(worst, 1e-12);
 }
 
 TEST(GeometryReference, Rajagopal18LengthsMatchOpenSim) {

@@ -21,6 +21,7 @@ const std::string kRoot = MUSCO_SOURCE_DIR;
 struct Case {
   std::string model, coordinates, loads, reference;
   double t0, t1;
+  double maxDiff = 0;  ///< > 0: also every value within this (N·m or N)
 };
 
 void compareWithReference(const Case& c) {
@@ -57,6 +58,9 @@ void compareWithReference(const Case& c) {
     std::printf("  %-28s RMS diff %10.3e  peak |ref| %10.4f  ratio %.2e  max diff %.3e\n",
                 label.c_str(), rms, peak, rms / peak, diff.cwiseAbs().maxCoeff());
     EXPECT_LT(rms, 0.005 * peak) << label;
+    if (c.maxDiff > 0) {
+      EXPECT_LT(diff.cwiseAbs().maxCoeff(), c.maxDiff) << label;
+    }
   }
 }
 
@@ -71,7 +75,12 @@ TEST(IdReference, Rajagopal18MatchesOpenSim) {
   compareWithReference({"models/rajagopal18/subject_walk_armless_18musc.osim",
                         "data/rajagopal18/subject_walk_armless_coordinates.mot",
                         "data/rajagopal18/subject_walk_armless_external_loads.xml",
-                        "data/rajagopal18/reference/opensim_id.sto", 0.3, 1.2});
+                        "data/rajagopal18/reference/opensim_id.sto", 0.3, 1.2,
+                        // The same model as OpenSim 4.5.1's once its 3.x joint frames and
+                        // inertias are rounded as OpenSim's upgrade does (io/
+                        // osim_upgrade_precision.hpp): equal to the reference's 8 decimals
+                        // (max 1.2e-8 N on 1017 N; 3.5e-4 N·m before the rounding).
+                        2e-8});
 }
 
 }  // namespace
