@@ -194,12 +194,13 @@ TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
 // dynamics sets, agree to 1.3e-7 (was 9e-5 N·m) and the ID of rajagopal18 matches OpenSim
 // 4.5.1 to its 8 printed decimals. What is left is the optimizer's path: OpenSim's Ipopt stops
 // at 1e-4 where its answer is a discontinuous function of rounding (SimTK's Ipopt factorizes
-// with LAPACK, adaptive μ, L-BFGS): with the reference BLAS instead of OpenBLAS 6 frames are
-// over, permuting the constraint rows moves 5 frames. In each of the 20 frames more than 0.1 N
-// off, the gap is where the iterations stop: in 11, one of our earlier iterates is within
-// 0.05–0.34 N of OpenSim's answer (it stopped sooner), in the other 9 our last iterates are
-// still moving towards it (it went on). Reproducing that needs OpenSim's floating-point
-// operations on the machine that wrote the reference, bit for bit.
+// with LAPACK, adaptive μ, L-BFGS): with the reference BLAS instead of OpenBLAS 5 frames are
+// over (worst 11.1 N, soleus_l 0.523 s); multiplying b by 1 + ε·N(0,1) per entry gives 8, 10, 10
+// frames over for ε = 1e-14, 1e-12, 1e-10 (a few ulps already move frames in and out). In each of
+// the 20 frames more than 0.1 N off, the gap is where the iterations stop: in 11, one of our
+// earlier iterates is within 0.05–0.34 N of OpenSim's answer (it stopped sooner), in the other 9
+// our last iterates are still moving towards it (it went on). Reproducing that needs OpenSim's
+// floating-point operations on the machine that wrote the reference, bit for bit.
 TEST_F(StaticOptimizationReference, DISABLED_OpenSimIpoptSolverForcesWithin3NAtEveryFrame) {
   EXPECT_LT(solveWithOpenSimIpopt(*model_, *kinematics_, *loads_).force.frame.value,
             kForceTolerance);
