@@ -196,7 +196,9 @@ TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
 // at 1e-4 where its answer is a discontinuous function of rounding (SimTK's Ipopt factorizes
 // with LAPACK, adaptive μ, L-BFGS): with the reference BLAS instead of OpenBLAS 5 frames are
 // over (worst 11.1 N, soleus_l 0.523 s); multiplying b by 1 + ε·N(0,1) per entry gives 8, 10, 10
-// frames over for ε = 1e-14, 1e-12, 1e-10 (a few ulps already move frames in and out). In each of
+// frames over for ε = 1e-14, 1e-12, 1e-10, and with ε = 1e-14 our own answer moves by more than
+// 3 N at 5 frames (up to 11.1 N) and by more than 0.1 N at 19: the optimizer itself, fed data
+// equal to a few ulps, differs from itself by more than the tolerance. In each of
 // the 20 frames more than 0.1 N off, the gap is where the iterations stop: in 11, one of our
 // earlier iterates is within 0.05–0.34 N of OpenSim's answer (it stopped sooner), in the other 9
 // our last iterates are still moving towards it (it went on). Reproducing that needs OpenSim's
