@@ -3,8 +3,6 @@
 #include <cvodes/cvodes.h>
 #include <fmt/format.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "verify/sundials_support.hpp"
@@ -15,10 +13,8 @@ struct CvodesIntegrator::Impl {
   const ExplicitOdeSystem& system;
   IntegratorTolerances tolerances;
   int n;
-  SUNContext context = nullptr;
-  N_Vector y = nullptr;
-  SUNMatrix matrix = nullptr;
-  SUNLinearSolver solver = nullptr;
+  internal::DenseWorkspace work;  // context, y, dense matrix and linear solver
+  N_Vector y = nullptr;           // owned by work
   void* memory = nullptr;
   double time = 0;
   Eigen::VectorXd state;
@@ -30,34 +26,19 @@ struct CvodesIntegrator::Impl {
   ~Impl() { release(); }
   void release() {
     if (memory) CVodeFree(&memory);
-    if (solver) SUNLinSolFree(solver);
-    if (matrix) SUNMatDestroy(matrix);
-    if (y) N_VDestroy(y);
-    if (context) SUNContext_Free(&context);
     memory = nullptr;
-    solver = nullptr;
-    matrix = nullptr;
+    work.release();
     y = nullptr;
   }
   IntegratorStatistics current() const {
-    IntegratorStatistics s;
-    if (!memory) return s;
-    long v = 0;
-    CVodeGetNumSteps(memory, &v);
-    s.steps = v;
-    CVodeGetNumRhsEvals(memory, &v);
-    s.functionEvaluations = v;
-    CVodeGetNumJacEvals(memory, &v);
-    s.jacobianEvaluations = v;
-    CVodeGetNumLinRhsEvals(memory, &v);
-    s.finiteDifferenceEvaluations = v;
-    CVodeGetNumErrTestFails(memory, &v);
-    s.errorTestFailures = v;
-    CVodeGetNumNonlinSolvIters(memory, &v);
-    s.nonlinearIterations = v;
-    CVodeGetNumNonlinSolvConvFails(memory, &v);
-    s.nonlinearConvergenceFailures = v;
-    return s;
+    static constexpr internal::StatisticsGetters getters{CVodeGetNumSteps,
+                                                         CVodeGetNumRhsEvals,
+                                                         CVodeGetNumJacEvals,
+                                                         CVodeGetNumLinRhsEvals,
+                                                         CVodeGetNumErrTestFails,
+                                                         CVodeGetNumNonlinSolvIters,
+                                                         CVodeGetNumNonlinSolvConvFails};
+    return internal::readStatistics(memory, getters);
   }
 };
 
@@ -105,10 +86,9 @@ void CvodesIntegrator::initialize(double t0, const Eigen::VectorXd& y0) {
     throw Error(fmt::format("CVODES: initial state has {} entries, the system {}", y0.size(), m.n));
   m.previous += m.current();
   m.release();
-  check(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
-  m.y = N_VNew_Serial(m.n, m.context);
-  for (int i = 0; i < m.n; ++i) NV_Ith_S(m.y, i) = y0[i];
-  m.memory = CVodeCreate(CV_BDF, m.context);
+  m.work.create("CVODES");
+  m.y = m.work.newVector(y0);
+  m.memory = CVodeCreate(CV_BDF, m.work.context());
   if (!m.memory) throw Error("CVODES: CVodeCreate failed");
   check(CVodeSetErrHandlerFn(m.memory, internal::keepErrorMessage, &m.lastMessage),
         "CVodeSetErrHandlerFn");
@@ -116,9 +96,8 @@ void CvodesIntegrator::initialize(double t0, const Eigen::VectorXd& y0) {
   check(CVodeSetUserData(m.memory, &m), "CVodeSetUserData");
   check(CVodeSStolerances(m.memory, m.tolerances.relative, m.tolerances.absolute),
         "CVodeSStolerances");
-  m.matrix = SUNDenseMatrix(m.n, m.n, m.context);
-  m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
-  check(CVodeSetLinearSolver(m.memory, m.solver, m.matrix), "CVodeSetLinearSolver");
+  m.work.createDenseSolver(m.y, m.n);
+  check(CVodeSetLinearSolver(m.memory, m.work.solver(), m.work.matrix()), "CVodeSetLinearSolver");
   check(CVodeSetJacFn(m.memory, jacobian), "CVodeSetJacFn");
   check(CVodeSetMaxNumSteps(m.memory, m.tolerances.maxSteps), "CVodeSetMaxNumSteps");
   if (m.tolerances.maxStepSize > 0)

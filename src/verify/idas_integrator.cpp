@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 #include <idas/idas.h>
 #include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "verify/sundials_support.hpp"
@@ -15,10 +13,8 @@ struct IdasIntegrator::Impl {
   const ImplicitDaeSystem& system;
   IntegratorTolerances tolerances;
   int n;
-  SUNContext context = nullptr;
-  N_Vector y = nullptr, yp = nullptr, id = nullptr;
-  SUNMatrix matrix = nullptr;
-  SUNLinearSolver solver = nullptr;
+  internal::DenseWorkspace work;                     // context, vectors, dense matrix and solver
+  N_Vector y = nullptr, yp = nullptr, id = nullptr;  // owned by work
   void* memory = nullptr;
   double time = 0;
   Eigen::VectorXd state, derivative;
@@ -30,37 +26,19 @@ struct IdasIntegrator::Impl {
   ~Impl() { release(); }
   void release() {
     if (memory) IDAFree(&memory);
-    if (solver) SUNLinSolFree(solver);
-    if (matrix) SUNMatDestroy(matrix);
-    for (N_Vector* v : {&y, &yp, &id})
-      if (*v) {
-        N_VDestroy(*v);
-        *v = nullptr;
-      }
-    if (context) SUNContext_Free(&context);
     memory = nullptr;
-    solver = nullptr;
-    matrix = nullptr;
+    work.release();
+    y = yp = id = nullptr;
   }
   IntegratorStatistics current() const {
-    IntegratorStatistics s;
-    if (!memory) return s;
-    long v = 0;
-    IDAGetNumSteps(memory, &v);
-    s.steps = v;
-    IDAGetNumResEvals(memory, &v);
-    s.functionEvaluations = v;
-    IDAGetNumJacEvals(memory, &v);
-    s.jacobianEvaluations = v;
-    IDAGetNumLinResEvals(memory, &v);
-    s.finiteDifferenceEvaluations = v;
-    IDAGetNumErrTestFails(memory, &v);
-    s.errorTestFailures = v;
-    IDAGetNumNonlinSolvIters(memory, &v);
-    s.nonlinearIterations = v;
-    IDAGetNumNonlinSolvConvFails(memory, &v);
-    s.nonlinearConvergenceFailures = v;
-    return s;
+    static constexpr internal::StatisticsGetters getters{IDAGetNumSteps,
+                                                         IDAGetNumResEvals,
+                                                         IDAGetNumJacEvals,
+                                                         IDAGetNumLinResEvals,
+                                                         IDAGetNumErrTestFails,
+                                                         IDAGetNumNonlinSolvIters,
+                                                         IDAGetNumNonlinSolvConvFails};
+    return internal::readStatistics(memory, getters);
   }
 };
 
@@ -115,16 +93,11 @@ double IdasIntegrator::initialize(double t0, const Eigen::VectorXd& y0,
     throw Error(fmt::format("IDAS: the residual cannot be evaluated at t0 = {}", t0));
   m.previous += m.current();
   m.release();
-  check(SUNContext_Create(nullptr, &m.context), "SUNContext_Create");
-  m.y = N_VNew_Serial(m.n, m.context);
-  m.yp = N_VNew_Serial(m.n, m.context);
-  m.id = N_VNew_Serial(m.n, m.context);
-  for (int i = 0; i < m.n; ++i) {
-    NV_Ith_S(m.y, i) = y0[i];
-    NV_Ith_S(m.yp, i) = ydot0[i];
-    NV_Ith_S(m.id, i) = 1.0;
-  }
-  m.memory = IDACreate(m.context);
+  m.work.create("IDAS");
+  m.y = m.work.newVector(y0);
+  m.yp = m.work.newVector(ydot0);
+  m.id = m.work.newVector(Eigen::VectorXd::Ones(m.n));  // every component differential
+  m.memory = IDACreate(m.work.context());
   if (!m.memory) throw Error("IDAS: IDACreate failed");
   check(IDASetErrHandlerFn(m.memory, internal::keepErrorMessage, &m.lastMessage),
         "IDASetErrHandlerFn");
@@ -132,9 +105,8 @@ double IdasIntegrator::initialize(double t0, const Eigen::VectorXd& y0,
   check(IDASetUserData(m.memory, &m), "IDASetUserData");
   check(IDASStolerances(m.memory, m.tolerances.relative, m.tolerances.absolute), "IDASStolerances");
   check(IDASetId(m.memory, m.id), "IDASetId");
-  m.matrix = SUNDenseMatrix(m.n, m.n, m.context);
-  m.solver = SUNLinSol_Dense(m.y, m.matrix, m.context);
-  check(IDASetLinearSolver(m.memory, m.solver, m.matrix), "IDASetLinearSolver");
+  m.work.createDenseSolver(m.y, m.n);
+  check(IDASetLinearSolver(m.memory, m.work.solver(), m.work.matrix()), "IDASetLinearSolver");
   check(IDASetJacFn(m.memory, jacobian), "IDASetJacFn");
   check(IDASetMaxNumSteps(m.memory, m.tolerances.maxSteps), "IDASetMaxNumSteps");
   if (m.tolerances.maxStepSize > 0)

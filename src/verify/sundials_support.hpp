@@ -5,15 +5,24 @@
 //     with a smaller step: values not finite or not computable), < 0 fatal (an exception,
 //     whose message is kept for the failure report);
 //   - the error handler keeps SUNDIALS' last message instead of printing it to stderr;
-//   - one failure sentence: solver, time reached, flag name, message, callback exception.
+//   - one failure sentence: solver, time reached, flag name, message, callback exception;
+//   - the objects each owns besides its solver memory (context, vectors, dense matrix and
+//     linear solver), and the reading of its counters, whose getters differ only in name.
 #include <fmt/format.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
 #include <sundials/sundials_types.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/Core>
 #include <cstdlib>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "common/error.hpp"
+#include "verify/integrator_settings.hpp"
 
 namespace musco::internal {
 
@@ -46,6 +55,87 @@ inline std::string describeFailure(const char* solver, double reached, char* fla
                                 callbackError.empty() ? "" : " (" + callbackError + ")");
   std::free(flagName);
   return out;
+}
+
+/// The SUNDIALS objects an integrator owns besides its solver memory: the context, serial
+/// vectors, and a dense n×n matrix with SUNDIALS' direct (LU) linear solver (the systems are
+/// small and give exact dense Jacobians). The solver memory uses all of them, so its owner
+/// frees it before release(); the context goes last, after everything created in it.
+class DenseWorkspace {
+ public:
+  DenseWorkspace() = default;
+  DenseWorkspace(const DenseWorkspace&) = delete;
+  DenseWorkspace& operator=(const DenseWorkspace&) = delete;
+  ~DenseWorkspace() { release(); }
+
+  void release() {
+    if (solver_) SUNLinSolFree(solver_);
+    if (matrix_) SUNMatDestroy(matrix_);
+    for (N_Vector v : vectors_) N_VDestroy(v);
+    if (context_) SUNContext_Free(&context_);
+    solver_ = nullptr;
+    matrix_ = nullptr;
+    vectors_.clear();
+    context_ = nullptr;
+  }
+  /// Starts afresh (release()) with a new context; `solver` names the integrator in errors.
+  void create(const char* solver) {
+    release();
+    checkFlag(solver, SUNContext_Create(nullptr, &context_), "SUNContext_Create");
+  }
+  /// A serial vector holding `values`, owned by the workspace.
+  N_Vector newVector(const Eigen::VectorXd& values) {
+    const int n = static_cast<int>(values.size());
+    N_Vector v = N_VNew_Serial(n, context_);
+    vectors_.push_back(v);
+    for (int i = 0; i < n; ++i) NV_Ith_S(v, i) = values[i];
+    return v;
+  }
+  /// The dense matrix and linear solver for vectors like `y` (n entries), to be attached with
+  /// CVodeSetLinearSolver / IDASetLinearSolver.
+  void createDenseSolver(N_Vector y, int n) {
+    matrix_ = SUNDenseMatrix(n, n, context_);
+    solver_ = SUNLinSol_Dense(y, matrix_, context_);
+  }
+  SUNContext context() const { return context_; }
+  SUNMatrix matrix() const { return matrix_; }
+  SUNLinearSolver solver() const { return solver_; }
+
+ private:
+  SUNContext context_ = nullptr;
+  std::vector<N_Vector> vectors_;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver solver_ = nullptr;
+};
+
+/// One solver's counter getters, in the order of IntegratorStatistics' fields: CVODES and IDAS
+/// name them differently (CVodeGetNumRhsEvals / IDAGetNumResEvals, …), with one signature.
+struct StatisticsGetters {
+  using Getter = int (*)(void*, long*);
+  Getter steps, functionEvaluations, jacobianEvaluations, finiteDifferenceEvaluations,
+      errorTestFailures, nonlinearIterations, nonlinearConvergenceFailures;
+};
+
+/// The counters of solver memory `memory` (all zero when it is null).
+inline IntegratorStatistics readStatistics(void* memory, const StatisticsGetters& get) {
+  IntegratorStatistics s;
+  if (!memory) return s;
+  long v = 0;
+  get.steps(memory, &v);
+  s.steps = v;
+  get.functionEvaluations(memory, &v);
+  s.functionEvaluations = v;
+  get.jacobianEvaluations(memory, &v);
+  s.jacobianEvaluations = v;
+  get.finiteDifferenceEvaluations(memory, &v);
+  s.finiteDifferenceEvaluations = v;
+  get.errorTestFailures(memory, &v);
+  s.errorTestFailures = v;
+  get.nonlinearIterations(memory, &v);
+  s.nonlinearIterations = v;
+  get.nonlinearConvergenceFailures(memory, &v);
+  s.nonlinearConvergenceFailures = v;
+  return s;
 }
 
 }  // namespace musco::internal
