@@ -20,6 +20,7 @@
 #include "verify/cvodes_integrator.hpp"
 #include "verify/grid_interpolation.hpp"
 #include "verify/ode_system.hpp"
+#include "verify/statistics_json.hpp"
 
 namespace musco {
 namespace {
@@ -422,14 +423,7 @@ Json forwardJson(const ForwardReport& r) {
     j["tracking_force_rms"] = perCoordinate(r, r.trackingForceRms);
     j["tracking_force_max"] = perCoordinate(r, r.trackingForceMax);
   }
-  const IntegratorStatistics& s = r.statistics;
-  j["statistics"] = Json{{"steps", s.steps},
-                         {"function_evaluations", s.functionEvaluations},
-                         {"jacobian_evaluations", s.jacobianEvaluations},
-                         {"finite_difference_evaluations", s.finiteDifferenceEvaluations},
-                         {"error_test_failures", s.errorTestFailures},
-                         {"nonlinear_iterations", s.nonlinearIterations},
-                         {"nonlinear_convergence_failures", s.nonlinearConvergenceFailures}};
+  j["statistics"] = internal::statisticsJson(r.statistics);
   j["seconds"] = r.seconds;
   return j;
 }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "verify/statistics_json.hpp"
 #include "verify/verify_report.hpp"
 
 namespace musco {
@@ -25,21 +26,11 @@ Json comparisonJson(const VerifyReport& r, const ReplayComparison& c) {
   return Json{{"overall", errorsJson(c.overall)}, {"muscles", muscles}};
 }
 
-Json statisticsJson(const IntegratorStatistics& s) {
-  return Json{{"steps", s.steps},
-              {"function_evaluations", s.functionEvaluations},
-              {"jacobian_evaluations", s.jacobianEvaluations},
-              {"finite_difference_evaluations", s.finiteDifferenceEvaluations},
-              {"error_test_failures", s.errorTestFailures},
-              {"nonlinear_iterations", s.nonlinearIterations},
-              {"nonlinear_convergence_failures", s.nonlinearConvergenceFailures}};
-}
-
 Json replayStatisticsJson(const VerifyReport& r, const MuscleReplay& replay) {
   Json muscles = Json::object();
   for (size_t m = 0; m < replay.statistics.size(); ++m)
-    muscles[r.muscleNames[m]] = statisticsJson(replay.statistics[m]);
-  return Json{{"total", statisticsJson(replay.total)}, {"muscles", muscles}};
+    muscles[r.muscleNames[m]] = internal::statisticsJson(replay.statistics[m]);
+  return Json{{"total", internal::statisticsJson(replay.total)}, {"muscles", muscles}};
 }
 
 Json perCoordinate(const VerifyReport& r, const Eigen::VectorXd& v) {
