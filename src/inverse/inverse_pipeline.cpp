@@ -20,6 +20,7 @@
 #include "model/simbody_model.hpp"
 #include "muscle/muscle_conversion.hpp"
 #include "nlp/ipopt_solver.hpp"
+#include "nlp/solver_heap.hpp"
 
 namespace musco {
 namespace {
@@ -47,6 +48,7 @@ InverseCase::InverseCase() = default;
 InverseCase::~InverseCase() = default;
 
 std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
+  prepareSolverHeap();  // before the model is read: loading and precompute fault pages too
   const Clock::time_point loadStart = Clock::now();
   auto c = std::make_unique<InverseCase>();
   c->options = o;

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "common/error.hpp"
+#include "nlp/solver_heap.hpp"
 #include "nlp/transcription_tnlp.hpp"
 
 namespace musco {
@@ -69,6 +70,11 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   if (guess.size() != transcription.numVariables())
     throw Error(fmt::format("Ipopt: initial guess has {} entries, the NLP has {} variables",
                             guess.size(), transcription.numVariables()));
+  // Page faults were a fifth of a rajagopal80 run (solver_heap.hpp). Interleaved medians of 5,
+  // end to end: rajagopal80 0.92 -> 0.79 s (17 000 -> 1 900 faults, peak RSS 66 -> 72 MB),
+  // rajagopal18 0.24 -> 0.20 s, gait10dof18musc 0.54 -> 0.45 s; iterates unchanged (same
+  // iterations and objectives).
+  prepareSolverHeap();
   // Constructed directly, not through IpoptApplicationFactory (a C name libSimTKmath exports).
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication();
   Ipopt::SmartPtr<Ipopt::OptionsList> o = app->Options();
