@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/coordinates_options.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "io/osim_reader.hpp"
@@ -24,16 +25,14 @@ namespace musco::cli {
 namespace {
 
 struct GeometryOptions {
-  std::string model, kinematics, output, momentArms, momentArmDefinition = "derivative";
-  double filter = -1.0;
-  bool allowExtraColumns = false, quiet = false;
+  CoordinatesOptions input;
+  std::string output, momentArms, momentArmDefinition = "derivative";
+  bool quiet = false;
 };
 
 int runGeometry(const GeometryOptions& o) {
   setQuiet(o.quiet);
-  if (o.filter <= 0 && o.filter != -1.0)
-    throw InputError(fmt::format(
-        "--filter {}: expected a cut-off frequency > 0 Hz (or -1 for no filter)", o.filter));
+  checkFilterOption(o.input);
   if (o.momentArmDefinition != "derivative" && o.momentArmDefinition != "opensim")
     throw InputError(fmt::format("--moment-arm-definition {}: expected derivative or opensim",
                                  o.momentArmDefinition));
@@ -41,23 +40,13 @@ int runGeometry(const GeometryOptions& o) {
                                              ? MomentArmDefinition::UnitTension
                                              : MomentArmDefinition::LengthDerivative;
   const auto start = std::chrono::steady_clock::now();
-  const ModelSpec spec = readOsim(o.model);
+  const ModelSpec spec = readOsim(o.input.model);
   const SimbodyModel model(spec);
   const MuscleGeometry geometry(spec, definition);
   if (geometry.numMuscles() == 0)
-    throw InputError(o.model, 0, "the model has no muscles (expected at least one)");
-  KinematicsOptions options;
-  options.lowpassCutoffHz = o.filter;
-  options.allowExtraColumns = o.allowExtraColumns;
-  const Table coordinates = readTable(o.kinematics);
-  const PrescribedKinematics kinematics(coordinates, spec, options);
-  if (!kinematics.columns().ignored.empty()) {
-    std::string list;
-    for (const auto& label : kinematics.columns().ignored)
-      list += (list.empty() ? "" : ", ") + label;
-    warning("{}: ignored {} column(s) (coupler dependents are computed from their couplers): {}",
-            o.kinematics, kinematics.columns().ignored.size(), list);
-  }
+    throw InputError(o.input.model, 0, "the model has no muscles (expected at least one)");
+  const Table coordinates = readTable(o.input.kinematics);
+  const PrescribedKinematics kinematics = prescribeCoordinates(coordinates, spec, o.input);
   // The frames of the file as read; q from the interpolating spline (the row values without a
   // filter), u its derivative.
   const int nf = static_cast<int>(coordinates.time.size());
@@ -100,10 +89,11 @@ int runGeometry(const GeometryOptions& o) {
 
   fmt::print("muscle geometry of model '{}' ({} muscles, {} coordinates)\n", spec.name,
              geometry.numMuscles(), nc);
-  fmt::print(
-      "frames:    {} from {:.8g} to {:.8g} s{}\n", nf, coordinates.time.front(),
-      coordinates.time.back(),
-      o.filter > 0 ? fmt::format(" (coordinates low-pass filtered at {:g} Hz)", o.filter) : "");
+  fmt::print("frames:    {} from {:.8g} to {:.8g} s{}\n", nf, coordinates.time.front(),
+             coordinates.time.back(),
+             o.input.filter > 0
+                 ? fmt::format(" (coordinates low-pass filtered at {:g} Hz)", o.input.filter)
+                 : "");
   fmt::print("length range (m):\n");
   for (int m = 0; m < geometry.numMuscles(); ++m)
     fmt::print("  {:<24} {:.6f} to {:.6f}\n", spec.muscles[m].name, g.length.col(m).minCoeff(),
@@ -122,18 +112,11 @@ void addGeometryCommand(CLI::App& app) {
       "geometry",
       "Muscle-tendon lengths and moment arms (OpenSim GeometryPath, wrapping included) at the "
       "frames of a coordinates table");
-  command->add_option("--model", o->model, "OpenSim model (.osim)")->required();
-  command
-      ->add_option("--kinematics", o->kinematics,
-                   "Coordinates table (.mot/.sto; bare names or /jointset/... paths)")
-      ->required();
-  command
-      ->add_option("--filter", o->filter,
-                   "Low-pass cut-off (Hz) applied to the whole coordinates table, as OpenSim "
-                   "(padded rows kept); -1: none")
-      ->default_val(-1.0);
-  command->add_flag("--allow-extra-columns", o->allowExtraColumns,
-                    "Ignore table columns that match no coordinate (default: an error)");
+  addModelAndKinematicsOptions(command, o->input);
+  addFilterOption(command, o->input,
+                  "Low-pass cut-off (Hz) applied to the whole coordinates table, as OpenSim "
+                  "(padded rows kept); -1: none");
+  addAllowExtraColumnsFlag(command, o->input);
   command->add_option("--output", o->output, "Lengths table (.sto): /forceset/<muscle>|length")
       ->required();
   command->add_option("--moment-arms", o->momentArms,

@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "cli/command_registry.hpp"
+#include "cli/coordinates_options.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "io/external_loads.hpp"
@@ -22,34 +23,20 @@ namespace musco::cli {
 namespace {
 
 struct IdOptions {
-  std::string model, kinematics, externalLoads, output;
-  double filter = -1.0;
+  CoordinatesOptions input;
+  std::string externalLoads, output;
   std::optional<double> t0, t1;
-  bool allowExtraColumns = false, quiet = false;
+  bool quiet = false;
 };
 
 int runId(const IdOptions& o) {
   setQuiet(o.quiet);
-  if (o.filter <= 0 && o.filter != -1.0)
-    throw InputError(
-        fmt::format("--filter {}: expected a cut-off frequency > 0 Hz (or -1 for "
-                    "no filter)",
-                    o.filter));
+  checkFilterOption(o.input);
   const auto start = std::chrono::steady_clock::now();
-  const ModelSpec spec = readOsim(o.model);
+  const ModelSpec spec = readOsim(o.input.model);
   const SimbodyModel model(spec);
-  KinematicsOptions options;
-  options.lowpassCutoffHz = o.filter;
-  options.allowExtraColumns = o.allowExtraColumns;
-  const Table coordinates = readTable(o.kinematics);
-  const PrescribedKinematics kinematics(coordinates, spec, options);
-  if (!kinematics.columns().ignored.empty()) {
-    std::string list;
-    for (const auto& label : kinematics.columns().ignored)
-      list += (list.empty() ? "" : ", ") + label;
-    warning("{}: ignored {} column(s) (coupler dependents are computed from their couplers): {}",
-            o.kinematics, kinematics.columns().ignored.size(), list);
-  }
+  const PrescribedKinematics kinematics =
+      prescribeCoordinates(readTable(o.input.kinematics), spec, o.input);
   std::unique_ptr<AppliedLoads> loads;
   if (!o.externalLoads.empty())
     loads = std::make_unique<AppliedLoads>(readExternalLoads(o.externalLoads), spec);
@@ -69,9 +56,11 @@ int runId(const IdOptions& o) {
 
   fmt::print("inverse dynamics of model '{}' ({} coordinates)\n", spec.name,
              model.numCoordinates());
-  fmt::print(
-      "frames:    {} from {:.8g} to {:.8g} s{}\n", tau.numRows(), tau.time.front(), tau.time.back(),
-      o.filter > 0 ? fmt::format(" (coordinates low-pass filtered at {:g} Hz)", o.filter) : "");
+  fmt::print("frames:    {} from {:.8g} to {:.8g} s{}\n", tau.numRows(), tau.time.front(),
+             tau.time.back(),
+             o.input.filter > 0
+                 ? fmt::format(" (coordinates low-pass filtered at {:g} Hz)", o.input.filter)
+                 : "");
   fmt::print("loads:     gravity{}; muscles and actuators excluded\n",
              loads ? fmt::format(" and {} external force(s)", loads->numForces()) : "");
   fmt::print("peak |generalized force|:\n");
@@ -94,21 +83,14 @@ void addIdCommand(CLI::App& app) {
       "id",
       "Inverse dynamics (OpenSim InverseDynamicsTool): joint moments and forces from "
       "coordinates, gravity and external loads");
-  command->add_option("--model", o->model, "OpenSim model (.osim)")->required();
-  command
-      ->add_option("--kinematics", o->kinematics,
-                   "Coordinates table (.mot/.sto; bare names or /jointset/... paths)")
-      ->required();
+  addModelAndKinematicsOptions(command, o->input);
   command->add_option("--external-loads", o->externalLoads, "ExternalLoads file (.xml)");
-  command
-      ->add_option("--filter", o->filter,
-                   "Low-pass cut-off (Hz) applied to the whole coordinates table before "
-                   "the time window, as OpenSim (padded rows kept); -1: none")
-      ->default_val(-1.0);
+  addFilterOption(command, o->input,
+                  "Low-pass cut-off (Hz) applied to the whole coordinates table before the time "
+                  "window, as OpenSim (padded rows kept); -1: none");
   command->add_option("--t0", o->t0, "Start time (s; default: first time of the file)");
   command->add_option("--t1", o->t1, "End time (s; default: last time of the file)");
-  command->add_flag("--allow-extra-columns", o->allowExtraColumns,
-                    "Ignore table columns that match no coordinate (default: an error)");
+  addAllowExtraColumnsFlag(command, o->input);
   command->add_option("--output", o->output, "Output table (.sto)")->required();
   command->add_flag("--quiet", o->quiet, "No progress messages");
   command->callback([o] { setExitCode(runId(*o)); });
