@@ -1,6 +1,7 @@
 #pragma once
 // Runs the built `musco` executable (MUSCO_EXE) with arguments, capturing exit code, stdout and
-// stderr, for the command-line tests.
+// stderr, for the command-line tests. The captures go to a temporary folder of their own, so a
+// test's output folder holds only what musco wrote there.
 #include <sys/wait.h>
 
 #include <cstdlib>

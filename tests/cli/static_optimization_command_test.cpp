@@ -2,32 +2,17 @@
 // code, both tables with OpenSim's column names and one row per reference frame, the summary;
 // bad options exit 2 and write nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <sstream>
 
-#include "../io/io_test_util.hpp"
+#include "run_musco.hpp"
 
 namespace musco {
 namespace {
 
+using test::MuscoRun;
+using test::runMusco;
 using test::TempDir;
-
-struct SoRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-SoRun runMusco(const TempDir& dir, const std::string& arguments) {
-  const std::string command = std::string("\"") + MUSCO_EXE + "\" " + arguments + " >\"" +
-                              dir.file("stdout") + "\" 2>\"" + dir.file("stderr") + "\"";
-  const int status = std::system(command.c_str());
-  SoRun run;
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = test::slurp(dir.file("stdout"));
-  run.err = test::slurp(dir.file("stderr"));
-  return run;
-}
 
 std::string referenceArguments(const TempDir& dir) {
   const std::string d = test::sourcePath("data/gait10dof18musc/reference/static_optimization/");
@@ -59,7 +44,7 @@ std::pair<std::string, int> labelsAndRows(const std::string& path) {
 
 TEST(StaticOptimizationCommand, ReferenceSetupWritesOpenSimsTables) {
   TempDir dir;
-  const SoRun run = runMusco(dir, referenceArguments(dir));
+  const MuscoRun run = runMusco(referenceArguments(dir));
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("frames:    84 from 0.5 to 1.3 s"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("84 of 84 frames converged"), std::string::npos) << run.out;
@@ -81,7 +66,7 @@ TEST(StaticOptimizationCommand, ReferenceSetupWritesOpenSimsTables) {
 
 TEST(StaticOptimizationCommand, OpenSimIpoptSolverRunsTheReferenceSetup) {
   TempDir dir;
-  const SoRun run = runMusco(dir, referenceArguments(dir) + " --solver opensim-ipopt");
+  const MuscoRun run = runMusco(referenceArguments(dir) + " --solver opensim-ipopt");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("solver:    opensim-ipopt (tolerance 0.0001, at most 100 iterations): "),
             std::string::npos)
@@ -101,7 +86,7 @@ TEST(StaticOptimizationCommand, OpenSimIpoptSolverRunsTheReferenceSetup) {
 // with a warning, instead of failing on a reserve whose coordinate is gone.
 TEST(StaticOptimizationCommand, WeldDropsTheActuatorsFileReservesOfWeldedCoordinates) {
   TempDir dir;
-  const SoRun run = runMusco(dir, referenceArguments(dir) + " --weld knee_r --allow-extra-columns");
+  const MuscoRun run = runMusco(referenceArguments(dir) + " --weld knee_r --allow-extra-columns");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.err.find("knee_angle_r_reserve"), std::string::npos) << run.err;
   const std::string labels = labelsAndRows(dir.file("walk_activation.sto")).first;
@@ -116,7 +101,7 @@ TEST(StaticOptimizationCommand, BadOptionsExitTwoAndWriteNothing) {
         std::string(" --filter 0"), std::string(" --solver ipopt"),
         std::string(" --solver opensim-ipopt --max-iterations 0"),
         std::string(" --solver opensim-ipopt --convergence-tolerance 0")}) {
-    const SoRun run = runMusco(dir, referenceArguments(dir) + bad);
+    const MuscoRun run = runMusco(referenceArguments(dir) + bad);
     EXPECT_EQ(run.exitCode, 2) << bad;
     EXPECT_NE(run.err.find("error: --"), std::string::npos) << run.err;
   }
