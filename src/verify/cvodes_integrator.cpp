@@ -109,8 +109,7 @@ void CvodesIntegrator::initialize(double t0, const Eigen::VectorXd& y0) {
 
 bool CvodesIntegrator::advanceTo(double t) {
   Impl& m = *impl_;
-  if (!m.memory) throw Error("CVODES: advanceTo before initialize");
-  if (!(t > m.time)) throw Error(fmt::format("CVODES: output time {} is not after {}", t, m.time));
+  internal::checkAdvance("CVODES", m.memory, t, m.time);
   check(CVodeSetStopTime(m.memory, t), "CVodeSetStopTime");
   sunrealtype reached = m.time;
   m.callbackError.clear();

@@ -120,8 +120,7 @@ double IdasIntegrator::initialize(double t0, const Eigen::VectorXd& y0,
 
 bool IdasIntegrator::advanceTo(double t) {
   Impl& m = *impl_;
-  if (!m.memory) throw Error("IDAS: advanceTo before initialize");
-  if (!(t > m.time)) throw Error(fmt::format("IDAS: output time {} is not after {}", t, m.time));
+  internal::checkAdvance("IDAS", m.memory, t, m.time);
   check(IDASetStopTime(m.memory, t), "IDASetStopTime");
   sunrealtype reached = m.time;
   m.callbackError.clear();

@@ -120,22 +120,26 @@ struct StatisticsGetters {
 inline IntegratorStatistics readStatistics(void* memory, const StatisticsGetters& get) {
   IntegratorStatistics s;
   if (!memory) return s;
-  long v = 0;
-  get.steps(memory, &v);
-  s.steps = v;
-  get.functionEvaluations(memory, &v);
-  s.functionEvaluations = v;
-  get.jacobianEvaluations(memory, &v);
-  s.jacobianEvaluations = v;
-  get.finiteDifferenceEvaluations(memory, &v);
-  s.finiteDifferenceEvaluations = v;
-  get.errorTestFailures(memory, &v);
-  s.errorTestFailures = v;
-  get.nonlinearIterations(memory, &v);
-  s.nonlinearIterations = v;
-  get.nonlinearConvergenceFailures(memory, &v);
-  s.nonlinearConvergenceFailures = v;
+  auto read = [memory](StatisticsGetters::Getter getter) {
+    long v = 0;
+    getter(memory, &v);
+    return v;
+  };
+  s.steps = read(get.steps);
+  s.functionEvaluations = read(get.functionEvaluations);
+  s.jacobianEvaluations = read(get.jacobianEvaluations);
+  s.finiteDifferenceEvaluations = read(get.finiteDifferenceEvaluations);
+  s.errorTestFailures = read(get.errorTestFailures);
+  s.nonlinearIterations = read(get.nonlinearIterations);
+  s.nonlinearConvergenceFailures = read(get.nonlinearConvergenceFailures);
   return s;
+}
+
+/// advanceTo's preconditions: initialize() has created the solver memory and `t` lies after
+/// the time reached so far.
+inline void checkAdvance(const char* solver, const void* memory, double t, double time) {
+  if (!memory) throw Error(fmt::format("{}: advanceTo before initialize", solver));
+  if (!(t > time)) throw Error(fmt::format("{}: output time {} is not after {}", solver, t, time));
 }
 
 }  // namespace musco::internal
