@@ -51,6 +51,23 @@ inline JointSpec customRevolute(const std::string& name, int parent, int child, 
   return j;
 }
 
+/// A Pin joint (rotation about Z) by coordinate `coord`.
+inline JointSpec pinJoint(const std::string& name, int parent, int child, int coord) {
+  JointSpec j;
+  j.name = name;
+  j.type = JointSpec::Type::Pin;
+  j.parentBody = parent;
+  j.childBody = child;
+  j.coordinates = {coord};
+  return j;
+}
+
+/// A rotation about Z by coordinate `coord`: a CustomJoint (customRevolute) or a Pin.
+inline JointSpec revoluteZ(const std::string& name, int parent, int child, int coord, bool custom) {
+  return custom ? customRevolute(name, parent, child, coord, {0, 0, 1})
+                : pinJoint(name, parent, child, coord);
+}
+
 inline CoordinateSpec rotational(const std::string& name, int joint) {
   CoordinateSpec c;
   c.name = name;
@@ -66,17 +83,7 @@ inline ModelSpec pendulum(double m, double l, double g, bool custom) {
   spec.file = "pendulum.osim";
   spec.gravity = {0, -g, 0};
   spec.bodies = {pointMass("ground", 0, {0, 0, 0}), pointMass("bob", m, {0, -l, 0})};
-  JointSpec j;
-  if (custom) {
-    j = customRevolute("pin", 0, 1, 0, {0, 0, 1});
-  } else {
-    j.name = "pin";
-    j.type = JointSpec::Type::Pin;
-    j.parentBody = 0;
-    j.childBody = 1;
-    j.coordinates = {0};
-  }
-  spec.joints = {j};
+  spec.joints = {revoluteZ("pin", 0, 1, 0, custom)};
   spec.coordinates = {rotational("theta", 0)};
   return spec;
 }
@@ -87,16 +94,7 @@ struct TwoLink {
   ModelSpec spec(bool custom) const {
     ModelSpec s = pendulum(m1, l1, g, custom);
     s.bodies.push_back(pointMass("link2", m2, {0, -l2, 0}));
-    JointSpec j;
-    if (custom) {
-      j = customRevolute("elbow", 1, 2, 1, {0, 0, 1});
-    } else {
-      j.name = "elbow";
-      j.type = JointSpec::Type::Pin;
-      j.parentBody = 1;
-      j.childBody = 2;
-      j.coordinates = {1};
-    }
+    JointSpec j = revoluteZ("elbow", 1, 2, 1, custom);
     j.parentOffset.translation = {0, -l1, 0};
     s.joints.push_back(j);
     s.coordinates.push_back(rotational("phi", 1));
