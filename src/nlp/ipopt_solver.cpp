@@ -104,6 +104,30 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   // AMD it cost instructions on rajagopal18: session 1.)
   require(o->SetIntegerValue("mumps_permuting_scaling", 0), "mumps_permuting_scaling");
   require(o->SetIntegerValue("mumps_mem_percent", options.mumpsMemPercent), "mumps_mem_percent");
+  // Three settings that leave every benchmark case at the same iterations and objective (10
+  // digits) and the force-balance residual below 1e-11 N·m (was 7e-14), measured with the heap
+  // prepared (solver_heap.hpp), interleaved medians of 5 (base -> with the setting alone):
+  //   case               base     refinement 0   multiplier init 0   MUMPS scaling 0
+  //   rajagopal80        1.04 s   0.91 s         0.92 s              0.90 s
+  //   rajagopal18        0.26 s   0.25 s         0.25 s              0.25 s
+  //   gait10dof18musc    0.56 s   0.56 s         0.56 s              0.61 s (noise: 0.50–0.89)
+  // and all three together, a second batch at load ~2: rajagopal80 1.29 -> 1.09 s, rajagopal18
+  // 0.38 -> 0.34 s, gait10dof18musc 0.81 -> 0.69 s.
+  // - min_refinement_steps 0: one back-solve per search direction instead of two; Ipopt still
+  //   refines when the residual ratio exceeds residual_ratio_max (1e-10).
+  // - constr_mult_init_max 0: y0 = 0 instead of the least-squares estimate, which cost one more
+  //   factorization of a different matrix (19 -> 18 factorizations on rajagopal80).
+  // - mumps_scaling 0: MUMPS's automatic scaling (77) spent ~5 % of each factorization on
+  //   simultaneous row/column scaling; the KKT systems here factor as accurately without it.
+  // Tried and not kept: nlp_scaling_method none (rajagopal18 20 -> 32 iterations, gait 20 ->
+  // 22); mu_init 1e-2 (rajagopal80 16 -> 14 iterations but gait's objective 13.917 -> 13.968,
+  // beyond the tolerance); mu_strategy adaptive (rajagopal80 13 iterations at 40 back-solves,
+  // no faster; rajagopal18 objective 0.8447 -> 0.8379, 24 iterations; gait 23 iterations);
+  // mu_oracle probing (rajagopal80 36 iterations); mehrotra_algorithm (61); bound_push and
+  // bound_frac 1e-4 (identical iterates: the guess is interior already).
+  require(o->SetIntegerValue("min_refinement_steps", 0), "min_refinement_steps");
+  require(o->SetNumericValue("constr_mult_init_max", 0.0), "constr_mult_init_max");
+  require(o->SetIntegerValue("mumps_scaling", 0), "mumps_scaling");
   require(o->SetStringValue("hessian_approximation", options.hessianApproximation),
           "hessian_approximation");
   for (const auto& [name, value] : options.stringOptions) {
