@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/error.hpp"
+#include "muscle/millard_curve_errors.hpp"
 
 namespace musco {
 
@@ -18,7 +18,7 @@ SmoothSegmentedFunction makeActiveForceLengthCurve(const ActiveForceLengthParams
   const double x0 = p.minNormActiveFiberLength, x1 = p.transitionNormFiberLength, x2 = 1.0,
                x3 = p.maxNormActiveFiberLength, s = p.shallowAscendingSlope, yLow = p.minimumValue;
   auto fail = [](const char* property, double value, const std::string& expected) {
-    throw Error(fmt::format("{}: {} = {} must be {}", kName, property, value, expected));
+    internal::failCurveProperty(kName, property, value, expected);
   };
   if (!(x0 >= 0.0)) fail("min_norm_active_fiber_length", x0, ">= 0");
   if (!(x1 > x0 + rootEps))

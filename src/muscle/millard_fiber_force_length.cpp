@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "common/error.hpp"
+#include "muscle/millard_curve_errors.hpp"
 
 namespace musco {
 
@@ -12,18 +12,15 @@ namespace {
 constexpr const char* kName = "FiberForceLengthCurve";
 
 [[noreturn]] void fail(const char* property, double value, const std::string& expected) {
-  throw Error(fmt::format("{}: {} = {} must be {}", kName, property, value, expected));
+  internal::failCurveProperty(kName, property, value, expected);
 }
 }  // namespace
 
 SmoothSegmentedFunction makeFiberForceLengthCurve(const FiberForceLengthParams& p) {
   const int nSet = int(p.stiffnessAtLowForce.has_value()) +
                    int(p.stiffnessAtOneNormForce.has_value()) + int(p.curviness.has_value());
-  if (nSet != 0 && nSet != 3)
-    throw Error(fmt::format(
-        "{}: stiffness_at_low_force, stiffness_at_one_norm_force and curviness must be all set "
-        "or all empty ({} of 3 set)",
-        kName, nSet));
+  internal::checkAllOrNoneSet(
+      kName, "stiffness_at_low_force, stiffness_at_one_norm_force and curviness", nSet);
   const double e0 = p.strainAtZeroForce, e1 = p.strainAtOneNormForce;
   if (!(e1 > e0))
     fail("strain_at_one_norm_force", e1, fmt::format("> strain_at_zero_force ({})", e0));

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/error.hpp"
+#include "muscle/millard_curve_errors.hpp"
 
 namespace musco {
 
@@ -13,18 +13,15 @@ namespace {
 constexpr const char* kName = "TendonForceLengthCurve";
 
 [[noreturn]] void fail(const char* property, double value, const std::string& expected) {
-  throw Error(fmt::format("{}: {} = {} must be {}", kName, property, value, expected));
+  internal::failCurveProperty(kName, property, value, expected);
 }
 }  // namespace
 
 SmoothSegmentedFunction makeTendonForceLengthCurve(const TendonForceLengthParams& p) {
   const int nSet = int(p.stiffnessAtOneNormForce.has_value()) +
                    int(p.normForceAtToeEnd.has_value()) + int(p.curviness.has_value());
-  if (nSet != 0 && nSet != 3)
-    throw Error(fmt::format(
-        "{}: stiffness_at_one_norm_force, norm_force_at_toe_end and curviness must be all set "
-        "or all empty ({} of 3 set)",
-        kName, nSet));
+  internal::checkAllOrNoneSet(
+      kName, "stiffness_at_one_norm_force, norm_force_at_toe_end and curviness", nSet);
   const double e = p.strainAtOneNormForce;
   if (!(e > 0.0)) fail("strain_at_one_norm_force", e, "> 0");
   const double k = nSet == 3 ? *p.stiffnessAtOneNormForce : 1.375 / e;
