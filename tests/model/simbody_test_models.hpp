@@ -30,16 +30,23 @@ inline BodySpec pointMass(const std::string& name, double mass, Vec3d com) {
   return b;
 }
 
+/// A joint of `type` from body `parent` to body `child`, moved by coordinate `coord`.
+inline JointSpec oneCoordinateJoint(const std::string& name, JointSpec::Type type, int parent,
+                                    int child, int coord) {
+  JointSpec j;
+  j.name = name;
+  j.type = type;
+  j.parentBody = parent;
+  j.childBody = child;
+  j.coordinates = {coord};
+  return j;
+}
+
 /// A CustomJoint rotating about `axis` by coordinate `coord` (rotation1); rotation2/3 are
 /// constant 0 about the other axes, translations constant 0 along x, y, z.
 inline JointSpec customRevolute(const std::string& name, int parent, int child, int coord,
                                 Vec3d axis) {
-  JointSpec j;
-  j.name = name;
-  j.type = JointSpec::Type::Custom;
-  j.parentBody = parent;
-  j.childBody = child;
-  j.coordinates = {coord};
+  JointSpec j = oneCoordinateJoint(name, JointSpec::Type::Custom, parent, child, coord);
   const Vec3d basis[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   for (int i = 0; i < 6; ++i) {
     j.spatialTransform[i].axis = basis[i % 3];
@@ -51,21 +58,10 @@ inline JointSpec customRevolute(const std::string& name, int parent, int child, 
   return j;
 }
 
-/// A Pin joint (rotation about Z) by coordinate `coord`.
-inline JointSpec pinJoint(const std::string& name, int parent, int child, int coord) {
-  JointSpec j;
-  j.name = name;
-  j.type = JointSpec::Type::Pin;
-  j.parentBody = parent;
-  j.childBody = child;
-  j.coordinates = {coord};
-  return j;
-}
-
 /// A rotation about Z by coordinate `coord`: a CustomJoint (customRevolute) or a Pin.
 inline JointSpec revoluteZ(const std::string& name, int parent, int child, int coord, bool custom) {
   return custom ? customRevolute(name, parent, child, coord, {0, 0, 1})
-                : pinJoint(name, parent, child, coord);
+                : oneCoordinateJoint(name, JointSpec::Type::Pin, parent, child, coord);
 }
 
 inline CoordinateSpec rotational(const std::string& name, int joint) {
