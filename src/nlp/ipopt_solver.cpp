@@ -90,9 +90,16 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   //   rajagopal18 (3195)        0.29 s    0.27 s     0.32 s
   //   gait10dof18musc (10250)   0.67 s    0.62 s     0.63–0.65 s
   //   rajagopal80 (18018)       1.76 s    1.13 s     1.14–1.42 s   (two batches of 3)
-  // Iterations and objectives are identical for every order (20, 20, 16). With the reference
-  // BLAS (session 1, callgrind and CPU time) AMD was best below ~6000 variables and METIS above,
-  // SCOTCH close to both; AMF, PORD and QAMD were slower on rajagopal80.
+  // Iterations and objectives are identical for every order (20, 20, 16). Debian's sequential
+  // MUMPS is built without METIS: order 5 falls back to MUMPS's automatic choice (INFOG(7): AMF
+  // on rajagopal18, SCOTCH on rajagopal80), so the METIS column above is that fallback.
+  // Re-measured with the settings below (no MC64, no scaling, heap prepared), medians of 5:
+  // rajagopal18 SCOTCH 0.185 s, AMD 0.276, AMF 0.283, QAMD 0.274; gait10dof18musc SCOTCH 0.40 s,
+  // AMD 0.62, AMF 0.63, QAMD 0.62. SCOTCH's analysis is 45–220 ms of the run (MUMPS job 1 with a
+  // given SCOTCH permutation takes 23 ms on rajagopal80), but its elimination tree factors
+  // 1.5–2× faster than the AMD family's. With the reference BLAS (session 1, callgrind and CPU
+  // time) AMD was best below ~6000 variables and "METIS" (the fallback) above, SCOTCH close to
+  // both; AMF, PORD and QAMD were slower on rajagopal80.
   const int pivotOrder = options.mumpsPivotOrder != IpoptOptions::kAutomaticPivotOrder
                              ? options.mumpsPivotOrder
                              : IpoptOptions::kScotchPivotOrder;
@@ -128,6 +135,13 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   require(o->SetIntegerValue("min_refinement_steps", 0), "min_refinement_steps");
   require(o->SetNumericValue("constr_mult_init_max", 0.0), "constr_mult_init_max");
   require(o->SetIntegerValue("mumps_scaling", 0), "mumps_scaling");
+  // An inertia correction starts at δ_w = 1e-2 instead of 1e-4: on rajagopal80 and rajagopal18
+  // the 1e-4 attempt always failed and cost one factorization more (18 -> 17, 29 -> 28), and
+  // every accepted δ_w was the same, so iterations and objectives are identical on the three
+  // cases. Interleaved medians of 5: rajagopal80 0.79 -> 0.76 s, rajagopal18 0.188 -> 0.179 s,
+  // gait10dof18musc 0.38 -> 0.39 s (same 20 factorizations: noise). 1e-3 was worse (rajagopal80
+  // 19 iterations, objective 2906.016).
+  require(o->SetNumericValue("first_hessian_perturbation", 1e-2), "first_hessian_perturbation");
   require(o->SetStringValue("hessian_approximation", options.hessianApproximation),
           "hessian_approximation");
   for (const auto& [name, value] : options.stringOptions) {
