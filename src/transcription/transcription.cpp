@@ -4,7 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstdint>
+#include <unordered_map>
 
 #include "common/error.hpp"
 #include "transcription/hermite_simpson.hpp"
@@ -20,11 +21,15 @@ std::vector<StencilInfo> infosOf(const SchemeDefinition& scheme) {
   return infos;
 }
 
-// Assigns one merged index per distinct (row, col).
+// Assigns one merged index per distinct (row, col), in order of first appearance. Hashed instead
+// of a std::map: rajagopal80's precompute (~93 000 entries) 38 -> 36 ms, gait10dof18musc 14 ->
+// 12 ms (medians of 7, interleaved).
 class EntryMap {
  public:
   int operator()(int row, int col) {
-    auto [it, inserted] = index_.try_emplace({row, col}, static_cast<int>(rows.size()));
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(row)) << 32) |
+                              static_cast<std::uint32_t>(col);
+    auto [it, inserted] = index_.try_emplace(key, static_cast<int>(rows.size()));
     if (inserted) {
       rows.push_back(row);
       cols.push_back(col);
@@ -34,7 +39,7 @@ class EntryMap {
   std::vector<int> rows, cols;
 
  private:
-  std::map<std::pair<int, int>, int> index_;
+  std::unordered_map<std::uint64_t, int> index_;
 };
 
 }  // namespace
