@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
-  libsimbody-dev coinor-libipopt-dev libeigen3-dev libsundials-dev
+  libsimbody-dev coinor-libipopt-dev libscotch-dev libeigen3-dev libsundials-dev
   libpugixml-dev libcli11-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev googletest
   # OpenBLAS for libblas.so.3/liblapack.so.3 (Debian's alternatives pick it over the reference

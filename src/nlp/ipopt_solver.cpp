@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "common/error.hpp"
+#include "nlp/deterministic_ordering.hpp"
 #include "nlp/solver_heap.hpp"
 #include "nlp/transcription_tnlp.hpp"
 
@@ -165,6 +166,7 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   Ipopt::SmartPtr<Ipopt::TNLP> nlp =
       new internal::TranscriptionTnlp(transcription, guess, options.progress, result);
   const auto start = std::chrono::steady_clock::now();
+  makeOrderingDeterministic();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   result.solveTime =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,0 +1,20 @@
+#include "nlp/deterministic_ordering.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+
+extern "C" {
+#include <scotch/scotch.h>
+}
+
+namespace musco {
+
+void makeOrderingDeterministic() {
+  static std::once_flag environment;
+  std::call_once(environment, [] { setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0); });
+  SCOTCH_randomReset();
+}
+
+}  // namespace musco
