@@ -7,7 +7,8 @@ namespace musco {
 ForceBalanceFunction::ForceBalanceFunction(const std::vector<DeGrooteFregly2016Muscle>& muscles,
                                            const MuscleLayout& layout,
                                            const MuscleRedundancyData& data)
-    : OcpFunction("force balance", layout.numPointVariables(), data.numCoordinates()) {
+    : OcpFunction("force balance", layout.numPointVariables(), data.numCoordinates()),
+      coordinateNames_(data.coordinateNames) {
   const int G = data.numGridPoints(), E = data.numCoordinates();
   const int M = static_cast<int>(muscles.size());
   const int A = static_cast<int>(layout.actuatorColumns.size());

@@ -27,11 +27,13 @@ class ForceBalanceFunction : public OcpFunction {
   void calc(const PointContext& ctx, const double* z, double* values) const override;
   void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;
   void calcHessian(const PointContext&, const double*, const double*, double*) const override {}
+  std::string getOutputName(int i) const override { return coordinateNames_[i]; }
 
  private:
-  std::vector<int> rows_, cols_;      // per Jacobian entry
-  std::vector<double> coefficients_;  // G × entries, row-major by grid point
-  std::vector<double> offsets_;       // G × E: Σ_m r·o_m − τ_net
+  std::vector<std::string> coordinateNames_;  // per output
+  std::vector<int> rows_, cols_;              // per Jacobian entry
+  std::vector<double> coefficients_;          // G × entries, row-major by grid point
+  std::vector<double> offsets_;               // G × E: Σ_m r·o_m − τ_net
   int numEntries_ = 0;
 };
 

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <set>
 
 #include "common/error.hpp"
@@ -40,6 +42,39 @@ DeGrooteFregly2016Overrides overridesFrom(const InverseOptions& o) {
   if (o.tendon == TendonChoice::Rigid) v.ignoreTendonCompliance = true;
   if (o.tendon == TendonChoice::Implicit) v.ignoreTendonCompliance = false;
   return v;
+}
+
+/// Muscles whose fiber, with a rigid tendon, leaves DeGrooteFregly2016's nominal range
+/// l̃M ∈ [0.2, 1.8] (muscle-model.md) somewhere on the grid: little or no active force there, and
+/// with a compliant tendon such a muscle can make the problem infeasible (rajagopal80's tfl,
+/// 2.9–3.2 l_opt, does in implicit mode). Empty if none.
+std::string describeFiberLengthRange(const std::vector<DeGrooteFregly2016Muscle>& muscles,
+                                     const MuscleRedundancyData& data) {
+  constexpr double kShortest = 0.2, kLongest = 1.8;
+  std::vector<std::string> outside;
+  for (int m = 0; m < data.numMuscles(); ++m) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int k = 0; k < data.numGridPoints(); ++k) {
+      const double l =
+          muscles[m]
+              .calcRigidTendonOutputs(data.muscleLengths(k, m), data.muscleSpeeds(k, m), 1.0)
+              .fiberLength /
+          muscles[m].getParameters().optimalFiberLength;
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+    if (lo < kShortest || hi > kLongest)
+      outside.push_back(fmt::format("{} {:.2f}–{:.2f}", muscles[m].getName(), lo, hi));
+  }
+  if (outside.empty()) return std::string();
+  std::string list;
+  for (size_t i = 0; i < outside.size() && i < 8; ++i) list += (i ? ", " : "") + outside[i];
+  if (outside.size() > 8) list += fmt::format(" and {} more", outside.size() - 8);
+  return fmt::format(
+      "{} muscle(s) leave the fiber-length range {}–{} l_opt with a rigid tendon: {} (little "
+      "active force there; with a compliant tendon such a muscle can make the problem "
+      "infeasible: check its tendon_slack_length or use --tendon rigid)",
+      outside.size(), kShortest, kLongest, list);
 }
 
 }  // namespace
@@ -138,6 +173,8 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
                        "spans no prescribed coordinate (its moment arms are zero about every "
                        "unlocked coordinate over the window): remove it or unlock a coordinate");
   }
+  if (std::string note = describeFiberLengthRange(muscles, data); !note.empty())
+    c->notes.push_back(std::move(note));
   MuscleRedundancyOptions problemOptions;
   problemOptions.activationWeight = o.minimizeActivations;
   c->problem = std::make_unique<MuscleRedundancyProblem>(std::move(muscles), std::move(actuators),

@@ -26,6 +26,7 @@ class TendonEquilibriumFunction : public OcpFunction {
   void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;
   void calcHessian(const PointContext& ctx, const double* z, const double* weights,
                    double* hessian) const override;
+  std::string getOutputName(int i) const override { return rows_[i].muscle->getName(); }
 
  private:
   struct Row {

@@ -35,6 +35,8 @@ class OcpFunction {
   int numOutputs() const { return numOutputs_; }
   const SparsityPattern& getJacobianPattern() const { return jacobianPattern_; }
   const SparsityPattern& getHessianPattern() const { return hessianPattern_; }
+  /// What output i is, for messages ("tfl_r", "pelvis_tilt"); default "row i".
+  virtual std::string getOutputName(int i) const { return "row " + std::to_string(i); }
 
   /// values: numOutputs().
   virtual void calc(const PointContext& ctx, const double* z, double* values) const = 0;

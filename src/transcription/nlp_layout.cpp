@@ -26,6 +26,9 @@ NlpLayout::NlpLayout(const OcpProblem& problem, int numIntervals, int pointsPerI
   for (const PathConstraint& c : problem.getPathConstraints()) {
     pathNames_.push_back(c.function->getName());
     pathSize_.push_back(c.function->numOutputs());
+    pathOutputNames_.emplace_back();
+    for (int i = 0; i < c.function->numOutputs(); ++i)
+      pathOutputNames_.back().push_back(c.function->getOutputName(i));
   }
   for (const EndpointConstraint& c : problem.getEndpointConstraints()) {
     endpointNames_.push_back(c.function->getName());
@@ -66,26 +69,35 @@ std::string NlpLayout::variableName(int index) const {
                      variableNames_[kind][local], k, isMidpoint(k) ? " (midpoint)" : "");
 }
 
-std::string NlpLayout::constraintName(int row) const {
+NlpLayout::ConstraintRow NlpLayout::describeConstraintRow(int row) const {
   MUSCO_ASSERT(row >= 0 && row < numConstraints_);
   for (int k = 0; k < numGrid_; ++k)
     for (int c = 0; c < numPath_; ++c) {
       const int r = pathRow(c, k);
       if (r >= 0 && row >= r && row < r + pathSize_[c])
-        return fmt::format("path '{}' row {} @ grid {}", pathNames_[c], row - r, k);
+        return {fmt::format("path '{}' {}", pathNames_[c], pathOutputNames_[c][row - r]), k, -1};
     }
   for (int i = 1; i <= numIntervals_; ++i)
     for (int s = 0; s < numStencils(); ++s) {
       const int r = stencilRow(i, s);
       const int kind = static_cast<int>(stencils_[s].kind);
       if (row >= r && row < r + count_[kind])
-        return fmt::format("{} of {} '{}' @ interval {}", stencils_[s].name,
-                           toString(stencils_[s].kind), variableNames_[kind][row - r], i);
+        return {fmt::format("{} of {} '{}'", stencils_[s].name, toString(stencils_[s].kind),
+                            variableNames_[kind][row - r]),
+                -1, i};
     }
   for (size_t e = 0; e < endpointRow_.size(); ++e)
     if (row >= endpointRow_[e] && row < endpointRow_[e] + endpointSize_[e])
-      return fmt::format("endpoint '{}' row {}", endpointNames_[e], row - endpointRow_[e]);
-  return "?";
+      return {fmt::format("endpoint '{}' row {}", endpointNames_[e], row - endpointRow_[e]), -1,
+              -1};
+  return {"?", -1, -1};
+}
+
+std::string NlpLayout::constraintName(int row) const {
+  const ConstraintRow where = describeConstraintRow(row);
+  if (where.grid >= 0) return fmt::format("{} @ grid {}", where.what, where.grid);
+  if (where.interval >= 1) return fmt::format("{} @ interval {}", where.what, where.interval);
+  return where.what;
 }
 
 void NlpLayout::print(std::ostream& out, int maxGridPoints) const {

@@ -60,6 +60,16 @@ class NlpLayout {
   std::string variableName(int index) const;
   std::string constraintName(int row) const;
 
+  /// Where a constraint row comes from: `what` names it without its place ("path 'balance'
+  /// row 2" or with the function's output name "path 'tendon equilibrium' tfl_r", "simpson
+  /// defect of state 'a'", "endpoint 'x' row 0"); grid ≥ 0 for a path row,
+  /// interval ≥ 1 for a stencil row, both −1 for an endpoint row.
+  struct ConstraintRow {
+    std::string what;
+    int grid = -1, interval = -1;
+  };
+  ConstraintRow describeConstraintRow(int row) const;
+
   /// One line per grid point (at most maxGridPoints, then "..."), blocks with index ranges.
   void print(std::ostream& out, int maxGridPoints = 1000) const;
 
@@ -72,6 +82,7 @@ class NlpLayout {
   std::vector<StencilInfo> stencils_;
   std::vector<std::string> variableNames_[kNumVariableKinds];
   std::vector<std::string> pathNames_, endpointNames_;
+  std::vector<std::vector<std::string>> pathOutputNames_;  ///< per path constraint, per row
   std::vector<int> pathSize_, endpointSize_;
   std::vector<int> pathRow_, stencilRow_, endpointRow_;
 };

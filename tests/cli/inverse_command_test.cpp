@@ -148,6 +148,22 @@ TEST(InverseCommand, MuscleSpanningNoCoordinateIsNamed) {
   EXPECT_FALSE(std::filesystem::exists(output));
 }
 
+// A solve stopped early names the constraints its last iterate violates, by muscle and time.
+TEST(InverseCommand, UnfinishedSolveNamesTheViolatedConstraints) {
+  TempDir dir;
+  const MuscoRun run =
+      runMusco(gaitArguments() + " --reserves 10 --kinematics " +
+               sourcePath("data/gait10dof18musc/subject01_walk_IK.mot") +
+               " --t0 0.7 --t1 0.9 --max-iterations 3 --output " + dir.file("sol.sto"));
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_NE(run.err.find("Maximum_Iterations_Exceeded"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("other constraints the last iterate violates most:\n  path 'tendon "
+                         "equilibrium' "),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("0.7000–0.9000 s"), std::string::npos) << run.err;
+}
+
 TEST(InverseCommand, InfeasibleProblemNamesTheCoordinates) {
   TempDir dir;
   const std::string output = dir.file("sol.sto");
@@ -174,7 +190,8 @@ TEST(InverseCommand, IgnoresAnIpoptOptionsFileInTheWorkingDirectory) {
   test::TempDir dir;
   dir.write("ipopt.opt", "max_iter 1\n");
   const std::string command = "cd \"" + dir.path().string() + "\" && \"" + MUSCO_EXE +
-                              "\" inverse " + test::sourcePath("examples/rajagopal18_inverse.toml") +
+                              "\" inverse " +
+                              test::sourcePath("examples/rajagopal18_inverse.toml") +
                               " --output sol.sto --quiet > out.txt 2>&1";
   const int status = std::system(command.c_str());
   const std::string out = test::slurp(dir.file("out.txt"));
