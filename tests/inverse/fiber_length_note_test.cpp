@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "example_options.hpp"
 #include "inverse/inverse_pipeline.hpp"
 
 namespace musco {
@@ -18,21 +19,7 @@ std::string fiberLengthNote(const InverseCase& c) {
 }
 
 TEST(FiberLengthNote, Rajagopal80NamesBothTfl) {
-  const std::string root = MUSCO_SOURCE_DIR;
-  InverseOptions o;  // examples/rajagopal80_inverse.toml
-  o.model = root + "/models/rajagopal80/subject_walk_armless.osim";
-  o.kinematics = root + "/data/rajagopal80/coordinates.sto";
-  o.externalLoads = root + "/data/rajagopal80/grf_walk.xml";
-  o.filterHz = 6;
-  o.allowExtraColumns = true;
-  o.tendon = TendonChoice::Rigid;
-  o.activeWidthScale = 1.5;
-  o.ignorePassive = true;
-  o.reserves = 1;
-  o.t0 = 0.81;
-  o.t1 = 1.79;
-  o.progress = false;
-  const std::string note = fiberLengthNote(*prepareInverse(o));
+  const std::string note = fiberLengthNote(*prepareInverse(test::rajagopal80Study()));
   std::printf("%s\n", note.c_str());
   EXPECT_EQ(note.rfind("2 muscle(s) leave the fiber-length range 0.2–1.8 l_opt", 0), 0u) << note;
   EXPECT_NE(note.find("tfl_r 2."), std::string::npos) << note;
@@ -40,17 +27,7 @@ TEST(FiberLengthNote, Rajagopal80NamesBothTfl) {
 }
 
 TEST(FiberLengthNote, NoneOnGait10dof18musc) {
-  const std::string root = MUSCO_SOURCE_DIR;
-  InverseOptions o;  // examples/gait10dof18musc_inverse.toml
-  o.model = root + "/models/gait10dof18musc/subject01.osim";
-  o.kinematics = root + "/data/gait10dof18musc/subject01_walk_IK.mot";
-  o.externalLoads = root + "/data/gait10dof18musc/subject01_walk_grf.xml";
-  o.filterHz = 6;
-  o.reserves = 10;
-  o.t0 = 0.62;
-  o.t1 = 1.85;
-  o.progress = false;
-  EXPECT_EQ(fiberLengthNote(*prepareInverse(o)), "");
+  EXPECT_EQ(fiberLengthNote(*prepareInverse(test::gait10dof18muscCycle())), "");
 }
 
 }  // namespace

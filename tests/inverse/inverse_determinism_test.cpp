@@ -5,29 +5,14 @@
 
 #include <cstdio>
 
+#include "example_options.hpp"
 #include "inverse/inverse_pipeline.hpp"
 
 namespace musco {
 namespace {
 
 TEST(InverseDeterminism, Rajagopal18PresetTwiceIsBitIdentical) {
-  const std::string root = MUSCO_SOURCE_DIR;
-  InverseOptions o;  // examples/rajagopal18_inverse.toml
-  o.model = root + "/models/rajagopal18/subject_walk_armless_18musc.osim";
-  o.kinematics = root + "/data/rajagopal18/subject_walk_armless_coordinates.mot";
-  o.externalLoads = root + "/data/rajagopal18/subject_walk_armless_external_loads.xml";
-  o.weld = {"subtalar_r", "subtalar_l", "mtp_r", "mtp_l"};
-  o.ignorePassive = true;
-  o.tendon = TendonChoice::Model;
-  o.filterHz = 6;
-  o.allowExtraColumns = true;
-  o.t0 = 0.45;
-  o.t1 = 1.0;
-  o.meshInterval = 0.025;
-  o.tolerance = 1e-4;
-  o.constraintTolerance = 1e-4;
-  o.progress = false;
-  const std::unique_ptr<InverseCase> c = prepareInverse(o);
+  const std::unique_ptr<InverseCase> c = prepareInverse(test::rajagopal18Preset());
   const InverseSolution first = solveInverse(*c);
   const InverseSolution second = solveInverse(*c);
   ASSERT_EQ(first.trajectory.rows(), second.trajectory.rows());
