@@ -24,6 +24,7 @@
 #include "model/applied_loads.hpp"
 #include "model/joint_welds.hpp"
 #include "model/simbody_model.hpp"
+#include "nlp/solver_heap.hpp"
 
 namespace musco::cli {
 namespace {
@@ -40,6 +41,7 @@ struct SoOptions {
 
 int runStaticOptimization(const SoOptions& o) {
   setQuiet(o.quiet);
+  prepareSolverHeap();  // before the model load too, as musco inverse does
   if (o.filter <= 0 && o.filter != -1.0)
     throw InputError(fmt::format(
         "--filter {}: expected a cut-off frequency > 0 Hz (or -1 for no filter)", o.filter));

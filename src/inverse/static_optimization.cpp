@@ -16,6 +16,7 @@
 #include "model/geometry_batch.hpp"
 #include "model/simbody_model.hpp"
 #include "muscle/rigid_tendon_force.hpp"
+#include "nlp/solver_heap.hpp"
 
 namespace musco {
 namespace {
@@ -81,6 +82,9 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
                                                  const AppliedLoads* loads,
                                                  const std::vector<int>& rows,
                                                  const StaticOptimizationOptions& options) {
+  // Fresh pages cost ~12 µs each here (nlp/solver_heap.hpp): rajagopal80 0.39 -> 0.35 ms per
+  // frame on one thread, 0.30 -> 0.27 on two (so_bench.py, three interleaved batches of 3).
+  prepareSolverHeap();
   const ModelSpec& spec = model.spec();
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> muscles, actuators;
