@@ -10,7 +10,8 @@ packages=(
   # OpenBLAS for libblas.so.3/liblapack.so.3 (Debian's alternatives pick it over the reference
   # BLAS, which is the default): MUMPS spends about half of Ipopt's time in dgemm, and the
   # rajagopal80 study solves in 1.1 s instead of 1.7 s. The serial build: musco runs its own
-  # worker threads, and BLAS threads on top of them would oversubscribe the cores.
+  # worker threads, and BLAS threads on top of them would oversubscribe the cores (measured: the
+  # pthread build makes the rajagopal80 inverse slower, 0.88 s against 0.71 s, 5 interleaved runs).
   libopenblas0-serial
 )
 missing=()
