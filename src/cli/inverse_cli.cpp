@@ -33,8 +33,10 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
                   "Active force-length curve width scale (>= 1)");
   cmd->add_option("--fiber-damping", in.fiberDamping, "Fiber damping of every muscle");
   cmd->add_option("--reserves", in.reserves,
-                  "Add a reserve actuator of this optimal force to every unlocked, independent "
-                  "coordinate");
+                  "Add a reserve actuator of this optimal force to every unconstrained "
+                  "coordinate that has no CoordinateActuator yet (Moco's ModOpAddReserves)");
+  cmd->add_flag("--reserves-all-coordinates", in.reservesAllCoordinates,
+                "With --reserves: also on coordinates that already have a CoordinateActuator");
   cmd->add_option("--reserve-bound", in.reserveBound, "Bound |control| of the reserves");
   cmd->add_option("--reserves-weight", in.reservesWeight, "Effort weight of the reserves")
       ->default_val(1.0);
@@ -46,6 +48,10 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
                   "Ipopt constraint violation tolerance")
       ->default_val(1e-3);
   cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")->default_val(3000);
+  cmd->add_option("--objective-scaling", in.objectiveScaling,
+                  "Factor on the objective inside Ipopt [automatic: bounded variables / "
+                  "objective at the initial guess, so --tolerance bounds the relative "
+                  "objective error]");
   cmd->add_option(
          "--initial-guess", in.initialGuess,
          "bounds (activations 0.5, tendon forces in equilibrium) or static-optimization (per-point "

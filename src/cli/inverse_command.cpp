@@ -103,8 +103,9 @@ int runInverse(InverseCommandOptions& o) {
   fmt::print("transcription: {}, {} intervals of {:.4g} s on [{:.4g}, {:.4g}] s\n",
              toString(in.scheme), tr.getMesh().numIntervals, tr.getMesh().intervalLength(), c.t0,
              c.t1);
-  fmt::print("ipopt: {} ({}), {} iterations, objective {:.10g}\n", r.statusText,
-             r.success ? "success" : "FAILED", r.iterations, r.objective);
+  fmt::print("ipopt: {} ({}), {} iterations, objective {:.10g} (scaled by {:.4g} for Ipopt)\n",
+             r.statusText, r.success ? "success" : "FAILED", r.iterations, r.objective,
+             r.objectiveScaling);
   for (const auto& [name, value] : r.objectiveTerms)
     fmt::print("  objective_{:<24} {:.10g}\n", name, value);
 

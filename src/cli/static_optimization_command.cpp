@@ -36,7 +36,7 @@ struct SoOptions {
   double filter = -1.0, exponent = 2.0, convergenceTolerance = 1e-4;
   std::optional<double> t0, t1, reserves, reserveBound;
   int stepInterval = 1, threads = 0, maxIterations = 100;
-  bool allowExtraColumns = false, quiet = false;
+  bool allowExtraColumns = false, quiet = false, reservesAllCoordinates = false;
 };
 
 int runStaticOptimization(const SoOptions& o) {
@@ -67,7 +67,12 @@ int runStaticOptimization(const SoOptions& o) {
   // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuators(spec, o.actuators);
   if (!o.weld.empty()) weldJoints(spec, o.weld);
-  if (o.reserves) addReserveActuators(spec, *o.reserves, o.reserveBound);
+  if (o.reserves)
+    progress("{}", describeReserves(addReserveActuators(spec, *o.reserves, o.reserveBound,
+                                                        o.reservesAllCoordinates
+                                                            ? ReserveRule::AllCoordinates
+                                                            : ReserveRule::SkipActuatedCoordinates),
+                                    *o.reserves));
   for (const std::string& s : spec.skipped) warning("{}: not modelled: {}", o.model, s);
   const SimbodyModel model(spec);
   SoKinematicsOptions kinOptions;
@@ -172,7 +177,9 @@ void addStaticOptimizationCommand(CLI::App& app) {
   c->add_option("--weld", o->weld, "Joints to replace by welds (repeatable)");
   c->add_option("--reserves", o->reserves,
                 "Add a CoordinateActuator of this optimal force to every unconstrained "
-                "coordinate");
+                "coordinate that has none yet (Moco's ModOpAddReserves)");
+  c->add_flag("--reserves-all-coordinates", o->reservesAllCoordinates,
+              "With --reserves: also on coordinates that already have a CoordinateActuator");
   c->add_option("--reserve-bound", o->reserveBound, "Bound on the reserves' controls");
   c->add_flag("--allow-extra-columns", o->allowExtraColumns,
               "Ignore table columns that match no coordinate");

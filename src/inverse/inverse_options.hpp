@@ -26,11 +26,16 @@ struct InverseOptions {
   std::optional<double> fiberDamping;
   std::optional<double> reserves;  ///< optimal force of reserve actuators (none if unset)
   std::optional<double> reserveBound;
+  /// Reserves on every unconstrained coordinate, also those with a CoordinateActuator (default:
+  /// Moco's rule, which skips them).
+  bool reservesAllCoordinates = false;
   double reservesWeight = 1.0;
   double minimizeActivations = 0.0;
   double tolerance = 1e-3;
   double constraintTolerance = 1e-3;
   int maxIterations = 3000;
+  /// Ipopt's obj_scaling_factor; unset: automatic (nlp/ipopt_solver.hpp).
+  std::optional<double> objectiveScaling;
   std::string initialGuess =
       "bounds";  ///< "bounds" (midpoint activation 0.5) or "static-optimization"
   bool progress = true;

@@ -97,9 +97,14 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   if (!o.actuators.empty()) appendActuators(c->spec, o.actuators);
   if (!o.weld.empty()) weldJoints(c->spec, o.weld);
   const size_t modelActuators = c->spec.actuators.size();
+  ReservesAdded reserves;
+  if (o.reservesAllCoordinates && !o.reserves)
+    throw InputError("--reserves-all-coordinates needs --reserves OPTIMAL_FORCE");
   if (o.reserves) {
     if (!(*o.reserves > 0)) throw InputError("--reserves must be a positive optimal force");
-    addReserveActuators(c->spec, *o.reserves, o.reserveBound);
+    reserves = addReserveActuators(c->spec, *o.reserves, o.reserveBound,
+                                   o.reservesAllCoordinates ? ReserveRule::AllCoordinates
+                                                            : ReserveRule::SkipActuatedCoordinates);
   }
   // Never a silent drop: what the reader or the edits left out (io/model_spec.hpp).
   for (const std::string& s : c->spec.skipped) warning("{}: not modelled: {}", o.model, s);
@@ -152,9 +157,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
     actuators.push_back(
         {act.name, act.minControl, act.maxControl, reserve ? o.reservesWeight : 1.0});
   }
-  if (o.reserves)
-    c->notes.push_back(fmt::format("{} reserve actuators of optimal force {} added",
-                                   c->spec.actuators.size() - modelActuators, *o.reserves));
+  if (o.reserves) c->notes.push_back(describeReserves(reserves, *o.reserves));
   c->loadSeconds = secondsSince(loadStart);
 
   const Clock::time_point precomputeStart = Clock::now();
@@ -198,6 +201,11 @@ InverseSolution solveInverse(const InverseCase& c) {
   ipopt.tolerance = c.options.tolerance;
   ipopt.constraintTolerance = c.options.constraintTolerance;
   ipopt.maxIterations = c.options.maxIterations;
+  if (c.options.objectiveScaling) {
+    if (!(*c.options.objectiveScaling > 0))
+      throw InputError("--objective-scaling must be positive");
+    ipopt.objectiveScaling = *c.options.objectiveScaling;
+  }
   ipopt.progress = c.options.progress;
   InverseSolution s;
   s.result = solveWithIpopt(*c.transcription, c.transcription->packTrajectory(guess), ipopt);

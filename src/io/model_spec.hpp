@@ -82,8 +82,11 @@ struct BodySpec {
   std::string name;
   double mass = 0.0;
   Vec3d massCenter{0, 0, 0};
-  /// About the mass center, in the body frame: Ixx Iyy Izz Ixy Ixz Iyz.
+  /// About the mass center, in the body frame: Ixx Iyy Izz Ixy Ixz Iyz. As OpenSim uses it:
+  /// an invalid file inertia is already replaced here (io/osim_inertia.hpp).
   std::array<double, 6> inertia{0, 0, 0, 0, 0, 0};
+  /// Empty, or what replaced the file's inertia and why (printed by `musco info`).
+  std::string inertiaNote;
 };
 
 struct CoordinateSpec {

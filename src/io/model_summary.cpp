@@ -103,8 +103,11 @@ void printModelSummary(const ModelSpec& spec, std::ostream& out) {
   out << "gravity " << vec(spec.gravity) << " m/s^2\n";
 
   out << "\nBodies (" << spec.bodies.size() << "):\n";
-  for (const BodySpec& b : spec.bodies)
-    out << "  " << b.name << "  mass " << num(b.mass) << " kg\n";
+  for (const BodySpec& b : spec.bodies) {
+    out << "  " << b.name << "  mass " << num(b.mass) << " kg";
+    if (!b.inertiaNote.empty()) out << "  " << b.inertiaNote;
+    out << "\n";
+  }
 
   out << "\nJoints (" << spec.joints.size() << ", tree order):\n";
   for (const JointSpec& j : spec.joints)
@@ -128,7 +131,8 @@ void printModelSummary(const ModelSpec& spec, std::ostream& out) {
         << " N  lopt " << num(m.optimalFiberLength) << " m  lTs " << num(m.tendonSlackLength)
         << " m  tendon " << (m.ignoreTendonCompliance ? "rigid" : "compliant") << "  pennation "
         << num(m.pennationAngleAtOptimal) << " rad  " << m.path.points.size() << " points, "
-        << m.path.wraps.size() << " wraps";
+        << m.path.wraps.size() << " wraps  controls [" << num(m.minControl) << ", "
+        << num(m.maxControl) << "]";
     if (!m.appliesForce) out << "  disabled";
     out << "\n";
   }

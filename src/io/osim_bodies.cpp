@@ -6,7 +6,9 @@
 // each with xyz_body_rotation, translation, quadrant, active.
 #include <string>
 
+#include "common/log.hpp"
 #include "io/osim_context.hpp"
+#include "io/osim_inertia.hpp"
 #include "io/osim_upgrade_precision.hpp"
 
 namespace musco::internal {
@@ -27,6 +29,21 @@ void readInertia(const XmlFile& xml, pugi::xml_node b, BodySpec& body) {
   // OpenSim 4 carries these into the 4.x `inertia` at 6 significant digits (see the header).
   for (int i = 0; i < 6; ++i)
     body.inertia[i] = roundAsOpenSimUpgrade(xml.getDouble(b, names[i], 0.0));
+}
+
+/// OpenSim's replacement of massless and invalid inertias (io/osim_inertia.hpp), with a
+/// warning naming the body, its line and the values used.
+void applyOpenSimInertiaRule(const XmlFile& xml, pugi::xml_node b, BodySpec& body) {
+  OpenSimInertia used;
+  try {
+    used = calcOpenSimInertia(body.mass, body.inertia);
+  } catch (const std::invalid_argument& e) {
+    xml.fail(b, e.what());
+  }
+  body.inertia = used.inertia;
+  if (used.replacement.empty()) return;
+  body.inertiaNote = used.replacement;
+  warning("{}:{}: Body '{}': {}", xml.file(), xml.lineOf(b), body.name, used.replacement);
 }
 
 void readWrapObjects(OsimContext& ctx, pugi::xml_node frame, int bodyIndex) {
@@ -104,6 +121,7 @@ void readBodies(OsimContext& ctx, pugi::xml_node model) {
     if (body.mass < 0) xml.fail(b.child("mass"), "mass must not be negative");
     body.massCenter = xml.getVec3(b, "mass_center", body.massCenter);
     readInertia(xml, b, body);
+    applyOpenSimInertiaRule(xml, b, body);
     const int index = static_cast<int>(spec.bodies.size());
     ctx.bodies[name] = index;
     spec.bodies.push_back(body);

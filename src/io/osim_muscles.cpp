@@ -111,7 +111,10 @@ bool readMuscle(const OsimContext& ctx, pugi::xml_node m, MuscleSpec& out) {
   readGeometryPath(ctx, path, s.path);
 
   s.appliesForce = ctx.enabled(m, "appliesForce");
-  s.minControl = xml.getDouble(m, "min_control", 0.0);
+  // Millard2012EquilibriumMuscle's and Thelen2003Muscle's constructors set min_control to the
+  // *default* minimum_activation (0.01), not to the file's value; other muscles keep Muscle's 0.
+  const bool minimumActivationFloor = s.type != MuscleSpec::Type::DeGrooteFregly2016;
+  s.minControl = xml.getDouble(m, "min_control", minimumActivationFloor ? 0.01 : 0.0);
   s.maxControl = xml.getDouble(m, "max_control", 1.0);
   if (!(s.minControl <= s.maxControl)) xml.fail(m, "min_control exceeds max_control");
   s.maxIsometricForce = xml.getDouble(m, "max_isometric_force", 1000.0);

@@ -4,7 +4,9 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "common/error.hpp"
 #include "nlp/deterministic_ordering.hpp"
@@ -66,6 +68,20 @@ void require(bool accepted, const std::string& name) {
 
 }  // namespace
 
+double calcAutomaticObjectiveScaling(const Transcription& transcription,
+                                     const Eigen::VectorXd& guess) {
+  const int n = transcription.numVariables();
+  std::vector<double> lower(n), upper(n);
+  transcription.getVariableBounds(lower.data(), upper.data());
+  int bounded = 0;
+  for (int i = 0; i < n; ++i)
+    if (std::isfinite(lower[i]) || std::isfinite(upper[i])) ++bounded;
+  Transcription::Workspace ws = transcription.createWorkspace();
+  const double j0 = std::abs(transcription.calcObjective(ws, guess.data()));
+  if (!(j0 > 0) || !std::isfinite(j0)) return 1.0;
+  return std::clamp(bounded / (11.0 * j0), 1.0, 1e6);
+}
+
 SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::VectorXd& guess,
                            const IpoptOptions& options) {
   if (guess.size() != transcription.numVariables())
@@ -82,6 +98,15 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   o->SetStringValue("sb", "yes");  // no banner; absent in some builds, so not required
   require(o->SetNumericValue("tol", options.tolerance), "tol");
   require(o->SetNumericValue("constr_viol_tol", options.constraintTolerance), "constr_viol_tol");
+  // Moco's settings: the dual and complementarity tests at the same tolerance, unscaled.
+  // (Measured: no effect on the three benchmark cases; kept so the tests mean what Moco's do.)
+  require(o->SetNumericValue("dual_inf_tol", options.tolerance), "dual_inf_tol");
+  require(o->SetNumericValue("compl_inf_tol", options.tolerance), "compl_inf_tol");
+  const double objectiveScaling =
+      options.objectiveScaling == IpoptOptions::kAutomaticObjectiveScaling
+          ? calcAutomaticObjectiveScaling(transcription, guess)
+          : options.objectiveScaling;
+  require(o->SetNumericValue("obj_scaling_factor", objectiveScaling), "obj_scaling_factor");
   require(o->SetIntegerValue("max_iter", options.maxIterations), "max_iter");
   require(o->SetIntegerValue("print_level", options.printLevel), "print_level");
   // MUMPS fill-reducing order, measured on the benchmark cases (tools/bench/inverse_bench.py,
@@ -157,6 +182,7 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
 
   SolveResult result;
   result.x = guess;
+  result.objectiveScaling = objectiveScaling;
   // "": never read an ipopt.opt from the working directory, which would silently override
   // these settings.
   const Ipopt::ApplicationReturnStatus init = app->Initialize(std::string());

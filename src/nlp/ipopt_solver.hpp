@@ -29,11 +29,30 @@ struct IpoptOptions {
   static constexpr int kScotchPivotOrder = 3;
   int mumpsMemPercent = 10;                    // mumps_mem_percent
   std::string hessianApproximation = "exact";  // or "limited-memory"
+  /// obj_scaling_factor s; kAutomaticObjectiveScaling chooses s = n_b / |J(x0)| (below).
+  double objectiveScaling = kAutomaticObjectiveScaling;
+  static constexpr double kAutomaticObjectiveScaling = -1.0;
   /// Anything else, passed through as Ipopt options (never linear_solver: only MUMPS exists).
   std::vector<std::pair<std::string, std::string>> stringOptions;
   std::vector<std::pair<std::string, int>> integerOptions;
   std::vector<std::pair<std::string, double>> numericOptions;
 };
+
+/// The automatic objective scaling. Ipopt stops on the barrier problem of its last μ, which
+/// never drops below μ_min = tol / (barrier_tol_factor + 1) = tol / 11. There every variable at a
+/// bound sits at x − x_L ≈ μ / z (z its bound multiplier: the cost's slope there), and the
+/// objective exceeds the optimum by ≈ n_active·μ in Ipopt's units. Effort costs are small
+/// (∫e² dt over a gait cycle ≈ 1, slopes ≈ 1e-4 per variable), so unscaled, at tol = 1e-4,
+/// inactive muscles sat ~0.04 above their bound and the rajagopal18 preset stopped 0.8 % above
+/// its optimum (gait10dof18musc at tol 1e-3: 2.6 %). With the objective scaled by
+///   s = clamp(n_b / (11·|J(x0)|), 1, 1e6),   n_b = variables with a finite bound,
+/// the relative excess is ≤ n_active·(tol/11) / (s·J*) ≤ tol·J(x0)/J*, so the tolerance bounds
+/// the relative objective error, as in Moco. Measured (relative excess over the 1e-8 optimum,
+/// iterations; unscaled → scaled): rajagopal18 preset (tol 1e-4) 8.2e-3, 20 → 6.3e-5, 18 (Moco's
+/// own solution 3.7e-5); gait10dof18musc (1e-3) 2.6e-2, 14 → 5.8e-5, 16; rajagopal80 study
+/// (1e-3) 2.0e-4, 16 → 3.0e-6, 30 (Moco 4e-6).
+double calcAutomaticObjectiveScaling(const Transcription& transcription,
+                                     const Eigen::VectorXd& guess);
 
 /// Starts from `guess` (numVariables entries); throws musco::Error when its size is wrong or an
 /// option is rejected. A failed solve is not an exception: see SolveResult::success.

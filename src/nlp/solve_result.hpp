@@ -33,9 +33,10 @@ struct SolveResult {
   double objective = 0;
   double primalInfeasibility = 0;  // at the last iteration
   double dualInfeasibility = 0;
-  double solveTime = 0;    // seconds, wall clock, Ipopt's whole run
-  Eigen::VectorXd x;       // final iterate (the guess if Ipopt never produced one)
-  Eigen::VectorXd lambda;  // constraint multipliers at the final iterate
+  double solveTime = 0;         // seconds, wall clock, Ipopt's whole run
+  double objectiveScaling = 1;  // obj_scaling_factor Ipopt ran with
+  Eigen::VectorXd x;            // final iterate (the guess if Ipopt never produced one)
+  Eigen::VectorXd lambda;       // constraint multipliers at the final iterate
   std::vector<std::pair<std::string, double>> objectiveTerms;  // w_c ∫ L_c per cost
 };
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -29,22 +30,55 @@ TEST(ModelEdits, RemoveMuscles) {
             "removeMuscles: the model has no muscle named 'hamstrings_r'");
 }
 
-TEST(ModelEdits, ReserveActuators) {
-  ModelSpec spec = readOsim(samplePath("models/rajagopal18/subject_walk_armless_18musc.osim"));
-  const std::size_t before = spec.actuators.size();
-  addReserveActuators(spec, 50.0, 2.0);
-  // 25 coordinates, 4 locked (subtalar, mtp), 2 dependent (knee betas).
-  ASSERT_EQ(spec.actuators.size(), before + 19);
-  const ActuatorSpec& hip = named(spec.actuators, "reserve_jointset_hip_r_hip_flexion_r");
-  EXPECT_EQ(hip.type, ActuatorSpec::Type::Coordinate);
-  EXPECT_EQ(spec.coordinates[hip.coordinate].name, "hip_flexion_r");
-  EXPECT_EQ(hip.optimalForce, 50.0);
-  EXPECT_EQ(hip.minControl, -2.0);
-  EXPECT_EQ(hip.maxControl, 2.0);
-  EXPECT_EQ(indexOf(spec.actuators, "reserve_jointset_mtp_r_mtp_angle_r"), -1);
-  EXPECT_EQ(indexOf(spec.actuators, "reserve_jointset_patellofemoral_r_knee_angle_r_beta"), -1);
+TEST(ModelEdits, ReserveActuatorsFollowMocosRule) {
+  // rajagopal18: 25 coordinates, 4 locked (subtalar, mtp), 2 dependent (knee betas); its 15
+  // actuators include CoordinateActuators on the pelvis, hips and lumbar coordinates.
+  const ModelSpec original =
+      readOsim(samplePath("models/rajagopal18/subject_walk_armless_18musc.osim"));
+  std::set<std::string> actuated;
+  for (const ActuatorSpec& a : original.actuators)
+    if (a.type == ActuatorSpec::Type::Coordinate)
+      actuated.insert(original.coordinates[a.coordinate].name);
+  ASSERT_FALSE(actuated.empty());
+
+  ModelSpec spec = original;
+  const ReservesAdded moco = addReserveActuators(spec, 50.0, 2.0);
+  ASSERT_EQ(moco.added.size() + actuated.size(), 19u);
+  ASSERT_EQ(spec.actuators.size(), original.actuators.size() + moco.added.size());
+  for (const std::string& q : moco.added) EXPECT_EQ(actuated.count(q), 0u) << q;
+  int skippedActuated = 0;
+  for (const auto& [q, reason] : moco.skipped) {
+    if (reason.rfind("has CoordinateActuator '", 0) == 0) {
+      ++skippedActuated;
+      EXPECT_EQ(actuated.count(q), 1u) << q;
+    }
+  }
+  EXPECT_EQ(skippedActuated, static_cast<int>(actuated.size()));
+  EXPECT_EQ(moco.skipped.size(), actuated.size() + 6);
+  const ActuatorSpec& knee = named(spec.actuators, "reserve_jointset_walker_knee_r_knee_angle_r");
+  EXPECT_EQ(knee.type, ActuatorSpec::Type::Coordinate);
+  EXPECT_EQ(spec.coordinates[knee.coordinate].name, "knee_angle_r");
+  EXPECT_EQ(knee.optimalForce, 50.0);
+  EXPECT_EQ(knee.minControl, -2.0);
+  EXPECT_EQ(knee.maxControl, 2.0);
+  EXPECT_EQ(indexOf(spec.actuators, "reserve_jointset_hip_r_hip_flexion_r"), -1);
+  const std::string summary = describeReserves(moco, 50.0);
+  EXPECT_NE(summary.find("hip_flexion_r ("), std::string::npos) << summary;
+  EXPECT_NE(summary.find("knee_angle_r_beta, knee_angle_l_beta (follows a coupler)"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("(locked)"), std::string::npos) << summary;
+
+  // The explicit option keeps the add-everywhere rule.
+  ModelSpec everywhere = original;
+  addReserveActuators(everywhere, 50.0, 2.0, ReserveRule::AllCoordinates);
+  ASSERT_EQ(everywhere.actuators.size(), original.actuators.size() + 19);
+  EXPECT_EQ(named(everywhere.actuators, "reserve_jointset_hip_r_hip_flexion_r").optimalForce, 50.0);
+  EXPECT_EQ(indexOf(everywhere.actuators, "reserve_jointset_mtp_r_mtp_angle_r"), -1);
+  EXPECT_EQ(indexOf(everywhere.actuators, "reserve_jointset_patellofemoral_r_knee_angle_r_beta"),
+            -1);
   EXPECT_NE(messageOf([&] {
-              addReserveActuators(spec, 50.0, std::nullopt);
+              addReserveActuators(everywhere, 50.0, std::nullopt, ReserveRule::AllCoordinates);
             }).find("already has an actuator named 'reserve_jointset_ground_pelvis_pelvis_tilt'"),
             std::string::npos);
 

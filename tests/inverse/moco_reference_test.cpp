@@ -1,0 +1,86 @@
+// musco inverse against OpenSim Moco's own solutions of the same problems.
+// - The rajagopal18 preset (examples/rajagopal18_inverse.toml) against Moco's regression solution
+//   std_testMocoInverse_subject_18musc_solution.sto (66 iterations, objective 0.876367), by
+//   Moco's criterion (signal/trajectory_rms.hpp; Moco's test accepts < 1e-2): states
+//   (activations and normalised tendon forces) and controls (excitations and actuators).
+//   Issue #11's acceptance: ≤ 2e-3 each, objective within 0.1 % of 0.876367, at the preset's own
+//   tolerances (1e-4). Moco reproduces itself to 2.1e-4 (states) / 4.4e-4 (controls).
+// - The rajagopal80 study as Moco's 4.4.1 example runs it (no filter; reserves of 1 by Moco's
+//   rule, so the pelvis has only the model's tau_pelvis_* residuals): Moco's objective 7805.70.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "example_options.hpp"
+#include "inverse/inverse_pipeline.hpp"
+#include "inverse/solution_tables.hpp"
+#include "io/table_reader.hpp"
+#include "signal/trajectory_rms.hpp"
+
+namespace musco {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+TEST(MocoReference, Rajagopal18PresetReproducesMocosSolution) {
+  const std::unique_ptr<InverseCase> c = prepareInverse(test::rajagopal18Preset());
+  const InverseSolution s = solveInverse(*c);
+  ASSERT_TRUE(s.result.success) << s.result.statusText;
+  const Table ours = makeSolutionTable(*c, s);
+  const Table moco = readTable(test::sourceFile(
+      "data/rajagopal18/reference/std_testMocoInverse_subject_18musc_solution.sto"));
+
+  std::vector<std::string> states, controls;
+  for (const std::string& label : moco.labels) {
+    if (endsWith(label, "/activation") || endsWith(label, "/normalized_tendon_force"))
+      states.push_back(label);
+    else if (label.rfind("/forceset/", 0) == 0 && label.find('/', 10) == std::string::npos)
+      controls.push_back(label);
+  }
+  ASSERT_EQ(states.size(), 28u);    // 18 activations + 10 compliant tendons
+  ASSERT_EQ(controls.size(), 33u);  // 18 excitations + 15 actuators
+  const double stateRms = calcMocoTrajectoryRms(ours, moco, states);
+  const double controlRms = calcMocoTrajectoryRms(ours, moco, controls);
+  const double mocoObjective = 0.876367;
+  const double relative = (s.result.objective - mocoObjective) / mocoObjective;
+  std::printf(
+      "rajagopal18 preset vs Moco: states RMS %.3g, controls RMS %.3g (Moco's test: < 1e-2); "
+      "objective %.7f vs Moco %.6f (%+.2e relative), %d iterations\n",
+      stateRms, controlRms, s.result.objective, mocoObjective, relative, s.result.iterations);
+  // Measured 2026-12-20: states 2.74e-4, controls 7.57e-4 (issue: ≤ 2e-3; Moco against itself
+  // 2.1e-4 / 4.4e-4), objective +2.5e-5 relative (issue: 0.1 %). Pinned with a small margin.
+  EXPECT_LT(stateRms, 4e-4);
+  EXPECT_LT(controlRms, 1e-3);
+  EXPECT_LT(std::abs(relative), 5e-5);
+}
+
+TEST(MocoReference, Rajagopal80StudyMatchesMocosObjective) {
+  InverseOptions o = test::rajagopal80Study();
+  o.filterHz = -1;  // Moco's 4.4.1 example does not filter
+  const std::unique_ptr<InverseCase> c = prepareInverse(o);
+  const InverseSolution s = solveInverse(*c);
+  ASSERT_TRUE(s.result.success) << s.result.statusText;
+  // The pelvis keeps the model's residual actuators and gets no reserves (Moco's rule).
+  int reserves = 0;
+  for (const ActuatorControl& a : c->problem->getActuators()) {
+    if (a.name.rfind("reserve_", 0) == 0) {
+      ++reserves;
+      EXPECT_EQ(a.name.find("pelvis"), std::string::npos) << a.name;
+    }
+  }
+  EXPECT_EQ(reserves, 10);
+  const double mocoObjective = 7805.70;
+  const double relative = (s.result.objective - mocoObjective) / mocoObjective;
+  std::printf(
+      "rajagopal80 study (no filter): objective %.4f vs Moco %.2f (%+.2e relative), %d "
+      "iterations, %d reserves\n",
+      s.result.objective, mocoObjective, relative, s.result.iterations, reserves);
+  EXPECT_LT(std::abs(relative), 3e-6);  // issue: 0.1 %; measured −1.1e-6 (Moco prints 6 digits)
+}
+
+}  // namespace
+}  // namespace musco
