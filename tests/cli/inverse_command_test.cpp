@@ -201,3 +201,22 @@ TEST(InverseCommand, IgnoresAnIpoptOptionsFileInTheWorkingDirectory) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+TEST(InverseCommand, ReserveRuleOptionNeedsReserves) {
+  test::TempDir dir;
+  const std::string output = dir.file("sol.sto");
+  const test::MuscoRun run =
+      test::runMusco(gaitArguments() + " --reserves-all-coordinates --kinematics " +
+                     test::sourcePath("data/gait10dof18musc/subject01_walk_IK.mot") +
+                     " --output " + output);
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("--reserves-all-coordinates needs --reserves"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(std::filesystem::exists(output));
+}
+
+}  // namespace
+}  // namespace musco

@@ -26,6 +26,12 @@ bool endsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+SampledTrajectory sample(const Table& t, const std::vector<std::string>& labels) {
+  SampledTrajectory s{t.time, Eigen::MatrixXd(t.numRows(), labels.size()), t.sourceFile};
+  for (size_t c = 0; c < labels.size(); ++c) s.values.col(c) = t.column(labels[c]);
+  return s;
+}
+
 TEST(MocoReference, Rajagopal18PresetReproducesMocosSolution) {
   const std::unique_ptr<InverseCase> c = prepareInverse(test::rajagopal18Preset());
   const InverseSolution s = solveInverse(*c);
@@ -43,8 +49,8 @@ TEST(MocoReference, Rajagopal18PresetReproducesMocosSolution) {
   }
   ASSERT_EQ(states.size(), 28u);    // 18 activations + 10 compliant tendons
   ASSERT_EQ(controls.size(), 33u);  // 18 excitations + 15 actuators
-  const double stateRms = calcMocoTrajectoryRms(ours, moco, states);
-  const double controlRms = calcMocoTrajectoryRms(ours, moco, controls);
+  const double stateRms = calcMocoTrajectoryRms(sample(ours, states), sample(moco, states));
+  const double controlRms = calcMocoTrajectoryRms(sample(ours, controls), sample(moco, controls));
   const double mocoObjective = 0.876367;
   const double relative = (s.result.objective - mocoObjective) / mocoObjective;
   std::printf(

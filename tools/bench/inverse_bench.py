@@ -8,6 +8,8 @@ Moco's wall time on this kind of machine (../shared/docs/problem.md §5). Not a 
 depend on the machine and its load, which this script reports alongside.
 
 Usage: tools/bench/inverse_bench.py [--runs N] [--exe build/musco] [--case NAME ...]
+                                    [--option=--objective-scaling=1 ...]
+(--option adds a musco option to every case: a before/after comparison in one batch.)
 """
 import argparse
 import os
@@ -51,18 +53,21 @@ def main():
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
     ap.add_argument("--case", action="append", choices=sorted(CASES))
+    ap.add_argument("--option", action="append", default=[],
+                    help="extra musco option for every case, e.g. --option=--objective-scaling=1")
     args = ap.parse_args()
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
                 if l.startswith("model name")), "unknown CPU")
     print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
-    print(f"medians of {args.runs} runs; times in seconds, memory in MB")
+    print(f"medians of {args.runs} runs; times in seconds, memory in MB; extra options "
+          f"{' '.join(args.option) or 'none'}")
     header = (f"{'case':<24}{'wall':>7}{'load':>7}{'pre':>7}{'solve':>7}{'write':>7}"
               f"{'iter':>6}{'ms/it':>8}{'MB':>7}{'vs Moco':>9}")
     print(header)
     for name in args.case or list(CASES):
         setup, extra, moco = CASES[name]
-        runs = [run_once(args.exe, setup, extra) for _ in range(args.runs)]
+        runs = [run_once(args.exe, setup, extra + args.option) for _ in range(args.runs)]
         med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
         ratio = f"{moco / med['wall']:.0f}x" if moco else "-"
         print(f"{name:<24}{med['wall']:7.3f}{med['load']:7.3f}{med['precompute']:7.3f}"
