@@ -41,8 +41,9 @@ TEST(MocoTrajectoryRms, OutsideItsRangeATrajectoryCountsAsZero) {
   const SampledTrajectory b = makeTable(51, 0.0, 0.5, 0.0);
   const double rms = calcMocoTrajectoryRms(column(a, 1), column(b, 1));
   // ∫_{0.5}^{1} (1 − t)² dt = 1/24 by the trapezoidal rule on 101 points, where the sample at
-  // t = 0.5 still has b (difference 0, not 0.25): 1/24 − h/2·0.25 + O(h²); T = 1, C = 1.
-  EXPECT_NEAR(rms, std::sqrt(1.0 / 24.0 - 0.005 * 0.25), 1e-5);
+  // t = 0.5 still has b (difference 0, not 0.25): 1/24 − h/2·0.25, plus the rule's error
+  // h²/12·(f′(1) − f′(0.5)) = h²/12, exact for a quadratic; T = 1, C = 1.
+  EXPECT_NEAR(rms, std::sqrt(1.0 / 24.0 - 0.005 * 0.25 + 1e-4 / 12), 1e-12);
 }
 
 TEST(MocoTrajectoryRms, MismatchedSizesNameTheTrajectory) {
