@@ -1,4 +1,5 @@
 # The optimal control problem: variables, bounds, per-grid-point functions (calc/calcDiff).
-file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/goals/*.cpp)
 add_library(musco_ocp ${sources})
 target_link_libraries(musco_ocp PUBLIC musco_common Eigen3::Eigen)

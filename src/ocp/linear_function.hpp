@@ -17,6 +17,7 @@ struct LinearTerm {
 
 class LinearFunction : public OcpFunction {
  public:
+  bool dependsOnTime() const override { return false; }
   /// Throws musco::Error if a (row, col) repeats or lies outside m × n; b empty means 0.
   LinearFunction(std::string name, int numInputs, int numOutputs, std::vector<LinearTerm> terms,
                  std::vector<double> offset = {});

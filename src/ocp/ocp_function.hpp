@@ -35,6 +35,9 @@ class OcpFunction {
   int numOutputs() const { return numOutputs_; }
   const SparsityPattern& getJacobianPattern() const { return jacobianPattern_; }
   const SparsityPattern& getHessianPattern() const { return hessianPattern_; }
+  /// False when y does not depend on ctx.time (nor on the grid index as a proxy for time):
+  /// required of every function of a problem whose final time is free. Default true.
+  virtual bool dependsOnTime() const { return true; }
   /// What output i is, for messages ("tfl_r", "pelvis_tilt"); default "row i".
   virtual std::string getOutputName(int i) const { return "row " + std::to_string(i); }
 

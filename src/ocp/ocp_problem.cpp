@@ -26,6 +26,32 @@ int OcpProblem::addControl(VariableInfo info) {
 int OcpProblem::addAlgebraic(VariableInfo info) {
   return add(VariableKind::Algebraic, std::move(info));
 }
+int OcpProblem::addParameter(VariableInfo info) {
+  if (info.initial || info.final)
+    throw Error(fmt::format("parameter '{}': a parameter has one value, no initial or final bounds",
+                            info.name));
+  return add(VariableKind::Parameter, std::move(info));
+}
+
+int OcpProblem::setFreeFinalTime(Bounds finalTime) {
+  if (finalTimeParameter_ >= 0) throw Error("optimal control problem: final time already free");
+  if (!(finalTime.lower > t0_))
+    throw Error(
+        fmt::format("optimal control problem: the final time's lower bound {} must exceed "
+                    "the initial time {}",
+                    finalTime.lower, t0_));
+  if (!(tf_ >= finalTime.lower && tf_ <= finalTime.upper))
+    throw Error(
+        fmt::format("optimal control problem: the final time's guess {} lies outside "
+                    "[{}, {}]",
+                    tf_, finalTime.lower, finalTime.upper));
+  VariableInfo info;
+  info.name = "final_time";
+  info.bounds = finalTime;
+  info.guess = tf_;
+  finalTimeParameter_ = addParameter(info);
+  return finalTimeParameter_;
+}
 
 int OcpProblem::offsetOf(VariableKind kind) const {
   switch (kind) {
@@ -35,6 +61,8 @@ int OcpProblem::offsetOf(VariableKind kind) const {
       return numStates();
     case VariableKind::Algebraic:
       return numStates() + numControls();
+    case VariableKind::Parameter:
+      return numStates() + numControls() + numAlgebraic();
   }
   return 0;
 }
@@ -111,6 +139,13 @@ void OcpProblem::validate() const {
       if (v.final) checkBounds(what + " (final)", *v.final);
     }
   if (numStates() > 0 || dynamics_) checkFunction("dynamics", dynamics_.get(), nz, numStates());
+  if (finalTimeParameter_ >= 0)
+    for (const OcpFunction* f : functions())
+      if (f->dependsOnTime())
+        throw Error(
+            fmt::format("'{}' depends on time, which the final time being free does not "
+                        "allow",
+                        f->getName()));
   for (const auto& c : path_) {
     checkFunction("path constraint", c.function.get(), nz, -1);
     checkConstraintBounds("path constraint", *c.function, c.lower, c.upper);

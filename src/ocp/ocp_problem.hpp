@@ -2,6 +2,7 @@
 // An optimal control problem in the form the transcriptions discretise (theory guide,
 // "Optimal control problem", with prescribed kinematics and a fixed time window):
 //   minimise    Σ_j w_j ∫_{t0}^{tf} L_j(z(t); t) dt                          cost terms
+//   over z(t) and the parameters p (in z, constant), t_f free when setFreeFinalTime
 //   subject to  ẋ = f(z; t)                                                  dynamics (n_x rows)
 //               g_L ≤ g_c(z; t) ≤ g_U     at every mesh point (and at midpoints when asked)
 //               V_L ≤ V_e(z(t0), z(tf)) ≤ V_U                                endpoint constraints
@@ -46,6 +47,16 @@ class OcpProblem {
   int addState(VariableInfo info);
   int addControl(VariableInfo info);
   int addAlgebraic(VariableInfo info);
+  /// A time-invariant variable (no initial/final bounds).
+  int addParameter(VariableInfo info);
+  /// Makes t_f a variable in `finalTime` (the parameter "final_time", guess: the constructor's
+  /// t_f, which also sets the mesh). The transcription then scales the dynamics and the cost
+  /// integrands by (t_f − t_0)/(t_f,guess − t_0) (ocp/time_scaled_function.hpp), so no function
+  /// may depend on time itself (OcpFunction::dependsOnTime). Returns the parameter's index.
+  int setFreeFinalTime(Bounds finalTime);
+  bool hasFreeFinalTime() const { return finalTimeParameter_ >= 0; }
+  /// Index of "final_time" among the parameters, −1 when t_f is fixed.
+  int getFinalTimeParameter() const { return finalTimeParameter_; }
 
   /// f: n_z inputs, n_x outputs (row j = ẋ_j). Required when n_x > 0.
   void setDynamics(std::shared_ptr<const OcpFunction> dynamics);
@@ -64,14 +75,18 @@ class OcpProblem {
   int numStates() const { return numOf(VariableKind::State); }
   int numControls() const { return numOf(VariableKind::Control); }
   int numAlgebraic() const { return numOf(VariableKind::Algebraic); }
-  int numPointVariables() const { return numStates() + numControls() + numAlgebraic(); }
+  int numParameters() const { return numOf(VariableKind::Parameter); }
+  int numPointVariables() const {
+    return numStates() + numControls() + numAlgebraic() + numParameters();
+  }
   int numOf(VariableKind kind) const {
     return static_cast<int>(variables_[static_cast<int>(kind)].size());
   }
   const std::vector<VariableInfo>& getVariables(VariableKind kind) const {
     return variables_[static_cast<int>(kind)];
   }
-  /// Offset of a kind within z: states 0, controls n_x, algebraic n_x + n_u.
+  /// Offset of a kind within z: states 0, controls n_x, algebraic n_x + n_u, parameters
+  /// n_x + n_u + n_v.
   int offsetOf(VariableKind kind) const;
 
   const OcpFunction* getDynamics() const { return dynamics_.get(); }
@@ -96,6 +111,7 @@ class OcpProblem {
   std::vector<CostTerm> costs_;
   std::vector<EndpointConstraint> endpoint_;
   std::vector<double> gridTimes_;
+  int finalTimeParameter_ = -1;
 };
 
 }  // namespace musco

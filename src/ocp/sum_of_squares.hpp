@@ -17,6 +17,7 @@ struct SquaredTerm {
 
 class SumOfSquares : public OcpFunction {
  public:
+  bool dependsOnTime() const override { return false; }
   /// Throws musco::Error if a column repeats or is outside [0, numInputs).
   SumOfSquares(std::string name, int numInputs, std::vector<SquaredTerm> terms);
 

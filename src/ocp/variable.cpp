@@ -10,6 +10,8 @@ const char* toString(VariableKind kind) {
       return "control";
     case VariableKind::Algebraic:
       return "algebraic";
+    case VariableKind::Parameter:
+      return "parameter";
   }
   return "?";
 }

@@ -9,7 +9,8 @@ TranscriptionOptions hermiteSimpsonOptions(TranscriptionOptions options) {
 }
 }  // namespace
 
-SchemeDefinition HermiteSimpson::definition(double h, bool interpolateMidpointControls) {
+SchemeDefinition HermiteSimpson::definition(double h, bool interpolateMidpointControls,
+                                            bool parameters) {
   SchemeDefinition scheme;
   scheme.pointsPerInterval = 2;
   scheme.stencils.push_back(
@@ -19,6 +20,12 @@ SchemeDefinition HermiteSimpson::definition(double h, bool interpolateMidpointCo
   if (interpolateMidpointControls)
     scheme.stencils.push_back(
         stencil("control interpolation", VariableKind::Control, {-0.5, 1.0, -0.5}, {}));
+  if (parameters) {
+    scheme.stencils.push_back(
+        stencil("parameter continuity to midpoint", VariableKind::Parameter, {-1.0, 1.0, 0.0}, {}));
+    scheme.stencils.push_back(
+        stencil("parameter continuity", VariableKind::Parameter, {0.0, -1.0, 1.0}, {}));
+  }
   scheme.quadrature = {h / 6, 4 * h / 6, h / 6};
   return scheme;
 }
@@ -28,6 +35,6 @@ HermiteSimpson::HermiteSimpson(const OcpProblem& problem, const TranscriptionOpt
                     definition(Mesh::create(hermiteSimpsonOptions(options),
                                             problem.getInitialTime(), problem.getFinalTime())
                                    .intervalLength(),
-                               options.interpolateMidpointControls)) {}
+                               options.interpolateMidpointControls, problem.numParameters() > 0)) {}
 
 }  // namespace musco

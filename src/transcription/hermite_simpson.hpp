@@ -11,6 +11,8 @@
 //     stencil a = (−1, 0, 1),   b = (−h/6, −4h/6, −h/6)
 //   optional (TranscriptionOptions::interpolateMidpointControls), every control j:
 //     x̄_{j,i} − (x_{j,i−1} + x_{j,i})/2 = 0      a = (−½, 1, −½)
+//   parameters, every parameter j:  p̄_{j,i} − p_{j,i−1} = 0  a = (−1, 1, 0)
+//                                    p_{j,i} − p̄_{j,i} = 0    a = (0, −1, 1)
 //   integral cost: Σ_i simpson_i(L)     quadrature q = (h/6, 4h/6, h/6)
 //   path constraints at mesh points i = 0..n (the guide's g and f_im rows); at midpoints too
 //   only for PathConstraint::atMidpoints (the guide's implicit multibody residual at ī).
@@ -23,7 +25,9 @@ class HermiteSimpson : public Transcription {
  public:
   /// `problem` must outlive the transcription; options.scheme is ignored.
   HermiteSimpson(const OcpProblem& problem, const TranscriptionOptions& options);
-  static SchemeDefinition definition(double h, bool interpolateMidpointControls);
+  /// `parameters`: add the parameter continuity rows (problems with parameters).
+  static SchemeDefinition definition(double h, bool interpolateMidpointControls,
+                                     bool parameters = false);
 };
 
 }  // namespace musco

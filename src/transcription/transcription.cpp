@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "common/error.hpp"
+#include "ocp/time_scaled_function.hpp"
 #include "transcription/hermite_simpson.hpp"
 #include "transcription/trapezoidal.hpp"
 
@@ -82,6 +83,25 @@ Transcription::Transcription(const OcpProblem& problem, const TranscriptionOptio
           "intervals uses {}",
           expected.size(), toString(scheme_), mesh_.numIntervals, times_.size()));
   }
+  // A free final time: the stencils and weights stay those of the guess, the dynamics and cost
+  // integrands are scaled by (t_f − t_0)/(t_f,guess − t_0) (ocp/time_scaled_function.hpp).
+  dynamics_ = problem.getDynamics();
+  for (const CostTerm& c : problem.getCosts()) costFunctions_.push_back(c.integrand.get());
+  if (problem.hasFreeFinalTime()) {
+    const int column = problem.offsetOf(VariableKind::Parameter) + problem.getFinalTimeParameter();
+    auto scaled = [&](const std::shared_ptr<const OcpFunction>& f) {
+      owned_.push_back(std::make_shared<TimeScaledFunction>(f, column, problem.getInitialTime(),
+                                                            problem.getFinalTime()));
+      return owned_.back().get();
+    };
+    if (problem.getDynamics()) {
+      // The problem owns it; wrap a non-owning alias.
+      dynamics_ = scaled(
+          std::shared_ptr<const OcpFunction>(std::shared_ptr<void>(), problem.getDynamics()));
+    }
+    for (size_t c = 0; c < problem.getCosts().size(); ++c)
+      costFunctions_[c] = scaled(problem.getCosts()[c].integrand);
+  }
   quadrature_.assign(layout_.numGridPoints(), 0.0);
   for (int i = 1; i <= mesh_.numIntervals; ++i)
     for (int p = 0; p <= P; ++p)
@@ -96,14 +116,13 @@ void Transcription::buildSlots() {
   const auto& costs = problem_.getCosts();
   const auto& endpoint = problem_.getEndpointConstraints();
   for (int k = 0; k < layout_.numGridPoints(); ++k) {
-    if (problem_.numStates() > 0)
-      slots_.push_back({SlotKind::Dynamics, problem_.getDynamics(), 0, k, -1});
+    if (problem_.numStates() > 0) slots_.push_back({SlotKind::Dynamics, dynamics_, 0, k, -1});
     for (size_t c = 0; c < path.size(); ++c)
       if (layout_.pathRow(static_cast<int>(c), k) >= 0)
         slots_.push_back({SlotKind::Path, path[c].function.get(), static_cast<int>(c), k,
                           layout_.pathRow(static_cast<int>(c), k)});
     for (size_t c = 0; c < costs.size(); ++c) {
-      Slot slot{SlotKind::Cost, costs[c].integrand.get(), static_cast<int>(c), k, -1};
+      Slot slot{SlotKind::Cost, costFunctions_[c], static_cast<int>(c), k, -1};
       slot.costScale = costs[c].weight * quadrature_[k];
       slots_.push_back(slot);
     }
@@ -157,7 +176,7 @@ void Transcription::buildJacobian() {
   // Dynamics Jacobian entries grouped by output row (state j).
   std::vector<std::vector<int>> entriesOfState(problem_.numStates());
   if (problem_.numStates() > 0) {
-    const SparsityPattern& pattern = problem_.getDynamics()->getJacobianPattern();
+    const SparsityPattern& pattern = dynamics_->getJacobianPattern();
     for (size_t n = 0; n < pattern.size(); ++n)
       entriesOfState[pattern[n].row].push_back(static_cast<int>(n));
   }
@@ -400,6 +419,17 @@ std::unique_ptr<Transcription> createTranscription(const OcpProblem& problem,
                                                    const TranscriptionOptions& options) {
   if (options.scheme == Scheme::Trapezoidal) return std::make_unique<Trapezoidal>(problem, options);
   return std::make_unique<HermiteSimpson>(problem, options);
+}
+
+std::vector<double> Transcription::calcGridTimes(const double* x) const {
+  if (!problem_.hasFreeFinalTime()) return times_;
+  const double t0 = problem_.getInitialTime();
+  const double tf =
+      x[layout_.variable(VariableKind::Parameter, 0, problem_.getFinalTimeParameter())];
+  const double stretch = (tf - t0) / (problem_.getFinalTime() - t0);
+  std::vector<double> times(times_.size());
+  for (size_t k = 0; k < times.size(); ++k) times[k] = t0 + (times_[k] - t0) * stretch;
+  return times;
 }
 
 }  // namespace musco

@@ -58,7 +58,11 @@ class Transcription {
   const Mesh& getMesh() const { return mesh_; }
   const NlpLayout& getLayout() const { return layout_; }
   Scheme getScheme() const { return scheme_; }
+  /// The grid times of the problem's (guess) window; with a free final time the solution's are
+  /// calcGridTimes(x).
   const std::vector<double>& gridTimes() const { return times_; }
+  /// t_k at an NLP point: gridTimes() stretched to the final time in x when it is free.
+  std::vector<double> calcGridTimes(const double* x) const;
   /// Q_k of every grid point.
   const std::vector<double>& quadratureWeights() const { return quadrature_; }
   int numVariables() const { return layout_.numVariables(); }
@@ -124,6 +128,9 @@ class Transcription {
   void buildHessian();
 
   const OcpProblem& problem_;
+  const OcpFunction* dynamics_ = nullptr;          // the problem's, or its time-scaled form
+  std::vector<const OcpFunction*> costFunctions_;  // likewise, per cost
+  std::vector<std::shared_ptr<const OcpFunction>> owned_;
   Scheme scheme_;
   Mesh mesh_;
   SchemeDefinition definition_;

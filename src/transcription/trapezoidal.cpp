@@ -9,11 +9,14 @@ TranscriptionOptions trapezoidalOptions(TranscriptionOptions options) {
 }
 }  // namespace
 
-SchemeDefinition Trapezoidal::definition(double h) {
+SchemeDefinition Trapezoidal::definition(double h, bool parameters) {
   SchemeDefinition scheme;
   scheme.pointsPerInterval = 1;
   scheme.stencils.push_back(
       stencil("trapezoidal defect", VariableKind::State, {-1.0, 1.0}, {-0.5 * h, -0.5 * h}));
+  if (parameters)
+    scheme.stencils.push_back(
+        stencil("parameter continuity", VariableKind::Parameter, {-1.0, 1.0}, {}));
   scheme.quadrature = {0.5 * h, 0.5 * h};
   return scheme;
 }
@@ -22,6 +25,7 @@ Trapezoidal::Trapezoidal(const OcpProblem& problem, const TranscriptionOptions& 
     : Transcription(problem, trapezoidalOptions(options),
                     definition(Mesh::create(trapezoidalOptions(options), problem.getInitialTime(),
                                             problem.getFinalTime())
-                                   .intervalLength())) {}
+                                   .intervalLength(),
+                               problem.numParameters() > 0)) {}
 
 }  // namespace musco

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "ocp/function_check.hpp"
+#include "ocp/time_scaled_function.hpp"
 #include "test_problems.hpp"
 
 namespace musco::testing {
@@ -22,6 +23,13 @@ std::vector<std::shared_ptr<const OcpFunction>> registry() {
       std::vector<double>{1, 2, 3}));
   all.push_back(std::make_shared<SumOfSquares>(
       "sum of squares", 4, std::vector<SquaredTerm>{{0, 1.0, 0.5}, {3, 0.01, -2.0}}));
+  all.push_back(std::make_shared<BrachistochroneDynamics>());
+  all.push_back(std::make_shared<FinalTimeGoal>(3));
+  // A free final time's scaling, around a nonlinear function (t_f in column 4).
+  all.push_back(std::make_shared<TimeScaledFunction>(std::make_shared<BrachistochroneDynamics>(), 4,
+                                                     0.2, 1.1));
+  all.push_back(
+      std::make_shared<TimeScaledFunction>(std::make_shared<FinalTimeGoal>(5), 4, 0.0, 2.0));
   return all;
 }
 
@@ -45,7 +53,8 @@ TEST(FunctionRegistry, EveryFunctionHasExactDerivativesAndDeclaresItsSparsity) {
   std::mt19937 rng(42);
   for (const auto& f : registry()) expectGood(*f, rng);
   for (const OcpProblem& p :
-       {doubleIntegrator(), linkedDoubleIntegrator(), implicitFirstOrder(true), nonlinearProblem()})
+       {doubleIntegrator(), linkedDoubleIntegrator(), implicitFirstOrder(true), nonlinearProblem(),
+        brachistochrone(), slidingMassMinimumTime()})
     for (const OcpFunction* f : p.functions()) expectGood(*f, rng);
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 
+#include "ocp/goals/final_time_goal.hpp"
 #include "ocp/linear_function.hpp"
 #include "ocp/ocp_problem.hpp"
 #include "ocp/sum_of_squares.hpp"
@@ -86,6 +87,68 @@ inline OcpProblem nonlinearProblem() {
             0.5);
   p.addCost(std::make_shared<NonlinearCost>(), 2.0);
   p.addEndpointConstraint(std::make_shared<NonlinearEndpoint>(), {-1.0, 0.0}, {1.0, 0.0});
+  return p;
+}
+
+// The brachistochrone (Moco's testMocoAnalytic form): a bead sliding without friction under
+// gravity g, states x, y (down), v; control θ (the direction of motion below the horizontal):
+//   ẋ = v cos θ,  ẏ = v sin θ,  v̇ = g sin θ.      z = [x, y, v | θ | t_f]
+class BrachistochroneDynamics : public OcpFunction {
+ public:
+  static constexpr double g = 9.81;
+  BrachistochroneDynamics() : OcpFunction("brachistochrone", 5, 3) {
+    setSparsity({{0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}, {{3, 2}, {3, 3}});
+  }
+  bool dependsOnTime() const override { return false; }
+  void calc(const PointContext&, const double* z, double* f) const override {
+    f[0] = z[2] * std::cos(z[3]);
+    f[1] = z[2] * std::sin(z[3]);
+    f[2] = g * std::sin(z[3]);
+  }
+  void calcJacobian(const PointContext&, const double* z, double* j) const override {
+    const double c = std::cos(z[3]), s = std::sin(z[3]);
+    j[0] = c;
+    j[1] = -z[2] * s;
+    j[2] = s;
+    j[3] = z[2] * c;
+    j[4] = g * c;
+  }
+  void calcHessian(const PointContext&, const double* z, const double* w,
+                   double* h) const override {
+    const double c = std::cos(z[3]), s = std::sin(z[3]);
+    h[0] = -w[0] * s + w[1] * c;                               // (θ, v)
+    h[1] = -w[0] * z[2] * c - w[1] * z[2] * s - w[2] * g * s;  // (θ, θ)
+  }
+};
+
+// Minimum time to x(t_f) = 1 with y(t_f) free, from rest at the origin: the cycloid
+// x = r(φ − sin φ), y = r(1 − cos φ), φ = √(g/r)·t, arriving horizontally at φ = π, so r = 1/π,
+// t_f = π √(r/g) = √(π/g) = 0.565915 s, and the path turns from vertical to horizontal at a
+// constant rate: θ(t) = π/2 − (π/2)·t/t_f.
+inline double brachistochroneTime() { return std::sqrt(M_PI / BrachistochroneDynamics::g); }
+inline OcpProblem brachistochrone() {
+  OcpProblem p(0.0, 1.0);  // t_f guess 1 s
+  p.addState({"x", {0, 2}, Bounds::fixed(0), Bounds::fixed(1), 0.5});
+  p.addState({"y", {-1, 2}, Bounds::fixed(0), {}, 0.3});
+  p.addState({"v", {-10, 10}, Bounds::fixed(0), {}, 1.0});
+  p.addControl({"theta", {-M_PI, M_PI}, {}, {}, 0.0});
+  p.setFreeFinalTime({0.1, 5.0});
+  p.setDynamics(std::make_shared<BrachistochroneDynamics>());
+  p.addCost(std::make_shared<FinalTimeGoal>(5));
+  return p;
+}
+
+// A unit mass moved by a force |F| ≤ 1 from rest at 0 to rest at d in minimum time: bang-bang,
+// F = +1 for t < t_f/2 and −1 after, t_f = 2√d.        z = [x, v | F | t_f]
+inline OcpProblem slidingMassMinimumTime(double distance = 1.0) {
+  OcpProblem p(0.0, 1.5);  // t_f guess 1.5 s
+  p.addState({"x", {-5, 5}, Bounds::fixed(0), Bounds::fixed(distance), 0.5});
+  p.addState({"v", {-5, 5}, Bounds::fixed(0), Bounds::fixed(0), 0.5});
+  p.addControl({"F", {-1, 1}, {}, {}, 0.0});
+  p.setFreeFinalTime({0.1, 10.0});
+  p.setDynamics(std::make_shared<LinearFunction>(
+      "sliding mass", 4, 2, std::vector<LinearTerm>{{0, 1, 1.0}, {1, 2, 1.0}}));
+  p.addCost(std::make_shared<FinalTimeGoal>(4));
   return p;
 }
 
