@@ -59,6 +59,14 @@ void ForwardDynamics::setState(double t, const Eigen::Ref<const Eigen::VectorXd>
   for (int j = 0; j < nI; ++j) couplingI_.col(j) = coupling_.col(independent_[j]);
 }
 
+void ForwardDynamics::calcReducedInverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& udotI,
+                                                 Eigen::Ref<Eigen::VectorXd> out) {
+  MUSCO_ASSERT(udotI.size() == numIndependent() && out.size() == numIndependent());
+  udot_ = bias_ + couplingI_ * udotI;
+  tau_ = model_.calcInverseDynamics(ws_, t_, q_, u_, udot_, loads_);
+  out = couplingI_.transpose() * tau_;
+}
+
 Eigen::VectorXd ForwardDynamics::projectToIndependent(const Eigen::VectorXd& tau) const {
   return couplingI_.transpose() * tau;
 }

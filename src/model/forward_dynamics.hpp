@@ -58,6 +58,11 @@ class ForwardDynamics {
   /// inverse dynamics).
   void calcAccelerations(const Eigen::Ref<const Eigen::VectorXd>& appliedForces,
                          Eigen::Ref<Eigen::VectorXd> udotI);
+  /// C_Iᵀ τ_ID(q, u, C_I u̇_I + ċ) = M_r u̇_I + C_Iᵀ τ_ID(q, u, ċ): the projected generalized force
+  /// the accelerations u̇_I need at the state last set (the implicit-dynamics residual's left
+  /// side). One inverse dynamics; exact.
+  void calcReducedInverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& udotI,
+                                  Eigen::Ref<Eigen::VectorXd> out);
   /// M_r at the q of the last calcAccelerations.
   const Eigen::MatrixXd& reducedMass() const { return massReduced_; }
   /// M_r⁻¹ b at the q of the last calcAccelerations (∂u̇_I/∂Q_I applied to b).

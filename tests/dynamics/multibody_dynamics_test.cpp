@@ -11,9 +11,11 @@
 
 #include "../model/simbody_test_models.hpp"
 #include "dynamics/multibody_explicit_dynamics.hpp"
+#include "dynamics/multibody_implicit_residual.hpp"
 #include "model/simbody_model.hpp"
 #include "nlp/ipopt_solver.hpp"
 #include "ocp/function_check.hpp"
+#include "ocp/linear_function.hpp"
 #include "ocp/ocp_problem.hpp"
 #include "ocp/sum_of_squares.hpp"
 #include "transcription/transcription.hpp"
@@ -276,6 +278,93 @@ TEST(MultibodyDynamics, DoublePendulumReachesItsTargetAndHermiteSimpsonConverges
   // The observed order of the forward-integration miss (measured 20 → 40: trapezoidal 2.09,
   // Hermite–Simpson 4.19).
   EXPECT_GT(order[1], order[0] + 1.5);
+}
+
+// ---- Implicit mode ----------------------------------------------------------------------------
+
+// z = [q0, q1, u0, u1 | x0, x1 | υ0, υ1]
+std::shared_ptr<MultibodyImplicitResidual> twoLinkResidual(const SimbodyModel& model) {
+  return std::make_shared<MultibodyImplicitResidual>(
+      model, std::vector<int>{0, 1}, Eigen::VectorXd::Zero(2), 8, MultibodyColumns{{0, 1}, {2, 3}},
+      std::vector<int>{6, 7}, std::vector<CoordinateActuation>{{0, kForce, 4}, {1, kForce, 5}});
+}
+
+TEST(MultibodyDynamics, TwoLinkResidualMatchesTheClosedForm) {
+  const test::TwoLink arm;
+  const SimbodyModel model(arm.spec(false));
+  const auto f = twoLinkResidual(model);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-1.5, 1.5);
+  double worst = 0, worstJacobian = 0, worstHessian = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> z(8), w(2);
+    for (double& v : z) v = d(rng);
+    for (double& v : w) v = d(rng);
+    std::vector<double> r(2);
+    f->calc({0, 0.0, false}, z.data(), r.data());
+    const Eigen::Vector2d expected = arm.inverseDynamics({z[0], z[1]}, {z[2], z[3]}, {z[6], z[7]}) -
+                                     kForce * Eigen::Vector2d(z[4], z[5]);
+    worst = std::max({worst, std::abs(r[0] - expected[0]), std::abs(r[1] - expected[1])});
+    const FunctionCheck c = checkFunction(*f, {0, 0.0, false}, z, w, 1e-5, 1e-6);
+    const FunctionCheck h = checkFunction(*f, {0, 0.0, false}, z, w, 1e-3, 1e-6);
+    EXPECT_EQ(c.undeclaredJacobian, 0) << c.describe();
+    EXPECT_EQ(c.undeclaredHessian, 0) << c.describe();
+    worstJacobian = std::max(worstJacobian, c.jacobianError);
+    worstHessian = std::max(worstHessian, h.hessianError);
+  }
+  std::printf(
+      "two-link Simbody residual vs closed form: worst |Δ| %.2e N·m; Jacobian vs "
+      "independent central differences %.2e, Hessian %.2e (relative)\n",
+      worst, worstJacobian, worstHessian);
+  // Measured: 7.1e-15, 2.1e-9, 4.4e-6.
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_LT(worstJacobian, 1e-8);
+  EXPECT_LT(worstHessian, 2e-5);
+}
+
+/// The double pendulum problem in implicit form: u̇ = υ (algebraic, |υ| ≤ 1000 rad/s²) and the
+/// residual at every grid point.
+OcpProblem implicitDoublePendulumReach(const SimbodyModel& model) {
+  OcpProblem p(0.0, 1.0);
+  const std::vector<double> target = {M_PI / 2, -M_PI / 4};
+  for (int i = 0; i < 2; ++i)
+    p.addState({"q" + std::to_string(i), {-10, 10}, Bounds::fixed(0), Bounds::fixed(target[i]), 0});
+  for (int i = 0; i < 2; ++i)
+    p.addState({"u" + std::to_string(i), {-50, 50}, Bounds::fixed(0), Bounds::fixed(0), 0});
+  for (int i = 0; i < 2; ++i) p.addControl({"x" + std::to_string(i), {-10, 10}, {}, {}, 0});
+  for (int i = 0; i < 2; ++i)
+    p.addAlgebraic({"udot" + std::to_string(i), {-1000, 1000}, {}, {}, 0});
+  p.setDynamics(std::make_shared<LinearFunction>(
+      "q' = u, u' = udot", 8, 4,
+      std::vector<LinearTerm>{{0, 2, 1.0}, {1, 3, 1.0}, {2, 6, 1.0}, {3, 7, 1.0}}));
+  p.addPathConstraint(twoLinkResidual(model), /*atMidpoints=*/true);
+  p.addCost(std::make_shared<SumOfSquares>("effort", 8,
+                                           std::vector<SquaredTerm>{{4, 1.0, 0.0}, {5, 1.0, 0.0}}));
+  return p;
+}
+
+TEST(MultibodyDynamics, ExplicitAndImplicitModesAgree) {
+  const test::TwoLink arm;
+  const SimbodyModel model(arm.spec(false));
+  const OcpProblem explicitProblem = doublePendulumReach(twoLinkDynamics(model));
+  const OcpProblem implicitProblem = implicitDoublePendulumReach(model);
+  for (Scheme scheme : {Scheme::Trapezoidal, Scheme::HermiteSimpson}) {
+    const Solved e = solve(explicitProblem, scheme, 20, "exact");
+    const Solved i = solve(implicitProblem, scheme, 20, "exact");
+    ASSERT_TRUE(e.result.success) << e.result.statusText;
+    ASSERT_TRUE(i.result.success) << i.result.statusText;
+    const double rms =
+        std::sqrt((e.Z.leftCols(4) - i.Z.leftCols(4)).squaredNorm() / (e.Z.rows() * 4.0));
+    const double controls = (e.Z.middleCols(4, 2) - i.Z.middleCols(4, 2)).cwiseAbs().maxCoeff();
+    std::printf(
+        "double pendulum %-16s 20 intervals: explicit vs implicit state RMS %.2e, max "
+        "|Δ control| %.2e; objectives %.8f / %.8f; iterations %d / %d\n",
+        toString(scheme), rms, controls, e.result.objective, i.result.objective,
+        e.result.iterations, i.result.iterations);
+    // Issue #12: < 1e-3. Measured 1.1e-8 (trapezoidal), 1.7e-9 (Hermite–Simpson): both modes
+    // enforce the same equations at the grid points.
+    EXPECT_LT(rms, 1e-6);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+#include "dynamics/multibody_evaluator.hpp"
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+
+namespace musco {
+
+MultibodyEvaluator::MultibodyEvaluator(const SimbodyModel& model, std::vector<int> independent,
+                                       const Eigen::VectorXd& lockedValues, int numInputs,
+                                       MultibodyColumns columns,
+                                       std::vector<CoordinateActuation> actuators,
+                                       const AppliedLoads* loads)
+    : model_(model),
+      columns_(std::move(columns)),
+      actuators_(std::move(actuators)),
+      n_(static_cast<int>(independent.size())) {
+  if (static_cast<int>(columns_.q.size()) != n_ || static_cast<int>(columns_.u.size()) != n_)
+    throw Error(
+        fmt::format("multibody dynamics: {} independent coordinates but {} q and {} u "
+                    "columns",
+                    n_, columns_.q.size(), columns_.u.size()));
+  for (const CoordinateActuation& a : actuators_)
+    if (a.column < 0 || a.column >= numInputs || a.coordinate < 0 ||
+        a.coordinate >= model.numCoordinates())
+      throw Error("multibody dynamics: an actuator's column or coordinate is out of range");
+  fd_ = std::make_unique<ForwardDynamics>(model, loads, std::move(independent), lockedValues);
+  q_.resize(n_);
+  u_.resize(n_);
+  Q_.resize(n_);
+  direction_.resize(n_);
+  unit_ = Eigen::VectorXd::Zero(model.numCoordinates());
+}
+
+const std::string& MultibodyEvaluator::coordinateName(int j) const {
+  return model_.spec().coordinates[fd_->independentCoordinates()[j]].name;
+}
+
+void MultibodyEvaluator::setState(double t, const double* z) {
+  for (int i = 0; i < n_; ++i) {
+    q_[i] = z[columns_.q[i]];
+    u_[i] = z[columns_.u[i]];
+  }
+  fd_->setState(t, q_, u_);
+}
+
+const Eigen::VectorXd& MultibodyEvaluator::calcAppliedForces(const double* z) {
+  Q_.setZero();
+  for (size_t a = 0; a < actuators_.size(); ++a)
+    Q_ += z[actuators_[a].column] * calcActuatorDirection(static_cast<int>(a));
+  return Q_;
+}
+
+const Eigen::VectorXd& MultibodyEvaluator::calcActuatorDirection(int a) {
+  unit_.setZero();
+  unit_[actuators_[a].coordinate] = actuators_[a].optimalForce;
+  direction_ = fd_->projectToIndependent(unit_);
+  return direction_;
+}
+
+}  // namespace musco

@@ -1,0 +1,58 @@
+#pragma once
+// The state of a Simbody model at one grid point's variables z, shared by the multibody OCP
+// functions (explicit dynamics, implicit residual): where q_I, u_I and the CoordinateActuator
+// controls sit in z, and the applied generalized forces they produce,
+//   Q(q, x) = Σ_a x_a F_a C_I(q)ᵀ e_{c(a)}                          (n_I)
+// with F_a the optimal force, C_I the coupling matrix (model/forward_dynamics.hpp). Not thread
+// safe: each owner serialises its calls.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "model/forward_dynamics.hpp"
+
+namespace musco {
+
+class AppliedLoads;
+
+struct CoordinateActuation {
+  int coordinate = -1;      ///< ModelSpec coordinate index
+  double optimalForce = 1;  ///< N·m or N per unit control
+  int column = -1;          ///< the control's column in z
+};
+
+struct MultibodyColumns {
+  std::vector<int> q, u;  ///< per independent coordinate, its value's and speed's column in z
+};
+
+class MultibodyEvaluator {
+ public:
+  /// Throws Error when the columns do not match the independent coordinates or an actuator's
+  /// column or coordinate is out of range (numInputs: the size of z).
+  MultibodyEvaluator(const SimbodyModel& model, std::vector<int> independent,
+                     const Eigen::VectorXd& lockedValues, int numInputs, MultibodyColumns columns,
+                     std::vector<CoordinateActuation> actuators, const AppliedLoads* loads);
+
+  int numIndependent() const { return n_; }
+  const MultibodyColumns& columns() const { return columns_; }
+  const std::vector<CoordinateActuation>& actuators() const { return actuators_; }
+  const std::string& coordinateName(int j) const;
+  ForwardDynamics& forwardDynamics() { return *fd_; }
+
+  /// Sets q_I, u_I from z.
+  void setState(double t, const double* z);
+  /// Q(q, x) at the state last set.
+  const Eigen::VectorXd& calcAppliedForces(const double* z);
+  /// F_a C_Iᵀ e_{c(a)} at the state last set (∂Q/∂x_a).
+  const Eigen::VectorXd& calcActuatorDirection(int a);
+
+ private:
+  const SimbodyModel& model_;
+  MultibodyColumns columns_;
+  std::vector<CoordinateActuation> actuators_;
+  int n_;
+  std::unique_ptr<ForwardDynamics> fd_;
+  Eigen::VectorXd q_, u_, Q_, unit_, direction_;
+};
+
+}  // namespace musco
