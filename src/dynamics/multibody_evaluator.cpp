@@ -10,7 +10,8 @@ MultibodyEvaluator::MultibodyEvaluator(const SimbodyModel& model, std::vector<in
                                        const Eigen::VectorXd& lockedValues, int numInputs,
                                        MultibodyColumns columns,
                                        std::vector<CoordinateActuation> actuators,
-                                       const AppliedLoads* loads)
+                                       const AppliedLoads* loads,
+                                       std::vector<PointOnLine> constraints)
     : model_(model),
       columns_(std::move(columns)),
       actuators_(std::move(actuators)),
@@ -30,6 +31,31 @@ MultibodyEvaluator::MultibodyEvaluator(const SimbodyModel& model, std::vector<in
   Q_.resize(n_);
   direction_.resize(n_);
   unit_ = Eigen::VectorXd::Zero(model.numCoordinates());
+  hasLoads_ = loads != nullptr;
+  constraints_ = std::move(constraints);
+  for (const PointOnLine& c : constraints_)
+    if (c.body < 1 || c.body >= model.numBodies())
+      throw Error("multibody dynamics: a constraint's body is out of range");
+  numConstraintRows_ = musco::numConstraintRows(constraints_);
+  phi_.resize(numConstraintRows_);
+  bias_.resize(numConstraintRows_);
+  G_.resize(numConstraintRows_, n_);
+}
+
+const Eigen::VectorXd& MultibodyEvaluator::calcConstraintErrors() {
+  musco::calcConstraintErrors(constraints_, fd_->kinematics(), phi_);
+  return phi_;
+}
+
+const Eigen::MatrixXd& MultibodyEvaluator::calcConstraintJacobian() {
+  musco::calcConstraintJacobian(constraints_, fd_->kinematics(), fd_->independentCoordinates(), G_);
+  return G_;
+}
+
+const Eigen::VectorXd& MultibodyEvaluator::calcConstraintBias() {
+  calcConstraintAccelerationBias(constraints_, fd_->kinematics(), fd_->dependentAccelerationBias(),
+                                 bias_);
+  return bias_;
 }
 
 const std::string& MultibodyEvaluator::coordinateName(int j) const {

@@ -3,12 +3,14 @@
 // functions (explicit dynamics, implicit residual): where q_I, u_I and the CoordinateActuator
 // controls sit in z, and the applied generalized forces they produce,
 //   Q(q, x) = Σ_a x_a F_a C_I(q)ᵀ e_{c(a)}                          (n_I)
-// with F_a the optimal force, C_I the coupling matrix (model/forward_dynamics.hpp). Not thread
-// safe: each owner serialises its calls.
+// with F_a the optimal force, C_I the coupling matrix (model/forward_dynamics.hpp), and the
+// model's holonomic constraints φ, G, Ġu (dynamics/point_on_line.hpp). Not thread safe: each
+// owner serialises its calls.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
 
+#include "dynamics/point_on_line.hpp"
 #include "model/forward_dynamics.hpp"
 
 namespace musco {
@@ -31,9 +33,12 @@ class MultibodyEvaluator {
   /// column or coordinate is out of range (numInputs: the size of z).
   MultibodyEvaluator(const SimbodyModel& model, std::vector<int> independent,
                      const Eigen::VectorXd& lockedValues, int numInputs, MultibodyColumns columns,
-                     std::vector<CoordinateActuation> actuators, const AppliedLoads* loads);
+                     std::vector<CoordinateActuation> actuators, const AppliedLoads* loads,
+                     std::vector<PointOnLine> constraints = {});
 
   int numIndependent() const { return n_; }
+  /// External loads make the functions depend on time.
+  bool dependsOnTime() const { return hasLoads_; }
   const MultibodyColumns& columns() const { return columns_; }
   const std::vector<CoordinateActuation>& actuators() const { return actuators_; }
   const std::string& coordinateName(int j) const;
@@ -46,13 +51,23 @@ class MultibodyEvaluator {
   /// F_a C_Iᵀ e_{c(a)} at the state last set (∂Q/∂x_a).
   const Eigen::VectorXd& calcActuatorDirection(int a);
 
+  int numConstraintRows() const { return numConstraintRows_; }
+  /// φ, G and Ġ u_I at the state last set.
+  const Eigen::VectorXd& calcConstraintErrors();
+  const Eigen::MatrixXd& calcConstraintJacobian();
+  const Eigen::VectorXd& calcConstraintBias();
+
  private:
   const SimbodyModel& model_;
   MultibodyColumns columns_;
   std::vector<CoordinateActuation> actuators_;
   int n_;
   std::unique_ptr<ForwardDynamics> fd_;
-  Eigen::VectorXd q_, u_, Q_, unit_, direction_;
+  Eigen::VectorXd q_, u_, Q_, unit_, direction_, phi_, bias_;
+  Eigen::MatrixXd G_;
+  std::vector<PointOnLine> constraints_;
+  int numConstraintRows_ = 0;
+  bool hasLoads_ = false;
 };
 
 }  // namespace musco

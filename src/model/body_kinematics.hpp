@@ -6,6 +6,8 @@
 //                          treated as independent
 //   frameJacobian(b)       (6 × n): rows 0–2 the angular velocity ω of B in G, rows 3–5 the
 //                          velocity of B's origin, per unit q̇_k (the same convention)
+//   stationAccelerationBias(b, s)  J̇u (3): the station's acceleration at u̇ = 0 (m/s²), so that
+//                          a = J u̇ + J̇u with u̇ the speeds' derivatives of every coordinate
 //   coordinateCoupling()   C (n × n): column k = coupling vector of coordinate k
 //                          (1 at k, s·f'(q_k) at a coupler-dependent coordinate, 0 otherwise);
 //                          moment arms are r = Cᵀ τ with τ the unit-tension generalized force.
@@ -28,6 +30,9 @@ class BodyKinematics {
   /// independent.
   virtual Eigen::Matrix3Xd stationJacobian(int body,
                                            const Eigen::Vector3d& stationInBody) const = 0;
+  /// J̇u of a station fixed in `body` at the current q, u (m/s²).
+  virtual Eigen::Vector3d stationAccelerationBias(int body,
+                                                  const Eigen::Vector3d& stationInBody) const = 0;
   /// (6 × numCoordinates): ω of the body (rows 0–2) and the velocity of its origin (rows 3–5)
   /// per unit q̇_k. Default from station Jacobians: with r_i = R e_i and D_i = J(e_i) − J(0) =
   /// [ω]× r_i, ω = ½ Σ_i r_i × D_i.

@@ -63,6 +63,11 @@ class ForwardDynamics {
   /// side). One inverse dynamics; exact.
   void calcReducedInverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& udotI,
                                   Eigen::Ref<Eigen::VectorXd> out);
+  /// ċ (size numCoordinates): the coupler dependents' accelerations at u̇_I = 0, at the state
+  /// last set; the full u̇ = C_I u̇_I + ċ.
+  const Eigen::VectorXd& dependentAccelerationBias() const { return bias_; }
+  /// C_I (numCoordinates × n_I) at the state last set.
+  const Eigen::MatrixXd& independentCoupling() const { return couplingI_; }
   /// M_r at the q of the last calcAccelerations.
   const Eigen::MatrixXd& reducedMass() const { return massReduced_; }
   /// M_r⁻¹ b at the q of the last calcAccelerations (∂u̇_I/∂Q_I applied to b).

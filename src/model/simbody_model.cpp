@@ -111,6 +111,11 @@ class SimbodyKinematics final : public BodyKinematics {
   Eigen::Matrix<double, 6, Eigen::Dynamic> frameJacobian(int body) const override {
     return cachedFrameJacobian(body);
   }
+  Eigen::Vector3d stationAccelerationBias(int body, const Eigen::Vector3d& s) const override {
+    const SimTK::Vec3 a = model_.matter.calcBiasForStationJacobian(
+        state_, model_.bodyMobod.at(body), SimTK::Vec3(s[0], s[1], s[2]));
+    return {a[0], a[1], a[2]};
+  }
   Eigen::MatrixXd coordinateCoupling() const override {
     const int n = numCoordinates();
     Eigen::VectorXd q(n);

@@ -67,6 +67,17 @@ int OcpProblem::offsetOf(VariableKind kind) const {
   return 0;
 }
 
+void OcpProblem::setMidpointCorrection(std::shared_ptr<const OcpFunction> function,
+                                       std::vector<int> states) {
+  if (!function || static_cast<int>(states.size()) != function->numOutputs())
+    throw Error("midpoint correction: one state per output expected");
+  for (int s : states)
+    if (s < 0 || s >= numStates())
+      throw Error(fmt::format("midpoint correction '{}': state {} does not exist",
+                              function->getName(), s));
+  correction_ = {std::move(function), std::move(states)};
+}
+
 void OcpProblem::setDynamics(std::shared_ptr<const OcpFunction> dynamics) {
   dynamics_ = std::move(dynamics);
 }
@@ -98,6 +109,7 @@ std::vector<const OcpFunction*> OcpProblem::functions() const {
   for (const auto& c : path_) all.push_back(c.function.get());
   for (const auto& c : costs_) all.push_back(c.integrand.get());
   for (const auto& c : endpoint_) all.push_back(c.function.get());
+  if (correction_.function) all.push_back(correction_.function.get());
   return all;
 }
 

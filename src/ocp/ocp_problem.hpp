@@ -34,6 +34,15 @@ struct CostTerm {
   double weight = 1.0;
 };
 
+/// The Hermite–Simpson velocity correction of kinematically constrained problems (theory guide:
+/// q̄_i = hermite_i(q, u) + G(q̄_i)ᵀ γ̄_i): at every interval midpoint, output j of `function`
+/// (evaluated at z̄_i) is added to the Hermite interpolation of state `states[j]`, i.e.
+/// subtracted from that state's Hermite defect row. Unused by trapezoidal transcriptions.
+struct MidpointCorrection {
+  std::shared_ptr<const OcpFunction> function;
+  std::vector<int> states;
+};
+
 struct EndpointConstraint {
   std::shared_ptr<const OcpFunction> function;  // V(z_0, z_N), inputs [z_0 | z_N]
   std::vector<double> lower, upper;
@@ -69,6 +78,11 @@ class OcpProblem {
                              std::vector<double> upper);
   void addEndpointConstraint(std::shared_ptr<const OcpFunction> v);
   void setGridTimes(std::vector<double> times) { gridTimes_ = std::move(times); }
+  /// See MidpointCorrection; `states.size()` must equal the function's outputs.
+  void setMidpointCorrection(std::shared_ptr<const OcpFunction> function, std::vector<int> states);
+  const MidpointCorrection* getMidpointCorrection() const {
+    return correction_.function ? &correction_ : nullptr;
+  }
 
   double getInitialTime() const { return t0_; }
   double getFinalTime() const { return tf_; }
@@ -112,6 +126,7 @@ class OcpProblem {
   std::vector<EndpointConstraint> endpoint_;
   std::vector<double> gridTimes_;
   int finalTimeParameter_ = -1;
+  MidpointCorrection correction_;
 };
 
 }  // namespace musco

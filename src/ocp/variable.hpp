@@ -30,6 +30,9 @@ struct VariableInfo {
   std::optional<Bounds> initial;  // at mesh point 0 instead of `bounds`
   std::optional<Bounds> final;    // at mesh point n instead of `bounds`
   double guess = 0.0;             // constant initial guess over the grid
+  /// Exists at Hermite–Simpson interval midpoints only (the velocity correction γ̄): fixed at 0
+  /// at mesh points (and everywhere in a trapezoidal transcription).
+  bool midpointOnly = false;
 };
 
 }  // namespace musco

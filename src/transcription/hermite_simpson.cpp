@@ -15,6 +15,7 @@ SchemeDefinition HermiteSimpson::definition(double h, bool interpolateMidpointCo
   scheme.pointsPerInterval = 2;
   scheme.stencils.push_back(
       stencil("hermite defect", VariableKind::State, {-0.5, 1.0, -0.5}, {-h / 8, 0.0, h / 8}));
+  scheme.stencils.back().takesMidpointCorrection = true;
   scheme.stencils.push_back(stencil("simpson defect", VariableKind::State, {-1.0, 0.0, 1.0},
                                     {-h / 6, -4 * h / 6, -h / 6}));
   if (interpolateMidpointControls)

@@ -7,6 +7,7 @@
 //   simpson_i(F)    = h/6 (F(η_{i−1}) + 4 F(η̄_i) + F(η_i))
 //   Hermite defect, every state j:  x̄_{j,i} − hermite_i(x_j, f_j) = 0
 //     stencil a = (−½, 1, −½),  b = (−h/8, 0, h/8)
+//     with a MidpointCorrection c (kinematic constraints): x̄_{j,i} − hermite_i − c_j(z̄_i) = 0
 //   Simpson defect, every state j:  x_{j,i} − x_{j,i−1} − simpson_i(f_j) = 0
 //     stencil a = (−1, 0, 1),   b = (−h/6, −4h/6, −h/6)
 //   optional (TranscriptionOptions::interpolateMidpointControls), every control j:

@@ -130,6 +130,15 @@ void Transcription::buildSlots() {
   for (size_t e = 0; e < endpoint.size(); ++e)
     slots_.push_back({SlotKind::Endpoint, endpoint[e].function.get(), static_cast<int>(e), -1,
                       layout_.endpointRow(static_cast<int>(e))});
+  if (const MidpointCorrection* correction = problem_.getMidpointCorrection()) {
+    int hermite = -1;
+    for (size_t s = 0; s < definition_.stencils.size(); ++s)
+      if (definition_.stencils[s].takesMidpointCorrection) hermite = static_cast<int>(s);
+    if (hermite >= 0)
+      for (int i = 1; i <= layout_.numIntervals(); ++i)
+        slots_.push_back({SlotKind::Correction, correction->function.get(), 0,
+                          layout_.gridOfInterval(i, 1), layout_.stencilRow(i, hermite)});
+  }
   for (Slot& slot : slots_) {
     const int nj = static_cast<int>(slot.function->getJacobianPattern().size());
     if (slot.kind == SlotKind::Cost) {
@@ -164,6 +173,16 @@ void Transcription::buildJacobian() {
       for (size_t n = 0; n < pattern.size(); ++n)
         gradientScatter_.push_back({slot.jacobianOffset + static_cast<int>(n),
                                     globalVariable(slot, pattern[n].col), slot.costScale});
+    }
+    if (slot.kind == SlotKind::Correction) {
+      const std::vector<int>& states = problem_.getMidpointCorrection()->states;
+      const SparsityPattern& pattern = slot.function->getJacobianPattern();
+      for (size_t n = 0; n < pattern.size(); ++n)
+        jacobianScatter_.push_back(
+            {slot.jacobianOffset + static_cast<int>(n),
+             entries(slot.row + states[pattern[n].row], globalVariable(slot, pattern[n].col)),
+             -1.0});
+      continue;
     }
     if (slot.kind != SlotKind::Path && slot.kind != SlotKind::Endpoint) continue;
     const SparsityPattern& pattern = slot.function->getJacobianPattern();
@@ -240,6 +259,10 @@ Transcription::Workspace Transcription::createWorkspace() const {
   ws.gradientSource.assign(gradientSourceSize_, 0.0);
   ws.hessianSource.assign(hessianSourceSize_, 0.0);
   ws.costValue.assign(1, 0.0);
+  if (const MidpointCorrection* c = problem_.getMidpointCorrection()) {
+    ws.correctionValues.assign(c->states.size(), 0.0);
+    ws.correctionWeights.assign(c->states.size(), 0.0);
+  }
   return ws;
 }
 
@@ -266,6 +289,7 @@ void Transcription::getVariableBounds(double* lower, double* upper) const {
         Bounds b = vars[j].bounds;
         if (k == 0 && vars[j].initial) b = *vars[j].initial;
         if (k == last && vars[j].final) b = *vars[j].final;
+        if (vars[j].midpointOnly && !layout_.isMidpoint(k)) b = Bounds::fixed(0.0);
         const int index = layout_.variable(static_cast<VariableKind>(kind), k, static_cast<int>(j));
         lower[index] = b.lower;
         upper[index] = b.upper;
@@ -366,6 +390,7 @@ void Transcription::calcConstraints(Workspace& ws, const double* x, double* g) c
         slot.function->calc(context(slot), pointOf(ws, slot, x), g + slot.row);
         break;
       case SlotKind::Cost:
+      case SlotKind::Correction:
         break;
     }
   }
@@ -373,6 +398,12 @@ void Transcription::calcConstraints(Workspace& ws, const double* x, double* g) c
   for (const LinearTerm& t : stencilVariableTerms_) g[t.row] += t.coefficient * x[t.source];
   for (const LinearTerm& t : stencilDynamicsTerms_)
     g[t.row] += t.coefficient * ws.dynamicsValues[t.source];
+  for (const Slot& slot : slots_) {
+    if (slot.kind != SlotKind::Correction) continue;
+    const std::vector<int>& states = problem_.getMidpointCorrection()->states;
+    slot.function->calc(context(slot), pointOf(ws, slot, x), ws.correctionValues.data());
+    for (size_t j = 0; j < states.size(); ++j) g[slot.row + states[j]] -= ws.correctionValues[j];
+  }
 }
 
 void Transcription::calcJacobian(Workspace& ws, const double* x, double* values) const {
@@ -407,6 +438,13 @@ void Transcription::calcHessian(Workspace& ws, const double* x, double objective
       case SlotKind::Cost: {
         const double weight = objectiveFactor * slot.costScale;
         slot.function->calcHessian(context(slot), z, &weight, out);
+        break;
+      }
+      case SlotKind::Correction: {
+        const std::vector<int>& states = problem_.getMidpointCorrection()->states;
+        for (size_t j = 0; j < states.size(); ++j)
+          ws.correctionWeights[j] = -lambda[slot.row + states[j]];
+        slot.function->calcHessian(context(slot), z, ws.correctionWeights.data(), out);
         break;
       }
     }

@@ -30,6 +30,9 @@ struct IntervalStencil {
   StencilInfo info;
   std::vector<double> variable;  // a_p, P + 1 entries
   std::vector<double> dynamics;  // b_p, P + 1 entries (empty: no dynamics term)
+  /// The Hermite interpolation rows that take the problem's MidpointCorrection (minus its value
+  /// at the interval's midpoint, local point 1).
+  bool takesMidpointCorrection = false;
 };
 
 IntervalStencil stencil(const std::string& name, VariableKind kind, std::vector<double> variable,
@@ -47,7 +50,7 @@ class Transcription {
   /// Per-thread evaluation buffers; create with createWorkspace().
   struct Workspace {
     std::vector<double> endpointZ, dynamicsValues, jacobianSource, costValue, gradientSource,
-        hessianSource, hessianWeights;
+        hessianSource, hessianWeights, correctionValues, correctionWeights;
   };
 
   virtual ~Transcription() = default;
@@ -101,13 +104,13 @@ class Transcription {
                 SchemeDefinition scheme);
 
  private:
-  enum class SlotKind { Dynamics, Path, Cost, Endpoint };
+  enum class SlotKind { Dynamics, Path, Cost, Endpoint, Correction };
   struct Slot {  // one function evaluated at one grid point (or at the endpoints)
     SlotKind kind;
     const OcpFunction* function;
     int index;  // path / cost / endpoint number
     int grid;   // −1: endpoint
-    int row;    // first constraint row (path, endpoint)
+    int row;    // first constraint row (path, endpoint; correction: its interval's Hermite rows)
     int jacobianOffset = -1, hessianOffset = -1;
     double costScale = 0;  // w_c Q_k
   };

@@ -1,0 +1,49 @@
+#include "dynamics/point_on_line.hpp"
+
+namespace musco {
+
+int numConstraintRows(const std::vector<PointOnLine>& constraints) {
+  int rows = 0;
+  for (const PointOnLine& c : constraints) rows += static_cast<int>(c.normals.cols());
+  return rows;
+}
+
+void calcConstraintErrors(const std::vector<PointOnLine>& constraints, const BodyKinematics& k,
+                          Eigen::Ref<Eigen::VectorXd> phi) {
+  int row = 0;
+  for (const PointOnLine& c : constraints) {
+    const Eigen::Vector3d p = k.poseInGround(c.body) * c.station;
+    const int m = static_cast<int>(c.normals.cols());
+    phi.segment(row, m) = c.normals.transpose() * (p - c.point);
+    row += m;
+  }
+}
+
+void calcConstraintAccelerationBias(const std::vector<PointOnLine>& constraints,
+                                    const BodyKinematics& k, const Eigen::VectorXd& dependentBias,
+                                    Eigen::Ref<Eigen::VectorXd> bias) {
+  int row = 0;
+  for (const PointOnLine& c : constraints) {
+    const Eigen::Vector3d a = k.stationJacobian(c.body, c.station) * dependentBias +
+                              k.stationAccelerationBias(c.body, c.station);
+    const int m = static_cast<int>(c.normals.cols());
+    bias.segment(row, m) = c.normals.transpose() * a;
+    row += m;
+  }
+}
+
+void calcConstraintJacobian(const std::vector<PointOnLine>& constraints, const BodyKinematics& k,
+                            const std::vector<int>& independent, Eigen::Ref<Eigen::MatrixXd> G) {
+  const Eigen::MatrixXd C = k.coordinateCoupling();
+  int row = 0;
+  for (const PointOnLine& c : constraints) {
+    const Eigen::Matrix3Xd J = k.stationJacobian(c.body, c.station);
+    const int m = static_cast<int>(c.normals.cols());
+    for (size_t j = 0; j < independent.size(); ++j)
+      G.block(row, static_cast<Eigen::Index>(j), m, 1) =
+          c.normals.transpose() * (J * C.col(independent[j]));
+    row += m;
+  }
+}
+
+}  // namespace musco

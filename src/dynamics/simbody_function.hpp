@@ -1,0 +1,78 @@
+#pragma once
+// The common shape of the multibody OCP functions other than the explicit dynamics: y(z) with a
+// dense Jacobian over the columns it reads, split into
+//   differenced columns D (q, and u where y is not affine in it): ∂y/∂z_D by central
+//     differences through Simbody (dynamics/finite_differences.hpp);
+//   linear columns L (accelerations, multipliers, velocity corrections, controls): y is affine
+//     in z_L jointly, ∂y/∂z_L supplied exactly by the derived class at z;
+// and a Hessian over the pairs of D ∪ L that can be nonzero (L–L pairs vanish, and the derived
+// class may exclude more), by second-order central differences of wᵀy. Jacobian values in
+// pattern order: row r, then D (in order), then L (in order). One MultibodyEvaluator behind a
+// mutex: calls are serialised.
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "dynamics/multibody_evaluator.hpp"
+#include "ocp/ocp_function.hpp"
+
+namespace musco {
+
+class SimbodyFunction : public OcpFunction {
+ public:
+  bool dependsOnTime() const override { return dependsOnTime_; }
+  void calc(const PointContext& ctx, const double* z, double* values) const override;
+  void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;
+  void calcHessian(const PointContext& ctx, const double* z, const double* weights,
+                   double* hessian) const override;
+
+ protected:
+  /// `vanishes(a, b)`: true for a pair (beyond L–L) whose second derivative is exactly 0.
+  SimbodyFunction(std::string name, int numInputs, int numOutputs, bool dependsOnTime,
+                  MultibodyEvaluator evaluator, std::vector<int> differenced,
+                  std::vector<int> linear);
+  /// Call once from the derived constructor (after its members are set).
+  template <typename Vanishes>
+  void declareSparsity(Vanishes&& vanishes);
+
+  /// y at z (the lock is held; set the evaluator's state from z first).
+  virtual void evaluate(double t, const double* z, Eigen::VectorXd& y) const = 0;
+  /// ∂y/∂z_L (numOutputs × |L|) at z (the lock is held).
+  virtual void evaluateLinearColumns(double t, const double* z, Eigen::MatrixXd& out) const = 0;
+
+  MultibodyEvaluator& evaluator() const { return evaluator_; }
+  const std::vector<int>& linearColumns() const { return linear_; }
+
+ private:
+  bool dependsOnTime_;
+  std::vector<int> differenced_, linear_;
+  std::vector<std::pair<int, int>> hessianPairs_;
+  mutable std::mutex mutex_;
+  mutable MultibodyEvaluator evaluator_;
+  mutable Eigen::VectorXd y_, plus_, minus_;
+  mutable Eigen::MatrixXd differencedBlock_, linearBlock_;
+  mutable std::vector<double> z_;
+};
+
+template <typename Vanishes>
+void SimbodyFunction::declareSparsity(Vanishes&& vanishes) {
+  std::vector<int> dense = differenced_;
+  dense.insert(dense.end(), linear_.begin(), linear_.end());
+  SparsityPattern jacobian;
+  for (int r = 0; r < numOutputs(); ++r)
+    for (int c : dense) jacobian.push_back({r, c});
+  auto isLinear = [&](int c) {
+    for (int l : linear_)
+      if (l == c) return true;
+    return false;
+  };
+  SparsityPattern hessian;
+  for (const SparsityEntry& e : denseLowerTriangle(dense)) {
+    if ((isLinear(e.row) && isLinear(e.col)) || vanishes(e.row, e.col)) continue;
+    hessian.push_back(e);
+    hessianPairs_.push_back({e.row, e.col});
+  }
+  setSparsity(std::move(jacobian), std::move(hessian));
+}
+
+}  // namespace musco
