@@ -23,6 +23,12 @@ void addAllowExtraColumnsFlag(CLI::App* cmd, CoordinatesOptions& o) {
                 "Ignore table columns that match no coordinate (default: an error)");
 }
 
+void addFunctionBasedPathsOption(CLI::App* cmd, std::string& file) {
+  cmd->add_option("--function-based-paths", file,
+                  "FunctionBasedPathSet (.xml, Moco's polynomial paths) replacing the paths of "
+                  "the muscles it names, as ModOpReplacePathsWithFunctionBasedPaths");
+}
+
 void checkFilterOption(const CoordinatesOptions& o) {
   if (o.filter <= 0 && o.filter != -1.0)
     throw InputError(fmt::format(

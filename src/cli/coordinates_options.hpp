@@ -26,6 +26,11 @@ void addFilterOption(CLI::App* cmd, CoordinatesOptions& o, const std::string& he
 /// --allow-extra-columns.
 void addAllowExtraColumnsFlag(CLI::App* cmd, CoordinatesOptions& o);
 
+/// --function-based-paths FILE: a FunctionBasedPathSet (.xml) replacing the paths of the
+/// muscles it names (io/function_based_paths.hpp), for every command that builds a model's
+/// muscles (geometry, static-optimization, inverse, verify).
+void addFunctionBasedPathsOption(CLI::App* cmd, std::string& file);
+
 /// InputError unless --filter is a cut-off > 0 Hz or -1.
 void checkFilterOption(const CoordinatesOptions& o);
 

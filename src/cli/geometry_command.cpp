@@ -1,8 +1,10 @@
 // `musco geometry`: muscle-tendon lengths (and optionally moment arms) of every muscle of a
 // model at the frames of a coordinates table, as OpenSim's GeometryPath computes them
 // (opensim-algorithms.md §1–§3). Coordinates are taken as read (unless --filter), coupler
-// dependents computed from their couplers. Moment arms are −∂lMT/∂q by default (exact), or
-// OpenSim's computeMomentArm (the unit-tension generalized force) with
+// dependents computed from their couplers. --function-based-paths replaces muscle paths by
+// Moco's polynomials (io/function_based_paths.hpp); --weld welds joints at the default pose. Moment
+// arms are −∂lMT/∂q by default (exact), or OpenSim's computeMomentArm (the unit-tension generalized
+// force) with
 // --moment-arm-definition opensim; the two differ on wrapped paths (geometry_batch.hpp).
 #include <fmt/format.h>
 
@@ -14,10 +16,12 @@
 #include "cli/coordinates_options.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
+#include "io/function_based_paths.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "io/table_writer.hpp"
 #include "model/geometry_batch.hpp"
+#include "model/joint_welds.hpp"
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"
 
@@ -26,7 +30,8 @@ namespace {
 
 struct GeometryOptions {
   CoordinatesOptions input;
-  std::string output, momentArms, momentArmDefinition = "derivative";
+  std::string functionBasedPaths, output, momentArms, momentArmDefinition = "derivative";
+  std::vector<std::string> weld;
   bool quiet = false;
 };
 
@@ -40,7 +45,9 @@ int runGeometry(const GeometryOptions& o) {
                                              ? MomentArmDefinition::UnitTension
                                              : MomentArmDefinition::LengthDerivative;
   const auto start = std::chrono::steady_clock::now();
-  const ModelSpec spec = readOsim(o.input.model);
+  ModelSpec spec = readOsim(o.input.model);
+  if (!o.functionBasedPaths.empty()) applyFunctionBasedPathSet(o.functionBasedPaths, spec);
+  if (!o.weld.empty()) weldJoints(spec, o.weld);
   const SimbodyModel model(spec);
   const MuscleGeometry geometry(spec, definition);
   if (geometry.numMuscles() == 0)
@@ -113,10 +120,16 @@ void addGeometryCommand(CLI::App& app) {
       "Muscle-tendon lengths and moment arms (OpenSim GeometryPath, wrapping included) at the "
       "frames of a coordinates table");
   addModelAndKinematicsOptions(command, o->input);
+  addFunctionBasedPathsOption(command, o->functionBasedPaths);
   addFilterOption(command, o->input,
                   "Low-pass cut-off (Hz) applied to the whole coordinates table, as OpenSim "
                   "(padded rows kept); -1: none");
   addAllowExtraColumnsFlag(command, o->input);
+  command
+      ->add_option("--weld", o->weld,
+                   "Joints to replace by welds at the default pose (comma separated), e.g. "
+                   "joints the kinematics have no columns for")
+      ->delimiter(',');
   command->add_option("--output", o->output, "Lengths table (.sto): /forceset/<muscle>|length")
       ->required();
   command->add_option("--moment-arms", o->momentArms,

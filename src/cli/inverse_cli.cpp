@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/coordinates_options.hpp"
 #include "common/error.hpp"
 
 namespace musco::cli {
@@ -12,6 +13,7 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
   cmd->add_option("--kinematics", in.kinematics, "Coordinates table (.mot/.sto)")->required();
   cmd->add_option("--external-loads", in.externalLoads, "ExternalLoads file (.xml)");
   cmd->add_option("--actuators", in.actuators, "OpenSim ForceSet file (.xml) of extra actuators");
+  addFunctionBasedPathsOption(cmd, in.functionBasedPaths);
   cmd->add_option("--t0", in.t0, "Start time (s; default: the first time of the kinematics)");
   cmd->add_option("--t1", in.t1, "End time (s; default: the last time of the kinematics)");
   cmd->add_option("--mesh-interval", in.meshInterval, "Mesh interval (s)")->default_val(0.02);

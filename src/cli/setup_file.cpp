@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Keys whose values are file or folder paths: resolved against the setup file's folder.
-const std::set<std::string> kPathKeys = {"model",  "kinematics", "external-loads", "output",
+const std::set<std::string> kPathKeys = {"model", "function-based-paths",  "kinematics", "external-loads", "output",
                                          "outputs", "actuators", "solution",       "plots",
                                          "emg",     "initial-guess-file"};
 

@@ -12,12 +12,14 @@
 #include <optional>
 
 #include "cli/command_registry.hpp"
+#include "cli/coordinates_options.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "inverse/so_kinematics.hpp"
 #include "inverse/static_optimization.hpp"
 #include "io/external_loads.hpp"
 #include "io/model_edits.hpp"
+#include "io/function_based_paths.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "io/table_writer.hpp"
@@ -30,8 +32,8 @@ namespace musco::cli {
 namespace {
 
 struct SoOptions {
-  std::string model, kinematics, externalLoads, actuators, outputPrefix, physiology = "on",
-                                                                         solver = "exact";
+  std::string model, functionBasedPaths, kinematics, externalLoads, actuators, outputPrefix,
+      physiology = "on", solver = "exact";
   std::vector<std::string> weld;
   double filter = -1.0, exponent = 2.0, convergenceTolerance = 1e-4;
   std::optional<double> t0, t1, reserves, reserveBound;
@@ -63,6 +65,7 @@ int runStaticOptimization(const SoOptions& o) {
   const auto start = std::chrono::steady_clock::now();
 
   ModelSpec spec = readOsim(o.model);
+  if (!o.functionBasedPaths.empty()) applyFunctionBasedPathSet(o.functionBasedPaths, spec);
   // Actuators before welds: the weld then drops (with a warning) a file's reserves on the
   // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuators(spec, o.actuators);
@@ -155,6 +158,7 @@ void addStaticOptimizationCommand(CLI::App& app) {
       "static-optimization",
       "OpenSim Static Optimization: per-frame muscle activations minimising Σ|a|^p");
   c->add_option("--model", o->model, "OpenSim model (.osim)")->required();
+  addFunctionBasedPathsOption(c, o->functionBasedPaths);
   c->add_option("--kinematics", o->kinematics, "Coordinates table (.mot/.sto)")->required();
   c->add_option("--external-loads", o->externalLoads, "ExternalLoads file (.xml)");
   c->add_option("--actuators", o->actuators,

@@ -14,6 +14,7 @@ enum class TendonChoice { Model, Rigid, Implicit };
 
 struct InverseOptions {
   std::string model, kinematics, externalLoads, actuators;
+  std::string functionBasedPaths;  ///< a FunctionBasedPathSet file replacing muscle paths
   std::optional<double> t0, t1;
   double meshInterval = 0.02;
   Scheme scheme = Scheme::HermiteSimpson;

@@ -13,6 +13,7 @@
 #include "inverse/static_optimization_guess.hpp"
 #include "io/external_loads.hpp"
 #include "io/model_edits.hpp"
+#include "io/function_based_paths.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "model/applied_loads.hpp"
@@ -92,6 +93,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   if (!(o.meshInterval > 0)) throw InputError("--mesh-interval must be positive");
 
   c->spec = readOsim(o.model);
+  if (!o.functionBasedPaths.empty()) applyFunctionBasedPathSet(o.functionBasedPaths, c->spec);
   // Actuators before welds: the weld then drops (with a warning) a file's reserves on the
   // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuators(c->spec, o.actuators);

@@ -78,6 +78,32 @@ struct GeometryPathSpec {
   std::vector<PathWrapSpec> wraps;
 };
 
+/// OpenSim's MultivariatePolynomialFunction (signal/multivariate_polynomial.hpp has the
+/// polynomial, its coefficient order and derivatives): C(dimension + order, order) coefficients.
+struct MultivariatePolynomialSpec {
+  int dimension = 0;
+  int order = 0;
+  std::vector<double> coefficients;
+};
+
+/// C(dimension + order, order), the coefficient count of a MultivariatePolynomialSpec.
+inline long long multivariatePolynomialSize(int dimension, int order) {
+  long long n = 1;  // Π_{i=1}^{p} (d + i) / i, exact in integers at every step
+  for (int i = 1; i <= order; ++i) n = n * (dimension + i) / i;
+  return n;
+}
+
+/// OpenSim 4.5's FunctionBasedPath with a MultivariatePolynomialFunction length_function:
+/// lMT = P(x), x_i = q(coordinates[i]), or frozenValues[i] where coordinates[i] = −1 (a
+/// coordinate removed by a weld, held at its default-pose value). Speed and moment arms follow
+/// from the gradient (model/function_based_path.hpp).
+struct FunctionBasedPathSpec {
+  std::vector<int> coordinates;      ///< per polynomial argument: index into ModelSpec::coordinates
+  std::vector<double> frozenValues;  ///< per argument: the value used where coordinates[i] < 0
+  MultivariatePolynomialSpec length;
+  std::string origin;  ///< "file:line" of the <FunctionBasedPath>, for messages and `musco info`
+};
+
 struct BodySpec {
   std::string name;
   double mass = 0.0;
@@ -185,7 +211,10 @@ struct MuscleSpec {
   double minimumActivation = 0.01;          ///< Millard, Thelen (DGF has none: 0)
   double fiberDamping = 0.1;                ///< Millard 0.1, Thelen 0, DGF 0
   double maximumPennationAngle = 1.4706289056333368;  ///< acos(0.1)
-  GeometryPathSpec path;
+  GeometryPathSpec path;  ///< empty when functionBasedPath is set
+  /// Set: the muscle's path is a FunctionBasedPath (read from the model, or replacing `path`
+  /// through applyFunctionBasedPathSet).
+  std::optional<FunctionBasedPathSpec> functionBasedPath;
   MillardCurvesSpec millard;
   ThelenSpec thelen;
   DeGrooteFreglySpec degroote;

@@ -127,8 +127,18 @@ void printModelSummary(const ModelSpec& spec, std::ostream& out) {
     out << "  " << m.name << "  " << muscleTypeName(m.type) << "  Fmax " << num(m.maxIsometricForce)
         << " N  lopt " << num(m.optimalFiberLength) << " m  lTs " << num(m.tendonSlackLength)
         << " m  tendon " << (m.ignoreTendonCompliance ? "rigid" : "compliant") << "  pennation "
-        << num(m.pennationAngleAtOptimal) << " rad  " << m.path.points.size() << " points, "
-        << m.path.wraps.size() << " wraps";
+        << num(m.pennationAngleAtOptimal) << " rad  ";
+    if (m.functionBasedPath) {
+      const FunctionBasedPathSpec& f = *m.functionBasedPath;
+      out << "FunctionBasedPath: polynomial of order " << f.length.order << " in";
+      for (std::size_t i = 0; i < f.coordinates.size(); ++i)
+        out << (i == 0 ? " " : ", ")
+            << (f.coordinates[i] >= 0 ? coordName(f.coordinates[i])
+                                      : "(welded) " + num(f.frozenValues[i]));
+    } else {
+      out << "GeometryPath " << m.path.points.size() << " points, " << m.path.wraps.size()
+          << " wraps";
+    }
     if (!m.appliesForce) out << "  disabled";
     out << "\n";
   }

@@ -1,8 +1,9 @@
 #pragma once
 // printModelSummary: the human-readable listing `musco info` prints for a ModelSpec: bodies
 // (mass), joints (type, parent → child), coordinates (motion type with units, default, range,
-// flags), muscles (type, Fmax, lopt, lTs, tendon, pennation), actuators (type, optimal force,
-// control range), constraints, wrap objects, and everything the reader skipped.
+// flags), muscles (type, Fmax, lopt, lTs, tendon, pennation, and the path: GeometryPath points
+// and wraps, or FunctionBasedPath polynomial order and coordinates), actuators (type, optimal
+// force, control range), constraints, wrap objects, and everything the reader skipped.
 #include <ostream>
 #include <string>
 

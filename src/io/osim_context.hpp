@@ -36,6 +36,9 @@ void readJoints(OsimContext& ctx, pugi::xml_node model);  // + coordinates, tree
 void readConstraints(OsimContext& ctx, pugi::xml_node model);
 void readForces(OsimContext& ctx, pugi::xml_node model);
 void readGeometryPath(const OsimContext& ctx, pugi::xml_node path, GeometryPathSpec& out);
+/// A <FunctionBasedPath> (io/function_based_paths.hpp); coordinates resolved in `spec`.
+FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node path,
+                                            const ModelSpec& spec);
 
 /// Actuator elements (CoordinateActuator, PointActuator, TorqueActuator); false if `element`
 /// is none of them. Shared by the model reader and appendActuators.

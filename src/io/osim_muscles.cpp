@@ -2,7 +2,8 @@
 // OpenSim's code defaults for every omitted property (../shared/docs/opensim-formats.md §3.4,
 // ../shared/docs/millard-curves.md §5). `pennation_angle` is the pre-20302 name of
 // `pennation_angle_at_optimal`. The path is the muscle's <GeometryPath> (3.x directly, 4.x
-// `name="geometrypath"` or, from 40500, `name="path"`). Unknown elements (e.g. Thelen
+// `name="geometrypath"` or, from 40500, `name="path"`), or a 4.5 <FunctionBasedPath name="path">
+// (io/function_based_paths.hpp). Unknown elements (e.g. Thelen
 // parameters in a Millard muscle) are ignored, as OpenSim ignores them.
 #include <string>
 
@@ -103,12 +104,16 @@ bool readMuscle(const OsimContext& ctx, pugi::xml_node m, MuscleSpec& out) {
   s.name = m.attribute("name").value();
   if (s.name.empty()) xml.fail(m, "a muscle needs a name");
   const pugi::xml_node path = m.child("GeometryPath");
-  if (!path) {
+  const pugi::xml_node functionPath = m.child("FunctionBasedPath");
+  if (functionPath) {
+    s.functionBasedPath = readFunctionBasedPath(xml, functionPath, ctx.spec);
+  } else if (path) {
+    readGeometryPath(ctx, path, s.path);
+  } else {
     for (pugi::xml_node c : m.children())
       if (std::string(c.attribute("name").value()) == "path") return false;  // other path types
-    xml.fail(m, "missing <GeometryPath>");
+    xml.fail(m, "missing <GeometryPath> or <FunctionBasedPath>");
   }
-  readGeometryPath(ctx, path, s.path);
 
   s.appliesForce = ctx.enabled(m, "appliesForce");
   s.minControl = xml.getDouble(m, "min_control", 0.0);

@@ -9,13 +9,31 @@ MuscleGeometry::MuscleGeometry(const ModelSpec& spec, MomentArmDefinition defini
     : numCoordinates_(static_cast<int>(spec.coordinates.size())),
       numBodies_(static_cast<int>(spec.bodies.size())),
       definition_(definition) {
-  paths_.reserve(spec.muscles.size());
-  for (const MuscleSpec& m : spec.muscles) paths_.emplace_back(spec, m.path, m.name);
+  for (const MuscleSpec& m : spec.muscles) {
+    if (m.functionBasedPath) {
+      slots_.push_back({true, static_cast<int>(functionPaths_.size())});
+      functionPaths_.emplace_back(spec, *m.functionBasedPath, m.name);
+    } else {
+      slots_.push_back({false, static_cast<int>(paths_.size())});
+      paths_.emplace_back(spec, m.path, m.name);
+    }
+  }
+}
+
+const PathGeometry& MuscleGeometry::path(int muscle) const {
+  MUSCO_ASSERT(!slots_[muscle].functionBased);
+  return paths_[slots_[muscle].index];
+}
+
+const FunctionBasedPath& MuscleGeometry::functionPath(int muscle) const {
+  MUSCO_ASSERT(slots_[muscle].functionBased);
+  return functionPaths_[slots_[muscle].index];
 }
 
 MuscleGeometry::Workspace MuscleGeometry::makeWorkspace() const {
   Workspace ws;
   for (const PathGeometry& p : paths_) ws.paths.push_back(p.makeWorkspace());
+  for (const FunctionBasedPath& p : functionPaths_) ws.functionPaths.push_back(p.makeWorkspace());
   ws.tau.resize(numCoordinates_);
   return ws;
 }
@@ -32,13 +50,22 @@ void MuscleGeometry::calcFrame(const BodyKinematics& kin, Workspace& ws,
     ws.frameJacobians.reset(numBodies_);
   }
   for (int m = 0; m < numMuscles(); ++m) {
-    lengths[m] = paths_[m].calcLength(kin, ws.paths[m]);
-    speeds[m] = paths_[m].calcLengtheningSpeed(kin, ws.paths[m]);
+    const int i = slots_[m].index;
+    if (slots_[m].functionBased) {
+      FunctionBasedPath::Workspace& fws = ws.functionPaths[i];
+      lengths[m] = functionPaths_[i].calcFrame(kin, fws, speeds[m]);
+      if (momentArms) momentArms->col(m).noalias() = -(coupling.transpose() * fws.gradient);
+      continue;
+    }
+    const PathGeometry& path = paths_[i];
+    PathGeometry::Workspace& pws = ws.paths[i];
+    lengths[m] = path.calcLength(kin, pws);
+    speeds[m] = path.calcLengtheningSpeed(kin, pws);
     if (momentArms && definition_ == MomentArmDefinition::LengthDerivative) {
-      paths_[m].calcLengthDerivativeMomentArms(kin, ws.paths[m], momentArms->col(m), &coupling,
-                                               &ws.frameJacobians);
+      path.calcLengthDerivativeMomentArms(kin, pws, momentArms->col(m), &coupling,
+                                          &ws.frameJacobians);
     } else if (momentArms) {
-      paths_[m].calcUnitTensionForce(kin, ws.paths[m], ws.tau);
+      path.calcUnitTensionForce(kin, pws, ws.tau);
       momentArms->col(m).noalias() = coupling.transpose() * ws.tau;
     }
   }

@@ -13,14 +13,18 @@
 //                     path_geometry.hpp)
 // They agree on unwrapped paths; on wrapped ones OpenSim's tangent points are not geodesics
 // and two-wrap paths mix stale tangent-point positions into L, so they differ there.
-// One PathGeometry per muscle is built once (MuscleGeometry) and reused for every frame, so the
-// solver's precompute can call calcFrame directly with its own BodyKinematics.
+// A muscle with a FunctionBasedPath (MuscleSpec::functionBasedPath) is evaluated by its
+// polynomial instead (model/function_based_path.hpp): l = P(q), l̇ = ∇l·u, r = −Cᵀ∇l, the same
+// under both definitions. One path per muscle is built once (MuscleGeometry) and reused for
+// every frame, so the solver's precompute can call calcFrame directly with its own
+// BodyKinematics.
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
 
 #include "io/model_spec.hpp"
 #include "model/body_kinematics.hpp"
+#include "model/function_based_path.hpp"
 #include "model/path_geometry.hpp"
 
 namespace musco {
@@ -35,12 +39,18 @@ class MuscleGeometry {
                           MomentArmDefinition definition = MomentArmDefinition::UnitTension);
 
   MomentArmDefinition momentArmDefinition() const { return definition_; }
-  int numMuscles() const { return static_cast<int>(paths_.size()); }
+  int numMuscles() const { return static_cast<int>(slots_.size()); }
   int numCoordinates() const { return numCoordinates_; }
-  const PathGeometry& path(int muscle) const { return paths_[muscle]; }
+  /// Whether muscle m has a FunctionBasedPath (else a GeometryPath).
+  bool isFunctionBased(int muscle) const { return slots_[muscle].functionBased; }
+  /// A GeometryPath muscle's path (isFunctionBased(muscle) false).
+  const PathGeometry& path(int muscle) const;
+  /// A FunctionBasedPath muscle's path (isFunctionBased(muscle) true).
+  const FunctionBasedPath& functionPath(int muscle) const;
 
   struct Workspace {
-    std::vector<PathGeometry::Workspace> paths;
+    std::vector<PathGeometry::Workspace> paths;  ///< per GeometryPath muscle, in slot order
+    std::vector<FunctionBasedPath::Workspace> functionPaths;
     Eigen::VectorXd tau;
     FrameJacobianCache frameJacobians;  ///< of the current frame, shared by the paths
   };
@@ -55,7 +65,14 @@ class MuscleGeometry {
   int numCoordinates_ = 0;
   int numBodies_ = 0;
   MomentArmDefinition definition_ = MomentArmDefinition::UnitTension;
+  /// Per muscle: which vector holds its path and where.
+  struct Slot {
+    bool functionBased = false;
+    int index = 0;
+  };
+  std::vector<Slot> slots_;
   std::vector<PathGeometry> paths_;
+  std::vector<FunctionBasedPath> functionPaths_;
 };
 
 struct MuscleGeometryFrames {

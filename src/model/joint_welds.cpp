@@ -73,6 +73,14 @@ void followCouplers(ModelSpec& spec, WeldPlan& plan) {
 /// Freezes every muscle path reference to a removed coordinate at its q₀ value.
 void freezePathPoints(ModelSpec& spec, const WeldPlan& plan) {
   for (MuscleSpec& m : spec.muscles) {
+    if (m.functionBasedPath) {
+      FunctionBasedPathSpec& f = *m.functionBasedPath;
+      for (std::size_t i = 0; i < f.coordinates.size(); ++i)
+        if (f.coordinates[i] >= 0 && plan.removed[f.coordinates[i]]) {
+          f.frozenValues[i] = plan.q0[f.coordinates[i]];
+          f.coordinates[i] = -1;
+        }
+    }
     for (PathPointSpec& pt : m.path.points) {
       const auto removed = [&](int c) { return c >= 0 && plan.removed[c]; };
       if (pt.type == PathPointSpec::Type::Conditional && removed(pt.coordinate)) {
@@ -130,11 +138,14 @@ void renumber(ModelSpec& spec, const WeldPlan& plan, const std::vector<int>& map
   const auto to = [&](int& c) {
     if (c >= 0) c = map[c];
   };
-  for (MuscleSpec& m : spec.muscles)
+  for (MuscleSpec& m : spec.muscles) {
     for (PathPointSpec& pt : m.path.points) {
       to(pt.coordinate);
       for (int& c : pt.movingCoordinate) to(c);
     }
+    if (m.functionBasedPath)
+      for (int& c : m.functionBasedPath->coordinates) to(c);
+  }
   std::vector<CouplerSpec> couplers;
   for (std::size_t k = 0; k < spec.couplers.size(); ++k) {
     CouplerSpec& c = spec.couplers[k];

@@ -19,6 +19,7 @@
 //   - ConditionalPathPoint on c: a fixed point if active at q₀[c] (r0 − 1e-5 ≤ q ≤ r1 + 1e-5),
 //     otherwise a conditional point that is never active;
 //   - MovingPathPoint component on c: Constant f(clamp(q₀[c], range of c));
+//   - FunctionBasedPath argument on c: held at q₀[c] (its frozen value);
 //   - CoordinateActuator and CoordinateLimitForce on c: removed;
 //   - enforced coupler whose dependent is removed: removed (the dependent is welded; its
 //     independent stays free);

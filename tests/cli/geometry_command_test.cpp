@@ -73,3 +73,58 @@ TEST(GeometryCommand, BadMomentArmDefinitionIsAnInputError) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+// `--function-based-paths` with Moco's polynomial paths of example3DWalking: every muscle's
+// lengths and moment arms come from its polynomial (within the fit of the GeometryPaths:
+// tests/model/function_based_path_test.cpp); a set naming a muscle the model lacks is an input
+// error naming the file and line, and nothing is written.
+std::string fbpArguments(const test::TempDir& dir, const std::string& paths) {
+  return "geometry --model " + test::sourcePath("models/rajagopal80_fbp/subject_walk_scaled.osim") +
+         " --kinematics " + test::sourcePath("data/rajagopal80_fbp/coordinates.sto") +
+         " --function-based-paths " + paths + " --weld mtp_r,mtp_l --allow-extra-columns" +
+         " --output " + dir.file("lengths.sto") + " --moment-arms " + dir.file("arms.sto") +
+         " --quiet";
+}
+
+TEST(GeometryCommand, FunctionBasedPaths) {
+  const test::TempDir dir;
+  const std::string paths =
+      test::sourcePath("data/rajagopal80_fbp/subject_walk_scaled_FunctionBasedPathSet.xml");
+  const test::MuscoRun run = test::runMusco(fbpArguments(dir, paths));
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const Table lengths = readTable(dir.file("lengths.sto"));
+  const Table arms = readTable(dir.file("arms.sto"));
+  EXPECT_EQ(lengths.labels.size(), 80u);
+  EXPECT_EQ(lengths.numRows(), 1350);
+  // soleus_r's polynomial is of ankle_angle_r alone: no hip moment arm at all.
+  EXPECT_EQ(arms.column("/forceset/soleus_r|moment_arm_hip_flexion_r").cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT(arms.column("/forceset/soleus_r|moment_arm_ankle_angle_r").cwiseAbs().maxCoeff(), 0.03);
+}
+
+TEST(GeometryCommand, FunctionBasedPathForAnUnknownMuscle) {
+  const test::TempDir dir;
+  const std::string paths = dir.file("paths.xml");
+  std::FILE* f = std::fopen(paths.c_str(), "w");
+  std::fputs(
+      "<OpenSimDocument Version=\"40600\"><Set_FunctionBasedPath_><objects>\n"
+      "<FunctionBasedPath name=\"/forceset/nope_r\"><coordinate_paths>knee_angle_r"
+      "</coordinate_paths><length_function><MultivariatePolynomialFunction><coefficients>0.3 0.1"
+      "</coefficients><dimension>1</dimension><order>1</order></MultivariatePolynomialFunction>"
+      "</length_function></FunctionBasedPath>\n</objects></Set_FunctionBasedPath_>"
+      "</OpenSimDocument>\n",
+      f);
+  std::fclose(f);
+  const test::MuscoRun run = test::runMusco(fbpArguments(dir, paths));
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.err.find(paths + ":2: <FunctionBasedPath name='/forceset/nope_r'>: names force "
+                                 "'/forceset/nope_r', but model"),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("lengths.sto")));
+}
+
+}  // namespace
+}  // namespace musco

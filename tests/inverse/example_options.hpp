@@ -50,6 +50,23 @@ inline InverseOptions rajagopal80Study() {
   return o;
 }
 
+/// examples/rajagopal80_fbp_inverse.toml (OpenSim Moco 4.5's exampleMocoInverse), with Moco's
+/// FunctionBasedPaths or (`functionBasedPaths` false) the model's GeometryPaths.
+inline InverseOptions rajagopal80MocoExample(bool functionBasedPaths) {
+  InverseOptions o = rajagopal80Study();  // the same muscle settings, reserves and mesh
+  o.model = sourceFile("models/rajagopal80_fbp/subject_walk_scaled.osim");
+  o.kinematics = sourceFile("data/rajagopal80_fbp/coordinates.sto");
+  o.externalLoads = sourceFile("data/rajagopal80_fbp/grf_walk.xml");
+  if (functionBasedPaths)
+    o.functionBasedPaths =
+        sourceFile("data/rajagopal80_fbp/subject_walk_scaled_FunctionBasedPathSet.xml");
+  o.filterHz = -1.0;            // Moco's example does not filter the coordinates
+  o.weld = {"mtp_r", "mtp_l"};  // the coordinates file has no mtp columns: held at 0
+  o.t0 = 0.48;
+  o.t1 = 1.61;
+  return o;
+}
+
 /// examples/gait10dof18musc_inverse.toml
 inline InverseOptions gait10dof18muscCycle() {
   InverseOptions o;

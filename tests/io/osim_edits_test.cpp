@@ -98,7 +98,7 @@ TEST(ModelSummary, ListsEverything) {
         "  j1  PinJoint  ground -> a", "  j2  CustomJoint  a -> b",
         "  q1  rotational (rad)  default 0.5  range [-1, 1]  joint j1", "  q3  translational (m)",
         "  m  Millard2012EquilibriumMuscle  Fmax 500 N  lopt 0.1 m  lTs 0.2 m  tendon compliant  "
-        "pennation 0 rad  3 points, 1 wraps",
+        "pennation 0 rad  GeometryPath 3 points, 1 wraps",
         "  act1  CoordinateActuator on q1  optimal force 1  controls [-inf, inf]",
         "  couple  CoordinateCouplerConstraint  q3 = 1 * f(q2)",
         "  cyl  WrapCylinder on a  radius 0.05  length 0.1  quadrant all", "Skipped (0):"})

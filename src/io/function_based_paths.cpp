@@ -1,0 +1,129 @@
+#include "io/function_based_paths.hpp"
+
+#include <fmt/format.h>
+
+#include "io/osim_context.hpp"
+
+namespace musco {
+
+namespace internal {
+
+namespace {
+
+/// A coordinate by name or path; "/jointset/<joint>/<coordinate>" must name its own joint.
+int resolveCoordinate(const XmlFile& xml, pugi::xml_node at, const ModelSpec& spec,
+                      const std::string& ref) {
+  const std::string name = lastPathElement(ref);
+  for (std::size_t c = 0; c < spec.coordinates.size(); ++c) {
+    const CoordinateSpec& coord = spec.coordinates[c];
+    if (coord.name != name) continue;
+    const std::string prefix = "/jointset/";
+    if (ref.compare(0, prefix.size(), prefix) == 0 && coord.joint >= 0) {
+      const std::string joint =
+          ref.substr(prefix.size(), ref.size() - prefix.size() - name.size() - 1);
+      if (joint != spec.joints[coord.joint].name)
+        xml.fail(at, fmt::format("coordinate path '{}': coordinate '{}' belongs to joint '{}'", ref,
+                                 name, spec.joints[coord.joint].name));
+    }
+    return static_cast<int>(c);
+  }
+  xml.fail(at, fmt::format("coordinate path '{}': the model has no coordinate '{}'", ref, name));
+}
+
+}  // namespace
+
+FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node path,
+                                            const ModelSpec& spec) {
+  FunctionBasedPathSpec out;
+  out.origin = fmt::format("{}:{}", xml.file(), xml.lineOf(path));
+  for (const char* unsupported : {"moment_arm_functions", "lengthening_speed_function"}) {
+    const pugi::xml_node n = path.child(unsupported);
+    if (n && n.find_child([](pugi::xml_node c) { return c.type() == pugi::node_element; }))
+      xml.fail(n,
+               "not supported: musco derives moment arms and lengthening speed from "
+               "length_function (leave it empty)");
+  }
+  const pugi::xml_node lengthNode = path.child("length_function");
+  if (!lengthNode) xml.fail(path, "missing <length_function>");
+  const pugi::xml_node poly = lengthNode.child("MultivariatePolynomialFunction");
+  if (!poly) {
+    pugi::xml_node other = lengthNode.first_child();
+    while (other && other.type() != pugi::node_element) other = other.next_sibling();
+    xml.fail(other ? other : lengthNode,
+             "expected a MultivariatePolynomialFunction as length_function");
+  }
+  MultivariatePolynomialSpec& p = out.length;
+  p.dimension = xml.getInt(poly, "dimension", 0);
+  p.order = xml.getInt(poly, "order", 0);
+  p.coefficients = xml.getDoubles(poly, "coefficients");
+  if (p.dimension < 1 || p.dimension > 16)
+    xml.fail(poly, fmt::format("<dimension> {}: expected 1 to 16 coordinates", p.dimension));
+  if (p.order < 0 || p.order > 20)
+    xml.fail(poly, fmt::format("<order> {}: expected 0 to 20", p.order));
+  const long long n = multivariatePolynomialSize(p.dimension, p.order);
+  if (static_cast<long long>(p.coefficients.size()) != n)
+    xml.fail(poly.child("coefficients") ? poly.child("coefficients") : poly,
+             fmt::format("a polynomial of dimension {} and order {} has C({}, {}) = {} "
+                         "coefficients, found {}",
+                         p.dimension, p.order, p.dimension + p.order, p.order, n,
+                         p.coefficients.size()));
+  const pugi::xml_node coordsNode = path.child("coordinate_paths");
+  const std::vector<std::string> refs = xml.getNames(path, "coordinate_paths");
+  if (static_cast<int>(refs.size()) != p.dimension)
+    xml.fail(coordsNode ? coordsNode : path,
+             fmt::format("{} coordinate paths for a polynomial of dimension {} (expected one "
+                         "per dimension)",
+                         refs.size(), p.dimension));
+  for (const std::string& ref : refs) {
+    const int c = resolveCoordinate(xml, coordsNode, spec, ref);
+    for (int previous : out.coordinates)
+      if (previous == c) xml.fail(coordsNode, fmt::format("coordinate path '{}' repeated", ref));
+    out.coordinates.push_back(c);
+  }
+  out.frozenValues.assign(out.coordinates.size(), 0.0);
+  return out;
+}
+
+}  // namespace internal
+
+namespace {
+
+int applySet(const internal::XmlFile& xml, ModelSpec& spec) {
+  const pugi::xml_node root = xml.root();
+  const pugi::xml_node set =
+      std::string(root.name()) == "OpenSimDocument" ? root.child("Set_FunctionBasedPath_") : root;
+  if (std::string(set.name()) != "Set_FunctionBasedPath_")
+    xml.fail(root, "expected a <Set_FunctionBasedPath_> (Moco's FunctionBasedPathSet file)");
+  std::vector<bool> replaced(spec.muscles.size(), false);
+  int count = 0;
+  for (pugi::xml_node p : internal::objectsOf(set)) {
+    if (std::string(p.name()) != "FunctionBasedPath") xml.fail(p, "expected a FunctionBasedPath");
+    const std::string ref = p.attribute("name").value();
+    const std::string name = internal::lastPathElement(ref);
+    std::size_t m = 0;
+    while (m < spec.muscles.size() && spec.muscles[m].name != name) ++m;
+    if (m == spec.muscles.size())
+      xml.fail(p, fmt::format("names force '{}', but model '{}' has no muscle '{}'", ref, spec.file,
+                              name));
+    if (replaced[m]) xml.fail(p, fmt::format("a second path for muscle '{}'", name));
+    MuscleSpec& muscle = spec.muscles[m];
+    muscle.functionBasedPath = internal::readFunctionBasedPath(xml, p, spec);
+    muscle.path = GeometryPathSpec{};
+    replaced[m] = true;
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+int applyFunctionBasedPathSetString(const std::string& text, const std::string& file,
+                                    ModelSpec& spec) {
+  return applySet(internal::XmlFile::fromString(text, file), spec);
+}
+
+int applyFunctionBasedPathSet(const std::string& file, ModelSpec& spec) {
+  return applySet(internal::XmlFile::load(file), spec);
+}
+
+}  // namespace musco

@@ -1,0 +1,32 @@
+#pragma once
+// OpenSim 4.5 FunctionBasedPaths (Simulation/Model/FunctionBasedPath) → ModelSpec.
+//
+//   <FunctionBasedPath name="…">
+//     <coordinate_paths>/jointset/hip_r/hip_flexion_r /jointset/hip_r/hip_adduction_r …
+//     <length_function><MultivariatePolynomialFunction>
+//        <coefficients>c_0 … c_{N−1}</coefficients> <dimension>d</dimension> <order>p</order>
+//
+// read in two places: inside a muscle in place of its GeometryPath (`name="path"`, io/osim_muscles)
+// and from a `Set_FunctionBasedPath_` file whose objects are named by the force's path
+// ("/forceset/addbrev_r"), applied here as Moco's ModOpReplacePathsWithFunctionBasedPaths:
+// each named muscle's path is replaced, the others keep theirs. The coefficient order is
+// OpenSim's (signal/multivariate_polynomial.hpp). Only a polynomial length_function is read;
+// speed and moment arms follow from its derivatives (model/function_based_path.hpp), so an
+// explicit moment_arm_functions or lengthening_speed_function is refused rather than ignored.
+//
+// Errors (InputError naming file, line and element): an unknown muscle or coordinate, a
+// coordinate path naming the wrong joint, coordinate_paths not matching the dimension, a
+// coefficient count other than C(d + p, p), another function type.
+#include <string>
+
+#include "io/model_spec.hpp"
+
+namespace musco {
+
+/// Replaces the paths of the muscles `file` names; returns how many were replaced.
+int applyFunctionBasedPathSet(const std::string& file, ModelSpec& spec);
+/// The same from a string; `file` names the source in messages.
+int applyFunctionBasedPathSetString(const std::string& xml, const std::string& file,
+                                    ModelSpec& spec);
+
+}  // namespace musco

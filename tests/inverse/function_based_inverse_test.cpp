@@ -1,0 +1,103 @@
+// Acceptance: OpenSim Moco 4.5's exampleMocoInverse (example3DWalking, 0.48–1.61 s, mesh
+// 0.02 s; DeGrooteFregly2016 muscles with rigid tendons, passive fiber forces ignored, active
+// force width ×1.5, reserves of optimal force 1, kinematics unfiltered; mtp joints welded at
+// their default angle 0, as the coordinates have no mtp columns) solved with the
+// model's GeometryPaths and with Moco's FunctionBasedPaths. Both must converge; the RMS
+// difference of their activations and excitations (Moco's compareContinuousVariablesRMS:
+// sqrt(Σ_columns ∫ Δ² dt / (columns · duration))) is printed and pinned.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "example_options.hpp"
+#include "inverse/inverse_pipeline.hpp"
+#include "inverse/solution_tables.hpp"
+
+namespace musco {
+namespace {
+
+/// Moco's compareContinuousVariablesRMS over the columns whose label satisfies `pick`.
+template <class Pick>
+double rmsDifference(const Table& a, const Table& b, Pick pick, int& columns) {
+  double integral = 0;
+  columns = 0;
+  for (size_t j = 0; j < a.labels.size(); ++j) {
+    if (!pick(a.labels[j])) continue;
+    const Eigen::Index jb = b.columnIndex(a.labels[j]);
+    ++columns;
+    for (Eigen::Index i = 0; i + 1 < a.numRows(); ++i) {
+      const double d0 = a.data(i, j) - b.data(i, jb), d1 = a.data(i + 1, j) - b.data(i + 1, jb);
+      integral += 0.5 * (d0 * d0 + d1 * d1) * (a.time[i + 1] - a.time[i]);
+    }
+  }
+  return std::sqrt(integral / (columns * (a.time.back() - a.time.front())));
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+TEST(FunctionBasedInverse, MocoExampleWithBothPathKinds) {
+  const std::unique_ptr<InverseCase> geometry = prepareInverse(test::rajagopal80MocoExample(false));
+  const std::unique_ptr<InverseCase> polynomial =
+      prepareInverse(test::rajagopal80MocoExample(true));
+  const InverseSolution g = solveInverse(*geometry);
+  const InverseSolution p = solveInverse(*polynomial);
+  std::printf(
+      "geometry paths: %s, %d iterations, objective %.6f, precompute %.3f s, solve %.3f s\n",
+      g.result.success ? "converged" : "FAILED", g.result.iterations, g.result.objective,
+      geometry->precomputeSeconds, g.solveSeconds);
+  std::printf(
+      "function-based paths: %s, %d iterations, objective %.6f, precompute %.3f s, solve "
+      "%.3f s\n",
+      p.result.success ? "converged" : "FAILED", p.result.iterations, p.result.objective,
+      polynomial->precomputeSeconds, p.solveSeconds);
+  ASSERT_TRUE(g.result.success);
+  ASSERT_TRUE(p.result.success);
+  const Table a = makeSolutionTable(*geometry, g), b = makeSolutionTable(*polynomial, p);
+  ASSERT_EQ(a.numRows(), b.numRows());
+  std::vector<std::string> muscles;
+  for (const MuscleSpec& m : geometry->spec.muscles) muscles.push_back("/forceset/" + m.name);
+  int nActivations = 0, nExcitations = 0;
+  const double activations = rmsDifference(
+      a, b, [](const std::string& l) { return endsWith(l, "/activation"); }, nActivations);
+  const double excitations = rmsDifference(
+      a, b,
+      [&](const std::string& l) {
+        return std::find(muscles.begin(), muscles.end(), l) != muscles.end();
+      },
+      nExcitations);
+  std::printf(
+      "RMS difference (Moco's compareContinuousVariablesRMS): activations %.4f (%d "
+      "columns), excitations %.4f (%d columns); objectives %.6f vs %.6f\n",
+      activations, nActivations, excitations, nExcitations, g.result.objective, p.result.objective);
+  // Where they differ most: per-muscle activation RMS, the five largest.
+  std::vector<std::pair<double, std::string>> perMuscle;
+  for (const std::string& m : muscles) {
+    int one = 0;
+    const std::string label = m + "/activation";
+    perMuscle.emplace_back(rmsDifference(
+                               a, b, [&](const std::string& l) { return l == label; }, one),
+                           m);
+  }
+  std::sort(perMuscle.rbegin(), perMuscle.rend());
+  std::printf("largest activation RMS differences:");
+  for (int i = 0; i < 5; ++i)
+    std::printf(" %s %.3f", perMuscle[i].second.c_str() + 10, perMuscle[i].first);
+  std::printf("\n");
+  EXPECT_EQ(nActivations, 80);
+  EXPECT_EQ(nExcitations, 80);
+  // Pinned to the figures measured here (README), within ±2 %.
+  EXPECT_NEAR(activations, 0.1062, 0.02 * 0.1062);
+  EXPECT_NEAR(excitations, 0.1073, 0.02 * 0.1073);
+  EXPECT_EQ(g.result.iterations, 17);
+  EXPECT_EQ(p.result.iterations, 16);
+  EXPECT_NEAR(g.result.objective, 418.0011, 0.02 * 418.0011);
+  EXPECT_NEAR(p.result.objective, 427.2484, 0.02 * 427.2484);
+}
+
+}  // namespace
+}  // namespace musco

@@ -1,0 +1,260 @@
+// FunctionBasedPaths on the bundled rajagopal80_fbp case (OpenSim 4.5's example3DWalking):
+//  - acceptance: Moco's fitted polynomials against the same model's GeometryPaths (lengths and
+//    OpenSim's unit-tension moment arms) at every frame of the example's coordinates; the worst
+//    figures are printed per muscle and pinned;
+//  - exact derivatives (gradient, Hessian, speed, the coupled moment arms MuscleGeometry
+//    returns) against central differences at real operating points of that motion;
+//  - welds freeze a polynomial's argument at the default pose.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "io/function_based_paths.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "model/geometry_batch.hpp"
+#include "model/joint_welds.hpp"
+#include "model/kinematics_prescription.hpp"
+#include "model/simbody_model.hpp"
+
+namespace musco {
+namespace {
+
+const std::string kSource = MUSCO_SOURCE_DIR;
+const std::string kModel = kSource + "/models/rajagopal80_fbp/subject_walk_scaled.osim";
+const std::string kPaths =
+    kSource + "/data/rajagopal80_fbp/subject_walk_scaled_FunctionBasedPathSet.xml";
+const std::string kCoordinates = kSource + "/data/rajagopal80_fbp/coordinates.sto";
+
+/// The example's model; the coordinates file has no mtp columns, so mtp_r and mtp_l are
+/// welded at their default angle 0 (PinJoints: the identity transform there).
+ModelSpec geometryModel() {
+  ModelSpec spec = readOsim(kModel);
+  weldJoints(spec, {"mtp_r", "mtp_l"});
+  return spec;
+}
+
+ModelSpec functionBasedModel() {
+  ModelSpec spec = readOsim(kModel);
+  applyFunctionBasedPathSet(kPaths, spec);
+  weldJoints(spec, {"mtp_r", "mtp_l"});
+  return spec;
+}
+
+/// q and u at every `stride`-th row of the example's coordinates (unfiltered spline).
+struct Frames {
+  std::vector<double> time;
+  Eigen::MatrixXd q, u;
+};
+
+Frames framesOf(const ModelSpec& spec, int stride) {
+  const Table table = readTable(kCoordinates);
+  KinematicsOptions options;
+  options.allowExtraColumns = true;
+  const PrescribedKinematics kin(table, spec, options);
+  Frames f;
+  for (size_t i = 0; i < table.time.size(); i += stride) f.time.push_back(table.time[i]);
+  const int nf = static_cast<int>(f.time.size()), n = kin.numCoordinates();
+  f.q.resize(nf, n);
+  f.u.resize(nf, n);
+  Eigen::VectorXd q, u, udot;
+  for (int i = 0; i < nf; ++i) {
+    kin.calc(f.time[i], q, u, udot);
+    f.q.row(i) = q.transpose();
+    f.u.row(i) = u.transpose();
+  }
+  return f;
+}
+
+bool isCouplerDependent(const ModelSpec& spec, int k) {
+  return std::any_of(spec.couplers.begin(), spec.couplers.end(),
+                     [&](const CouplerSpec& c) { return c.dependentCoordinate == k; });
+}
+
+/// Whether a muscle's GeometryPath has a point on a toes body (crosses the mtp joint).
+bool reachesToes(const ModelSpec& spec, const MuscleSpec& m) {
+  return std::any_of(m.path.points.begin(), m.path.points.end(), [&](const PathPointSpec& p) {
+    return spec.bodies[p.body].name.rfind("toes", 0) == 0;
+  });
+}
+
+struct Worst {
+  double value = 0;
+  std::string where;
+  void update(double v, const std::string& at) {
+    if (v > value) {
+      value = v;
+      where = at;
+    }
+  }
+};
+
+TEST(FunctionBasedPath, MocoFitAgreesWithGeometryPaths) {
+  const ModelSpec geometrySpec = geometryModel();
+  const ModelSpec functionSpec = functionBasedModel();
+  const Frames f = framesOf(geometrySpec, 1);
+  const SimbodyModel model(geometrySpec);
+  const MuscleGeometry geometry(geometrySpec), polynomial(functionSpec);
+  ASSERT_EQ(polynomial.numMuscles(), 80);
+  for (int m = 0; m < 80; ++m) ASSERT_TRUE(polynomial.isFunctionBased(m));
+  const MuscleGeometryFrames g = calcMuscleGeometry(model, geometry, f.time, f.q, f.u, true);
+  const MuscleGeometryFrames p = calcMuscleGeometry(model, polynomial, f.time, f.q, f.u, true);
+  const int nf = static_cast<int>(f.time.size()), n = geometry.numCoordinates();
+
+  // Lengths: the worst |Δl| over the muscles that end before the toes and over the 8 that
+  // reach them (whose polynomials sit a constant offset from this model's paths), and over all
+  // the worst |Δl − mean Δl| (the fit error once an offset is removed).
+  Worst length, toeLength, centred, lengthRms, arm, armRms;
+  int toeMuscles = 0;
+  std::printf(
+      "muscle: mean dl, worst |dl|, worst |dl - mean|, RMS dl, worst |dr| at coordinate, "
+      "RMS dr (all mm)\n");
+  for (int m = 0; m < 80; ++m) {
+    const std::string& name = geometrySpec.muscles[m].name;
+    const bool toes = reachesToes(geometrySpec, geometrySpec.muscles[m]);
+    toeMuscles += toes ? 1 : 0;
+    const Eigen::VectorXd dl = p.length.col(m) - g.length.col(m);
+    const double mean = dl.mean(), worstDl = dl.cwiseAbs().maxCoeff();
+    const double worstCentred = (dl.array() - mean).abs().maxCoeff();
+    const double rms = std::sqrt(dl.squaredNorm() / nf);
+    (toes ? toeLength : length).update(worstDl, name);
+    centred.update(worstCentred, name);
+    lengthRms.update(rms, name);
+    Worst muscleArm;
+    double armSquares = 0;
+    int armColumns = 0;
+    for (int k = 0; k < n; ++k) {
+      if (isCouplerDependent(geometrySpec, k)) continue;  // r = Cᵀτ folds it into knee_angle
+      const Eigen::VectorXd dr = p.momentArms[m].col(k) - g.momentArms[m].col(k);
+      muscleArm.update(dr.cwiseAbs().maxCoeff(), geometrySpec.coordinates[k].name);
+      if (g.momentArms[m].col(k).cwiseAbs().maxCoeff() > 1e-9) {  // a coordinate it crosses
+        armSquares += dr.squaredNorm();
+        ++armColumns;
+      }
+    }
+    const double muscleArmRms = std::sqrt(armSquares / (armColumns * nf));
+    arm.update(muscleArm.value, name + "/" + muscleArm.where);
+    armRms.update(muscleArmRms, name);
+    std::printf("  %-13s %7.3f %7.3f %7.3f %7.3f %7.3f %-16s %6.3f%s\n", name.c_str(), 1e3 * mean,
+                1e3 * worstDl, 1e3 * worstCentred, 1e3 * rms, 1e3 * muscleArm.value,
+                muscleArm.where.c_str(), 1e3 * muscleArmRms, toes ? "  (reaches the toes)" : "");
+  }
+  std::printf(
+      "over %d frames, Moco's FunctionBasedPaths against the GeometryPaths:\n"
+      "  length: worst %.3f mm (%s) over the %d muscles that stop before the toes, "
+      "%.3f mm (%s) over the %d that reach them; worst after removing each muscle's "
+      "mean offset %.3f mm (%s); worst RMS %.3f mm (%s)\n"
+      "  moment arms: worst %.3f mm (%s), worst RMS over the coordinates crossed %.3f mm "
+      "(%s)\n",
+      nf, 1e3 * length.value, length.where.c_str(), 80 - toeMuscles, 1e3 * toeLength.value,
+      toeLength.where.c_str(), toeMuscles, 1e3 * centred.value, centred.where.c_str(),
+      1e3 * lengthRms.value, lengthRms.where.c_str(), 1e3 * arm.value, arm.where.c_str(),
+      1e3 * armRms.value, armRms.where.c_str());
+  EXPECT_EQ(toeMuscles, 8);
+  // Pinned to the figures measured here (README), within ±2 %: a change either way shows.
+  const auto expectPinned = [](const Worst& w, double figureMm, const char* what) {
+    EXPECT_NEAR(1e3 * w.value, figureMm, 0.02 * figureMm) << what << " (" << w.where << ")";
+  };
+  expectPinned(length, 3.778, "worst length error, muscles before the toes");
+  expectPinned(toeLength, 22.972, "worst length error, muscles reaching the toes");
+  expectPinned(centred, 3.847, "worst length error after removing the mean offset");
+  expectPinned(arm, 3.639, "worst moment-arm error");
+  expectPinned(armRms, 1.526, "worst moment-arm RMS");
+}
+
+TEST(FunctionBasedPath, DerivativesMatchCentralDifferencesOnTheMotion) {
+  const ModelSpec spec = functionBasedModel();
+  const Frames f = framesOf(spec, 150);  // 9 states across the stride
+  const SimbodyModel model(spec);
+  const MuscleGeometry geometry(spec);
+  SimbodyModel::Workspace sws = model.makeWorkspace();
+  MuscleGeometry::Workspace gws = geometry.makeWorkspace();
+  const int n = geometry.numCoordinates(), nm = geometry.numMuscles();
+  const double h = 1e-5;
+  double worstGradient = 0, worstHessian = 0, worstSpeed = 0, worstArm = 0;
+  Eigen::VectorXd lengths(nm), speeds(nm), lp(nm), lm(nm), sp(nm), g(n), gp(n), gm(n);
+  Eigen::MatrixXd arms, H(n, n);
+  for (Eigen::Index s = 0; s < f.q.rows(); ++s) {
+    const Eigen::VectorXd q = f.q.row(s).transpose(), u = f.u.row(s).transpose();
+    model.setState(sws, f.time[s], q, u);
+    geometry.calcFrame(model.kinematics(sws), gws, lengths, speeds, &arms);
+    const Eigen::MatrixXd C = model.kinematics(sws).coordinateCoupling();
+    // Moment arms through the model: r_k = −dl/dε along the coupling vector C_k (the couplers
+    // followed), and l̇ along u.
+    for (int k = 0; k < n; ++k) {
+      if (C.col(k).isZero()) continue;
+      model.setState(sws, f.time[s], q + h * C.col(k), u);
+      geometry.calcFrame(model.kinematics(sws), gws, lp, sp, nullptr);
+      model.setState(sws, f.time[s], q - h * C.col(k), u);
+      geometry.calcFrame(model.kinematics(sws), gws, lm, sp, nullptr);
+      for (int m = 0; m < nm; ++m)
+        worstArm = std::max(worstArm, std::abs(arms(k, m) + (lp[m] - lm[m]) / (2 * h)));
+    }
+    model.setState(sws, f.time[s], q + h * u, u);
+    geometry.calcFrame(model.kinematics(sws), gws, lp, sp, nullptr);
+    model.setState(sws, f.time[s], q - h * u, u);
+    geometry.calcFrame(model.kinematics(sws), gws, lm, sp, nullptr);
+    for (int m = 0; m < nm; ++m)
+      worstSpeed = std::max(worstSpeed, std::abs(speeds[m] - (lp[m] - lm[m]) / (2 * h)));
+    // Gradient and Hessian of each polynomial path in coordinate space.
+    for (int m = 0; m < nm; ++m) {
+      const FunctionBasedPath& path = geometry.functionPath(m);
+      EXPECT_NEAR(path.calcLengthHessian(q, g, H), lengths[m], 1e-15);
+      for (int k = 0; k < n; ++k) {
+        Eigen::VectorXd qp = q, qm = q;
+        qp[k] += h;
+        qm[k] -= h;
+        worstGradient = std::max(
+            worstGradient, std::abs(g[k] - (path.calcLength(qp) - path.calcLength(qm)) / (2 * h)));
+        path.calcLengthGradient(qp, gp);
+        path.calcLengthGradient(qm, gm);
+        worstHessian =
+            std::max(worstHessian, ((gp - gm) / (2 * h) - H.col(k)).cwiseAbs().maxCoeff());
+      }
+      EXPECT_TRUE(H.isApprox(H.transpose(), 0.0)) << path.name();
+    }
+  }
+  std::printf(
+      "against central differences (h = 1e-5) at %d states of the motion: gradient "
+      "%.2e, Hessian %.2e, speed %.2e m/s, moment arms %.2e m\n",
+      static_cast<int>(f.q.rows()), worstGradient, worstHessian, worstSpeed, worstArm);
+  EXPECT_LT(worstGradient, 1e-10);
+  EXPECT_LT(worstHessian, 1e-10);
+  EXPECT_LT(worstSpeed, 1e-9);
+  EXPECT_LT(worstArm, 1e-10);
+}
+
+TEST(FunctionBasedPath, WeldFreezesAnArgumentAtTheDefaultPose) {
+  const ModelSpec spec = functionBasedModel();
+  ModelSpec welded = spec;
+  weldJoints(welded, {"ankle_r"});
+  const auto index = [](const ModelSpec& s, const std::string& name) {
+    for (size_t k = 0; k < s.coordinates.size(); ++k)
+      if (s.coordinates[k].name == name) return static_cast<int>(k);
+    return -1;
+  };
+  const int ankle = index(spec, "ankle_angle_r");
+  ASSERT_GE(ankle, 0);
+  ASSERT_EQ(index(welded, "ankle_angle_r"), -1);
+  const Frames f = framesOf(spec, 400);
+  const MuscleGeometry before(spec), after(welded);
+  int frozen = 0;
+  for (Eigen::Index s = 0; s < f.q.rows(); ++s) {
+    Eigen::VectorXd q = f.q.row(s).transpose();
+    q[ankle] = spec.coordinates[ankle].defaultValue;
+    Eigen::VectorXd qw(welded.coordinates.size());
+    for (size_t k = 0; k < welded.coordinates.size(); ++k)
+      qw[k] = q[index(spec, welded.coordinates[k].name)];
+    for (int m = 0; m < before.numMuscles(); ++m)
+      EXPECT_EQ(before.functionPath(m).calcLength(q), after.functionPath(m).calcLength(qw))
+          << spec.muscles[m].name;
+  }
+  for (const MuscleSpec& m : welded.muscles)
+    for (int c : m.functionBasedPath->coordinates) frozen += c < 0 ? 1 : 0;
+  EXPECT_EQ(frozen, 11);  // the 11 right-leg muscles with ankle_angle_r among their arguments
+}
+
+}  // namespace
+}  // namespace musco
