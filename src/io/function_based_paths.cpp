@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "common/error.hpp"
 #include "io/osim_context.hpp"
 
 namespace musco {
@@ -124,6 +125,37 @@ int applyFunctionBasedPathSetString(const std::string& text, const std::string& 
 
 int applyFunctionBasedPathSet(const std::string& file, ModelSpec& spec) {
   return applySet(internal::XmlFile::load(file), spec);
+}
+
+std::string formatFunctionBasedPathSet(const ModelSpec& spec) {
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40600\">\n"
+      "\t<Set_FunctionBasedPath_>\n\t\t<objects>\n";
+  for (const MuscleSpec& m : spec.muscles) {
+    if (!m.functionBasedPath) continue;
+    const FunctionBasedPathSpec& f = *m.functionBasedPath;
+    std::string coordinates, coefficients;
+    for (int c : f.coordinates) {
+      if (c < 0)
+        throw Error("formatFunctionBasedPathSet: muscle '" + m.name +
+                    "' has a welded polynomial argument, which a file cannot name");
+      const CoordinateSpec& coord = spec.coordinates[c];
+      coordinates += (coordinates.empty() ? "" : " ") + std::string("/jointset/") +
+                     spec.joints[coord.joint].name + "/" + coord.name;
+    }
+    for (double c : f.length.coefficients)
+      coefficients += (coefficients.empty() ? "" : " ") + fmt::format("{:.17g}", c);
+    out += fmt::format(
+        "\t\t\t<FunctionBasedPath name=\"/forceset/{}\">\n"
+        "\t\t\t\t<coordinate_paths>{}</coordinate_paths>\n"
+        "\t\t\t\t<length_function>\n\t\t\t\t\t<MultivariatePolynomialFunction>\n"
+        "\t\t\t\t\t\t<coefficients>{}</coefficients>\n"
+        "\t\t\t\t\t\t<dimension>{}</dimension>\n\t\t\t\t\t\t<order>{}</order>\n"
+        "\t\t\t\t\t</MultivariatePolynomialFunction>\n\t\t\t\t</length_function>\n"
+        "\t\t\t</FunctionBasedPath>\n",
+        m.name, coordinates, coefficients, f.length.dimension, f.length.order);
+  }
+  return out + "\t\t</objects>\n\t</Set_FunctionBasedPath_>\n</OpenSimDocument>\n";
 }
 
 }  // namespace musco

@@ -29,4 +29,10 @@ int applyFunctionBasedPathSet(const std::string& file, ModelSpec& spec);
 int applyFunctionBasedPathSetString(const std::string& xml, const std::string& file,
                                     ModelSpec& spec);
 
+/// The FunctionBasedPathSet file (OpenSim 4.5's `Set_FunctionBasedPath_`, document version
+/// 40600) of the muscles of `spec` whose functionBasedPath is set, with coordinate paths
+/// /jointset/<joint>/<coordinate> and full-precision coefficients. Welded (frozen) arguments
+/// have no coordinate to name: an Error.
+std::string formatFunctionBasedPathSet(const ModelSpec& spec);
+
 }  // namespace musco

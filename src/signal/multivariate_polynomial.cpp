@@ -61,6 +61,21 @@ std::vector<std::vector<int>> MultivariatePolynomial::exponents(int dimension, i
   return out;
 }
 
+void MultivariatePolynomial::calcTerms(const std::vector<std::vector<int>>& e,
+                                       const Eigen::Ref<const Eigen::VectorXd>& x,
+                                       Eigen::Ref<Eigen::VectorXd> values,
+                                       Eigen::MatrixXd* derivatives) {
+  const int n = static_cast<int>(e.size()), dimension = static_cast<int>(x.size());
+  MUSCO_ASSERT(values.size() == n);
+  if (derivatives) derivatives->resize(dimension, n);
+  for (int j = 0; j < n; ++j) {
+    values[j] = monomialDerivative(x, e[j].data(), dimension);
+    if (derivatives)
+      for (int k = 0; k < dimension; ++k)
+        (*derivatives)(k, j) = e[j][k] > 0 ? monomialDerivative(x, e[j].data(), dimension, k) : 0.0;
+  }
+}
+
 MultivariatePolynomial::MultivariatePolynomial(const MultivariatePolynomialSpec& spec,
                                                const std::string& where)
     : dimension_(spec.dimension), order_(spec.order), coefficients_(spec.coefficients) {

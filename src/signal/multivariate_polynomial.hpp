@@ -36,6 +36,13 @@ class MultivariatePolynomial {
   /// OpenSim's exponent tuples, in coefficient order (size numCoefficients × dimension).
   static std::vector<std::vector<int>> exponents(int dimension, int order);
 
+  /// The terms t_j(x) = Π_i x_i^{e_ji} for the tuples e_j of `exponents` (size N) and, if
+  /// `derivatives` is not null, ∂t_j/∂x_k (dimension × N): the columns of a least-squares fit of
+  /// the coefficients (P = Σ_j c_j t_j is linear in c).
+  static void calcTerms(const std::vector<std::vector<int>>& exponents,
+                        const Eigen::Ref<const Eigen::VectorXd>& x,
+                        Eigen::Ref<Eigen::VectorXd> values, Eigen::MatrixXd* derivatives);
+
   int dimension() const { return dimension_; }
   int order() const { return order_; }
   const std::vector<double>& coefficients() const { return coefficients_; }

@@ -54,6 +54,26 @@ TEST(FunctionBasedPathsCommand, StaticOptimization) {
   EXPECT_NE(run.out.find("frames converged"), std::string::npos) << run.out;
 }
 
+TEST(FunctionBasedPathsCommand, FitPathsWritesAFileTheOtherCommandsRead) {
+  const TempDir dir;
+  const std::string model = sourcePath("models/rajagopal80_fbp/subject_walk_scaled.osim");
+  const std::string kinematics = sourcePath("data/rajagopal80_fbp/coordinates.sto");
+  const MuscoRun fit = runMusco("fit-paths --model " + model + " --kinematics " + kinematics +
+                                " --weld mtp_r,mtp_l --allow-extra-columns --frame-stride 150"
+                                " --samples-per-frame 8 --order 3 --quiet --output " +
+                                dir.file("paths.xml"));
+  ASSERT_EQ(fit.exitCode, 0) << fit.out << fit.err;
+  EXPECT_NE(fit.out.find("80 of 80 muscles fitted"), std::string::npos) << fit.out;
+  EXPECT_NE(fit.out.find("9 frames from 0.45 to 1.65 s (every 150 row(s)), 8 samples each"),
+            std::string::npos)
+      << fit.out;
+  const MuscoRun geometry = runMusco("geometry --model " + model + " --kinematics " + kinematics +
+                                     " --function-based-paths " + dir.file("paths.xml") +
+                                     " --weld mtp_r,mtp_l --allow-extra-columns --quiet --output " +
+                                     dir.file("lengths.sto"));
+  EXPECT_EQ(geometry.exitCode, 0) << geometry.out << geometry.err;
+}
+
 TEST(FunctionBasedPathsCommand, BadFileIsAnInputError) {
   const TempDir dir;
   const MuscoRun run = runMusco("inverse " + sourcePath("examples/rajagopal80_fbp_inverse.toml") +

@@ -118,3 +118,27 @@ TEST(MultivariatePolynomial, WrongCoefficientCount) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+TEST(MultivariatePolynomial, TermsAreTheColumnsOfTheFit) {
+  // P(x) = Σ_j c_j t_j(x) and ∂P/∂x_k = Σ_j c_j ∂t_j/∂x_k: the rows a least-squares fit uses.
+  const int d = 3, p = 4, n = MultivariatePolynomial::numCoefficients(d, p);
+  std::vector<double> c(n);
+  for (int j = 0; j < n; ++j) c[j] = std::cos(0.9 * j);
+  const MultivariatePolynomial poly = make(d, p, c);
+  const Eigen::Vector3d x(0.4, -0.3, 1.1);
+  Eigen::VectorXd terms(n), gradient(d);
+  Eigen::MatrixXd derivatives;
+  MultivariatePolynomial::calcTerms(MultivariatePolynomial::exponents(d, p), x, terms,
+                                    &derivatives);
+  const Eigen::Map<const Eigen::VectorXd> coefficients(c.data(), n);
+  const double value = poly.calcGradient(x, gradient);
+  EXPECT_NEAR(terms.dot(coefficients), value, 1e-14);
+  EXPECT_LT((derivatives * coefficients - gradient).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_EQ(terms[0], 1.0);  // the constant term
+}
+
+}  // namespace
+}  // namespace musco

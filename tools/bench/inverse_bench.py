@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Benchmark of `musco inverse` on the three reference cases (issue 4).
+"""Benchmark of `musco inverse` on the reference cases (issue 4) and Moco's exampleMocoInverse
+with function-based and geometry paths (issue 18).
 
 Runs each case N times (default 5) and prints medians of the wall time of every phase (load,
 precompute, solve, write; as musco reports them), the end-to-end wall time and peak resident
@@ -23,6 +24,10 @@ CASES = {
     "rajagopal18-preset": ("examples/rajagopal18_inverse.toml", [], 18.7),
     "rajagopal80-study": ("examples/rajagopal80_inverse.toml", [], 225.9),
     "gait10dof18musc-cycle": ("examples/gait10dof18musc_inverse.toml", [], None),
+    # Moco 4.5's exampleMocoInverse (data/README.md: Moco 4.5.1 on this machine kind).
+    "rajagopal80-moco-fbp": ("examples/rajagopal80_fbp_inverse.toml", [], 35.8),
+    "rajagopal80-moco-geometry": ("examples/rajagopal80_fbp_inverse.toml",
+                                  ["--function-based-paths", ""], 120.0),
 }
 
 
