@@ -74,19 +74,21 @@ TEST(FunctionBasedInverse, MocoExampleWithBothPathKinds) {
       "RMS difference (Moco's compareContinuousVariablesRMS): activations %.4f (%d "
       "columns), excitations %.4f (%d columns); objectives %.6f vs %.6f\n",
       activations, nActivations, excitations, nExcitations, g.result.objective, p.result.objective);
-  // Where they differ most: per-muscle activation RMS, the five largest.
-  std::vector<std::pair<double, std::string>> perMuscle;
-  for (const std::string& m : muscles) {
+  // Where they differ most: every state and control column's RMS difference, the largest 8
+  // (gaslat and the pelvis reserves lead: gaslat's GeometryPath has OpenSim's spurious
+  // moment arms about the pelvis rotations, tests/model/function_based_path_test.cpp).
+  std::vector<std::pair<double, std::string>> columns;
+  for (const std::string& l : a.labels) {
+    if (endsWith(l, "/value") || endsWith(l, "/speed")) continue;
     int one = 0;
-    const std::string label = m + "/activation";
-    perMuscle.emplace_back(rmsDifference(
-                               a, b, [&](const std::string& l) { return l == label; }, one),
-                           m);
+    columns.emplace_back(rmsDifference(
+                             a, b, [&](const std::string& x) { return x == l; }, one),
+                         l);
   }
-  std::sort(perMuscle.rbegin(), perMuscle.rend());
-  std::printf("largest activation RMS differences:");
-  for (int i = 0; i < 5; ++i)
-    std::printf(" %s %.3f", perMuscle[i].second.c_str() + 10, perMuscle[i].first);
+  std::sort(columns.rbegin(), columns.rend());
+  std::printf("largest RMS differences:");
+  for (int i = 0; i < 8; ++i)
+    std::printf(" %s %.3f", columns[i].second.c_str() + 10, columns[i].first);
   std::printf("\n");
   EXPECT_EQ(nActivations, 80);
   EXPECT_EQ(nExcitations, 80);

@@ -153,6 +153,21 @@ TEST(FunctionBasedPath, MocoFitAgreesWithGeometryPaths) {
       1e3 * lengthRms.value, lengthRms.where.c_str(), 1e3 * arm.value, arm.where.c_str(),
       1e3 * armRms.value, armRms.where.c_str());
   EXPECT_EQ(toeMuscles, 8);
+  // OpenSim's unit-tension rule on two-wrap paths (stale tangent points, path_geometry.hpp)
+  // gives gaslat moment arms about the pelvis rotations, which move the whole model rigidly
+  // and should have none; the polynomials have none.
+  Worst pelvis;
+  for (int m = 0; m < 80; ++m)
+    for (int k = 0; k < n; ++k) {
+      const CoordinateSpec& c = geometrySpec.coordinates[k];
+      if (c.name.rfind("pelvis_", 0) != 0 || c.motionType != CoordinateSpec::MotionType::Rotational)
+        continue;
+      pelvis.update(g.momentArms[m].col(k).cwiseAbs().maxCoeff(),
+                    geometrySpec.muscles[m].name + "/" + c.name);
+      EXPECT_EQ(p.momentArms[m].col(k).cwiseAbs().maxCoeff(), 0.0);
+    }
+  std::printf("  GeometryPath moment arms about the pelvis rotations: up to %.3f mm (%s)\n",
+              1e3 * pelvis.value, pelvis.where.c_str());
   // Pinned to the figures measured here (README), within ±2 %: a change either way shows.
   const auto expectPinned = [](const Worst& w, double figureMm, const char* what) {
     EXPECT_NEAR(1e3 * w.value, figureMm, 0.02 * figureMm) << what << " (" << w.where << ")";
@@ -162,6 +177,7 @@ TEST(FunctionBasedPath, MocoFitAgreesWithGeometryPaths) {
   expectPinned(centred, 3.847, "worst length error after removing the mean offset");
   expectPinned(arm, 3.639, "worst moment-arm error");
   expectPinned(armRms, 1.526, "worst moment-arm RMS");
+  expectPinned(pelvis, 0.471, "GeometryPath moment arm about a pelvis rotation");
 }
 
 TEST(FunctionBasedPath, DerivativesMatchCentralDifferencesOnTheMotion) {
