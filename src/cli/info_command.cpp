@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <memory>
 #include <set>
 
@@ -11,6 +12,7 @@
 #include "common/error.hpp"
 #include "io/external_loads.hpp"
 #include "io/file_kind.hpp"
+#include "io/function_based_paths.hpp"
 #include "io/table_reader.hpp"
 
 namespace musco::cli {
@@ -102,6 +104,21 @@ int printExternalLoadsInfo(const std::string& path) {
   return kSuccess;
 }
 
+int printFunctionBasedPathSetInfo(const std::string& path) {
+  const std::vector<FunctionBasedPathEntry> paths = readFunctionBasedPathSet(path);
+  fmt::print("FunctionBasedPathSet (OpenSim 4.5 / Moco) {}: {} path(s)\n", path, paths.size());
+  for (const FunctionBasedPathEntry& p : paths) {
+    const std::vector<double>& c = p.polynomial.coefficients;
+    const auto nonzero = std::count_if(c.begin(), c.end(), [](double x) { return x != 0.0; });
+    std::string coordinates;
+    for (const std::string& q : p.coordinatePaths)
+      coordinates += (coordinates.empty() ? "" : ", ") + q;
+    fmt::print("  {}  polynomial of order {} in {} ({} coefficients, {} nonzero)\n", p.force,
+               p.polynomial.order, coordinates, c.size(), nonzero);
+  }
+  return kSuccess;
+}
+
 int runInfo(const std::string& path) {
   std::string element;
   switch (detectFileKind(path, &element)) {
@@ -111,12 +128,14 @@ int runInfo(const std::string& path) {
       return printExternalLoadsInfo(path);
     case FileKind::Model:
       return printModelInfo(path);
+    case FileKind::FunctionBasedPathSet:
+      return printFunctionBasedPathSetInfo(path);
     case FileKind::OtherXml:
       break;
   }
   throw InputError(path, 0,
-                   "expected a table (.sto/.mot), an ExternalLoads document or a Model "
-                   "document, found an XML document of <" +
+                   "expected a table (.sto/.mot), an ExternalLoads, a Model or a "
+                   "FunctionBasedPathSet document, found an XML document of <" +
                        element + ">");
 }
 
@@ -124,7 +143,8 @@ void addInfoCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "info",
       "Summarise a table (.sto/.mot: rows, columns, time range, sampling, units), an "
-      "ExternalLoads .xml (forces, bodies, resolved GRF columns) or a model (.osim)");
+      "ExternalLoads .xml (forces, bodies, resolved GRF columns), a model (.osim) or a "
+      "FunctionBasedPathSet .xml (paths, coordinates, orders)");
   auto path = std::make_shared<std::string>();
   command->add_option("file", *path, "The file to describe")->required();
   command->callback([path] { setExitCode(runInfo(*path)); });

@@ -25,6 +25,7 @@ FileKind detectFileKind(const std::string& path, std::string* element) {
   const std::string name = node ? node.name() : "";
   if (name == "ExternalLoads") return FileKind::ExternalLoads;
   if (name == "Model") return FileKind::Model;
+  if (name == "Set_FunctionBasedPath_") return FileKind::FunctionBasedPathSet;
   if (element) *element = name;
   return FileKind::OtherXml;
 }

@@ -31,11 +31,10 @@ int resolveCoordinate(const XmlFile& xml, pugi::xml_node at, const ModelSpec& sp
   xml.fail(at, fmt::format("coordinate path '{}': the model has no coordinate '{}'", ref, name));
 }
 
-}  // namespace
-
-FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node path,
-                                            const ModelSpec& spec) {
-  FunctionBasedPathSpec out;
+/// The model-free part: the polynomial (checked) and the coordinate paths (counted).
+FunctionBasedPathEntry parseFunctionBasedPath(const XmlFile& xml, pugi::xml_node path) {
+  FunctionBasedPathEntry out;
+  out.force = path.attribute("name").value();
   out.origin = fmt::format("{}:{}", xml.file(), xml.lineOf(path));
   for (const char* unsupported : {"moment_arm_functions", "lengthening_speed_function"}) {
     const pugi::xml_node n = path.child(unsupported);
@@ -53,7 +52,7 @@ FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node p
     xml.fail(other ? other : lengthNode,
              "expected a MultivariatePolynomialFunction as length_function");
   }
-  MultivariatePolynomialSpec& p = out.length;
+  MultivariatePolynomialSpec& p = out.polynomial;
   p.dimension = xml.getInt(poly, "dimension", 0);
   p.order = xml.getInt(poly, "order", 0);
   p.coefficients = xml.getDoubles(poly, "coefficients");
@@ -75,7 +74,20 @@ FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node p
              fmt::format("{} coordinate paths for a polynomial of dimension {} (expected one "
                          "per dimension)",
                          refs.size(), p.dimension));
-  for (const std::string& ref : refs) {
+  out.coordinatePaths = refs;
+  return out;
+}
+
+}  // namespace
+
+FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node path,
+                                            const ModelSpec& spec) {
+  FunctionBasedPathEntry entry = parseFunctionBasedPath(xml, path);
+  FunctionBasedPathSpec out;
+  out.origin = entry.origin;
+  out.length = std::move(entry.polynomial);
+  const pugi::xml_node coordsNode = path.child("coordinate_paths");
+  for (const std::string& ref : entry.coordinatePaths) {
     const int c = resolveCoordinate(xml, coordsNode, spec, ref);
     for (int previous : out.coordinates)
       if (previous == c) xml.fail(coordsNode, fmt::format("coordinate path '{}' repeated", ref));
@@ -89,16 +101,23 @@ FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node p
 
 namespace {
 
-int applySet(const internal::XmlFile& xml, ModelSpec& spec) {
+/// The <FunctionBasedPath> objects of a Set_FunctionBasedPath_ document.
+std::vector<pugi::xml_node> setObjects(const internal::XmlFile& xml) {
   const pugi::xml_node root = xml.root();
   const pugi::xml_node set =
       std::string(root.name()) == "OpenSimDocument" ? root.child("Set_FunctionBasedPath_") : root;
   if (std::string(set.name()) != "Set_FunctionBasedPath_")
     xml.fail(root, "expected a <Set_FunctionBasedPath_> (Moco's FunctionBasedPathSet file)");
+  std::vector<pugi::xml_node> objects = internal::objectsOf(set);
+  for (pugi::xml_node p : objects)
+    if (std::string(p.name()) != "FunctionBasedPath") xml.fail(p, "expected a FunctionBasedPath");
+  return objects;
+}
+
+int applySet(const internal::XmlFile& xml, ModelSpec& spec) {
   std::vector<bool> replaced(spec.muscles.size(), false);
   int count = 0;
-  for (pugi::xml_node p : internal::objectsOf(set)) {
-    if (std::string(p.name()) != "FunctionBasedPath") xml.fail(p, "expected a FunctionBasedPath");
+  for (pugi::xml_node p : setObjects(xml)) {
     const std::string ref = p.attribute("name").value();
     const std::string name = internal::lastPathElement(ref);
     std::size_t m = 0;
@@ -125,6 +144,13 @@ int applyFunctionBasedPathSetString(const std::string& text, const std::string& 
 
 int applyFunctionBasedPathSet(const std::string& file, ModelSpec& spec) {
   return applySet(internal::XmlFile::load(file), spec);
+}
+
+std::vector<FunctionBasedPathEntry> readFunctionBasedPathSet(const std::string& file) {
+  const internal::XmlFile xml = internal::XmlFile::load(file);
+  std::vector<FunctionBasedPathEntry> out;
+  for (pugi::xml_node p : setObjects(xml)) out.push_back(internal::parseFunctionBasedPath(xml, p));
+  return out;
 }
 
 std::string formatFunctionBasedPathSet(const ModelSpec& spec) {

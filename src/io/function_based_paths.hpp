@@ -18,10 +18,22 @@
 // coordinate path naming the wrong joint, coordinate_paths not matching the dimension, a
 // coefficient count other than C(d + p, p), another function type.
 #include <string>
+#include <vector>
 
 #include "io/model_spec.hpp"
 
 namespace musco {
+
+/// One <FunctionBasedPath> as written, before any model resolves it (`musco info`).
+struct FunctionBasedPathEntry {
+  std::string force;                         ///< the name attribute ("/forceset/addbrev_r")
+  std::vector<std::string> coordinatePaths;  ///< one per dimension
+  MultivariatePolynomialSpec polynomial;     ///< checked: C(d + p, p) coefficients
+  std::string origin;                        ///< "file:line"
+};
+
+/// The paths of a FunctionBasedPathSet file, checked as far as no model is needed.
+std::vector<FunctionBasedPathEntry> readFunctionBasedPathSet(const std::string& file);
 
 /// Replaces the paths of the muscles `file` names; returns how many were replaced.
 int applyFunctionBasedPathSet(const std::string& file, ModelSpec& spec);

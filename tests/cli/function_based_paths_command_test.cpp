@@ -74,6 +74,17 @@ TEST(FunctionBasedPathsCommand, FitPathsWritesAFileTheOtherCommandsRead) {
   EXPECT_EQ(geometry.exitCode, 0) << geometry.out << geometry.err;
 }
 
+TEST(FunctionBasedPathsCommand, InfoListsThePaths) {
+  const MuscoRun run = runMusco(
+      "info " + sourcePath("data/rajagopal80_fbp/subject_walk_scaled_FunctionBasedPathSet.xml"));
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find(": 80 path(s)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("  /forceset/soleus_r  polynomial of order 5 in "
+                         "/jointset/ankle_r/ankle_angle_r (6 coefficients, "),
+            std::string::npos)
+      << run.out;
+}
+
 TEST(FunctionBasedPathsCommand, BadFileIsAnInputError) {
   const TempDir dir;
   const MuscoRun run = runMusco("inverse " + sourcePath("examples/rajagopal80_fbp_inverse.toml") +

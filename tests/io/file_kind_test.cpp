@@ -14,6 +14,9 @@ TEST(FileKind, JudgedByContent) {
             FileKind::ExternalLoads);
   EXPECT_EQ(detectFileKind(test::sourcePath("models/gait10dof18musc/gait10dof18musc.osim")),
             FileKind::Model);
+  EXPECT_EQ(detectFileKind(test::sourcePath(
+                "data/rajagopal80_fbp/subject_walk_scaled_FunctionBasedPathSet.xml")),
+            FileKind::FunctionBasedPathSet);
   std::string element;
   EXPECT_EQ(detectFileKind(test::sourcePath("data/gait10dof18musc/reference/"
                                             "static_optimization/gait10dof_Actuators_weak.xml"),

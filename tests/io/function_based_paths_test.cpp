@@ -148,6 +148,20 @@ TEST(FunctionBasedPaths, NotASet) {
   EXPECT_NE(what.find("expected a <Set_FunctionBasedPath_>"), std::string::npos) << what;
 }
 
+TEST(FunctionBasedPaths, SetEntriesWithoutAModel) {
+  const std::vector<FunctionBasedPathEntry> entries = readFunctionBasedPathSet(
+      test::samplePath("data/rajagopal80_fbp/subject_walk_scaled_FunctionBasedPathSet.xml"));
+  ASSERT_EQ(entries.size(), 80u);
+  EXPECT_EQ(entries[0].force, "/forceset/addbrev_r");
+  EXPECT_EQ(
+      entries[0].coordinatePaths,
+      (std::vector<std::string>{"/jointset/hip_r/hip_flexion_r", "/jointset/hip_r/hip_adduction_r",
+                                "/jointset/hip_r/hip_rotation_r"}));
+  EXPECT_EQ(entries[0].polynomial.order, 5);
+  EXPECT_EQ(entries[0].polynomial.coefficients.size(), 56u);
+  EXPECT_EQ(entries[0].polynomial.coefficients[0], 0.14245710812942461);
+}
+
 TEST(FunctionBasedPaths, BundledSetCoversRajagopal80) {
   ModelSpec spec = readOsim(test::samplePath("models/rajagopal80_fbp/subject_walk_scaled.osim"));
   const int n = applyFunctionBasedPathSet(
