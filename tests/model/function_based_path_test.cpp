@@ -91,6 +91,41 @@ struct Worst {
   }
 };
 
+/// Per muscle, as measured here: worst |Δl| and worst |Δr| over the frames and coordinates (mm).
+struct MuscleFigures {
+  const char* name;
+  double lengthMm, momentArmMm;
+};
+const MuscleFigures kMeasured[] = {
+    {"addbrev_r", 0.120, 0.768},    {"addlong_r", 0.195, 0.854},    {"addmagDist_r", 0.204, 0.998},
+    {"addmagIsch_r", 0.240, 0.939}, {"addmagMid_r", 0.300, 1.186},  {"addmagProx_r", 0.207, 0.623},
+    {"bflh_r", 0.366, 1.511},       {"bfsh_r", 0.259, 1.056},       {"edl_r", 12.319, 0.342},
+    {"ehl_r", 22.966, 0.177},       {"fdl_r", 1.944, 0.151},        {"fhl_r", 18.042, 0.224},
+    {"gaslat_r", 3.287, 1.466},     {"gasmed_r", 0.059, 0.219},     {"glmax1_r", 0.729, 3.639},
+    {"glmax2_r", 0.442, 1.889},     {"glmax3_r", 0.120, 1.305},     {"glmed1_r", 0.085, 1.080},
+    {"glmed2_r", 0.204, 1.142},     {"glmed3_r", 0.159, 1.065},     {"glmin1_r", 0.066, 0.494},
+    {"glmin2_r", 0.111, 1.038},     {"glmin3_r", 0.117, 0.763},     {"grac_r", 0.289, 1.194},
+    {"iliacus_r", 0.347, 0.850},    {"perbrev_r", 0.055, 0.245},    {"perlong_r", 0.082, 0.360},
+    {"piri_r", 0.170, 0.842},       {"psoas_r", 0.334, 1.075},      {"recfem_r", 0.365, 1.276},
+    {"sart_r", 0.082, 0.612},       {"semimem_r", 0.262, 1.211},    {"semiten_r", 0.449, 1.644},
+    {"soleus_r", 0.033, 0.243},     {"tfl_r", 0.453, 1.147},        {"tibant_r", 0.050, 0.352},
+    {"tibpost_r", 0.037, 0.165},    {"vasint_r", 0.172, 1.007},     {"vaslat_r", 0.232, 1.426},
+    {"vasmed_r", 0.176, 1.355},     {"addbrev_l", 0.138, 1.571},    {"addlong_l", 0.132, 0.757},
+    {"addmagDist_l", 0.131, 0.791}, {"addmagIsch_l", 0.218, 0.924}, {"addmagMid_l", 0.169, 0.665},
+    {"addmagProx_l", 0.197, 0.900}, {"bflh_l", 0.244, 1.021},       {"bfsh_l", 0.260, 1.244},
+    {"edl_l", 12.321, 0.425},       {"ehl_l", 22.972, 0.253},       {"fdl_l", 1.949, 0.167},
+    {"fhl_l", 18.049, 0.246},       {"gaslat_l", 3.778, 1.662},     {"gasmed_l", 0.062, 0.264},
+    {"glmax1_l", 0.562, 2.268},     {"glmax2_l", 0.200, 1.429},     {"glmax3_l", 0.154, 1.584},
+    {"glmed1_l", 0.081, 0.603},     {"glmed2_l", 0.205, 0.988},     {"glmed3_l", 0.229, 1.214},
+    {"glmin1_l", 0.108, 0.665},     {"glmin2_l", 0.092, 0.617},     {"glmin3_l", 0.049, 0.841},
+    {"grac_l", 0.394, 1.558},       {"iliacus_l", 0.132, 0.542},    {"perbrev_l", 0.065, 0.271},
+    {"perlong_l", 0.095, 0.399},    {"piri_l", 0.159, 0.903},       {"psoas_l", 0.145, 0.561},
+    {"recfem_l", 0.375, 1.506},     {"sart_l", 0.144, 0.900},       {"semimem_l", 0.271, 0.950},
+    {"semiten_l", 0.304, 1.848},    {"soleus_l", 0.041, 0.291},     {"tfl_l", 0.309, 1.241},
+    {"tibant_l", 0.062, 0.463},     {"tibpost_l", 0.043, 0.182},    {"vasint_l", 0.145, 1.079},
+    {"vaslat_l", 0.175, 1.226},     {"vasmed_l", 0.272, 1.475},
+};
+
 TEST(FunctionBasedPath, MocoFitAgreesWithGeometryPaths) {
   const ModelSpec geometrySpec = geometryModel();
   const ModelSpec functionSpec = functionBasedModel();
@@ -137,6 +172,14 @@ TEST(FunctionBasedPath, MocoFitAgreesWithGeometryPaths) {
     const double muscleArmRms = std::sqrt(armSquares / (armColumns * nf));
     arm.update(muscleArm.value, name + "/" + muscleArm.where);
     armRms.update(muscleArmRms, name);
+    // Pinned per muscle: the printed 3 decimals, within 2 % or their rounding.
+    EXPECT_STREQ(kMeasured[m].name, name.c_str());
+    EXPECT_NEAR(1e3 * worstDl, kMeasured[m].lengthMm,
+                std::max(0.02 * kMeasured[m].lengthMm, 0.0006))
+        << name;
+    EXPECT_NEAR(1e3 * muscleArm.value, kMeasured[m].momentArmMm,
+                std::max(0.02 * kMeasured[m].momentArmMm, 0.0006))
+        << name;
     std::printf("  %-13s %7.3f %7.3f %7.3f %7.3f %7.3f %-16s %6.3f%s\n", name.c_str(), 1e3 * mean,
                 1e3 * worstDl, 1e3 * worstCentred, 1e3 * rms, 1e3 * muscleArm.value,
                 muscleArm.where.c_str(), 1e3 * muscleArmRms, toes ? "  (reaches the toes)" : "");
