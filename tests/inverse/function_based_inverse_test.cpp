@@ -14,6 +14,12 @@
 #include "example_options.hpp"
 #include "inverse/inverse_pipeline.hpp"
 #include "inverse/solution_tables.hpp"
+#include "io/atomic_file.hpp"
+#include "io/function_based_paths.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "model/joint_welds.hpp"
+#include "model/path_fitting.hpp"
 
 namespace musco {
 namespace {
@@ -99,6 +105,54 @@ TEST(FunctionBasedInverse, MocoExampleWithBothPathKinds) {
   EXPECT_EQ(p.result.iterations, 16);
   EXPECT_NEAR(g.result.objective, 418.0011, 0.02 * 418.0011);
   EXPECT_NEAR(p.result.objective, 427.2484, 0.02 * 427.2484);
+}
+
+}  // namespace
+}  // namespace musco
+
+namespace musco {
+namespace {
+
+// The same window with paths musco fitted itself (model/path_fitting: 57 frames of the window,
+// every 20th row, 10 samples each), which follow this model's toe paths where Moco's file is
+// off by up to 23 mm: the solution stays as far from the GeometryPath one, so the difference
+// comes from the path kind (gaslat's pelvis moment arms), not from the fit.
+TEST(FunctionBasedInverse, OwnFitLeavesTheDifference) {
+  InverseOptions options = test::rajagopal80MocoExample(false);
+  ModelSpec spec = readOsim(options.model);
+  weldJoints(spec, options.weld);
+  KinematicsOptions k;
+  k.allowExtraColumns = true;
+  const PrescribedKinematics kin(readTable(options.kinematics), spec, k);
+  std::vector<double> frames, motion;
+  const std::vector<int> rows = kin.selectFrames(*options.t0, *options.t1);
+  for (size_t i = 0; i < rows.size(); ++i) {
+    motion.push_back(kin.rowTimes()[rows[i]]);
+    if (i % 20 == 0) frames.push_back(motion.back());
+  }
+  PathFitOptions fit;
+  fit.samplesPerFrame = 10;
+  const PathFitResult r = fitFunctionBasedPaths(spec, kin, frames, motion, fit);
+  ASSERT_EQ(r.paths.size(), 80u);
+  for (const FittedPath& p : r.paths) spec.muscles[p.muscle].functionBasedPath = p.path;
+  const std::string file = std::string(MUSCO_BINARY_DIR) + "/own_fit_FunctionBasedPathSet.xml";
+  writeFileAtomically(file, formatFunctionBasedPathSet(spec));
+
+  const std::unique_ptr<InverseCase> geometry = prepareInverse(options);
+  options.functionBasedPaths = file;
+  const std::unique_ptr<InverseCase> own = prepareInverse(options);
+  const InverseSolution g = solveInverse(*geometry), o = solveInverse(*own);
+  ASSERT_TRUE(g.result.success);
+  ASSERT_TRUE(o.result.success);
+  const Table a = makeSolutionTable(*geometry, g), b = makeSolutionTable(*own, o);
+  int n = 0;
+  const double activations = rmsDifference(
+      a, b, [](const std::string& l) { return endsWith(l, "/activation"); }, n);
+  std::printf(
+      "musco's own fit: %d iterations, objective %.6f; activations %.4f RMS from the "
+      "GeometryPath solution (%d columns)\n",
+      o.result.iterations, o.result.objective, activations, n);
+  EXPECT_NEAR(activations, 0.1059, 0.02 * 0.1059);  // pinned (README); Moco's fit: 0.1062
 }
 
 }  // namespace
