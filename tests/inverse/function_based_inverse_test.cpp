@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "example_options.hpp"
 #include "inverse/inverse_pipeline.hpp"
@@ -39,6 +41,13 @@ double rmsDifference(const Table& a, const Table& b, Pick pick, int& columns) {
     }
   }
   return std::sqrt(integral / (columns * (a.time.back() - a.time.front())));
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -105,6 +114,33 @@ TEST(FunctionBasedInverse, MocoExampleWithBothPathKinds) {
   EXPECT_EQ(p.result.iterations, 16);
   EXPECT_NEAR(g.result.objective, 418.0011, 0.02 * 418.0011);
   EXPECT_NEAR(p.result.objective, 427.2484, 0.02 * 427.2484);
+
+  // Moco's polynomials for every muscle but gaslat_r and gaslat_l, which keep their
+  // GeometryPaths: the solution is then within 0.0035 of the GeometryPath one. Those two paths
+  // (their pelvis moment arms) make nearly all the difference.
+  std::string set = slurp(polynomial->options.functionBasedPaths);
+  for (const std::string m : {"gaslat_r", "gaslat_l"}) {
+    const std::size_t b = set.find("<FunctionBasedPath name=\"/forceset/" + m + "\">");
+    const std::string end = "</FunctionBasedPath>";
+    ASSERT_NE(b, std::string::npos) << m;
+    set.erase(b, set.find(end, b) + end.size() - b);
+  }
+  const std::string file = std::string(MUSCO_BINARY_DIR) + "/no_gaslat_FunctionBasedPathSet.xml";
+  writeFileAtomically(file, set);
+  InverseOptions mixedOptions = test::rajagopal80MocoExample(true);
+  mixedOptions.functionBasedPaths = file;
+  const std::unique_ptr<InverseCase> mixed = prepareInverse(mixedOptions);
+  const InverseSolution x = solveInverse(*mixed);
+  ASSERT_TRUE(x.result.success);
+  int n = 0;
+  const double mixedActivations = rmsDifference(
+      a, makeSolutionTable(*mixed, x),
+      [](const std::string& l) { return endsWith(l, "/activation"); }, n);
+  std::printf(
+      "polynomials except gaslat_r/l: objective %.6f; activations %.4f RMS from the "
+      "GeometryPath solution\n",
+      x.result.objective, mixedActivations);
+  EXPECT_NEAR(mixedActivations, 0.0035, 0.05 * 0.0035);  // pinned (README)
 }
 
 }  // namespace
