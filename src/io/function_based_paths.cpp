@@ -31,33 +31,27 @@ int resolveCoordinate(const XmlFile& xml, pugi::xml_node at, const ModelSpec& sp
   xml.fail(at, fmt::format("coordinate path '{}': the model has no coordinate '{}'", ref, name));
 }
 
-/// The model-free part: the polynomial (checked) and the coordinate paths (counted).
-FunctionBasedPathEntry parseFunctionBasedPath(const XmlFile& xml, pugi::xml_node path) {
-  FunctionBasedPathEntry out;
-  out.force = path.attribute("name").value();
-  out.origin = fmt::format("{}:{}", xml.file(), xml.lineOf(path));
-  for (const char* unsupported : {"moment_arm_functions", "lengthening_speed_function"}) {
-    const pugi::xml_node n = path.child(unsupported);
-    if (n && n.find_child([](pugi::xml_node c) { return c.type() == pugi::node_element; }))
-      xml.fail(n,
-               "not supported: musco derives moment arms and lengthening speed from "
-               "length_function (leave it empty)");
-  }
-  const pugi::xml_node lengthNode = path.child("length_function");
-  if (!lengthNode) xml.fail(path, "missing <length_function>");
-  const pugi::xml_node poly = lengthNode.child("MultivariatePolynomialFunction");
-  if (!poly) {
-    pugi::xml_node other = lengthNode.first_child();
-    while (other && other.type() != pugi::node_element) other = other.next_sibling();
-    xml.fail(other ? other : lengthNode,
-             "expected a MultivariatePolynomialFunction as length_function");
-  }
-  MultivariatePolynomialSpec& p = out.polynomial;
+/// The first element child of `n` (a function property holds one function element).
+pugi::xml_node firstElement(pugi::xml_node n) {
+  pugi::xml_node c = n.first_child();
+  while (c && c.type() != pugi::node_element) c = c.next_sibling();
+  return c;
+}
+
+/// A <MultivariatePolynomialFunction> element, checked: dimension (= `dimension` if > 0), order
+/// and C(d + p, p) coefficients.
+MultivariatePolynomialSpec readPolynomial(const XmlFile& xml, pugi::xml_node poly, int dimension,
+                                          const char* what) {
+  if (std::string(poly.name()) != "MultivariatePolynomialFunction")
+    xml.fail(poly, fmt::format("expected a MultivariatePolynomialFunction as {}", what));
+  MultivariatePolynomialSpec p;
   p.dimension = xml.getInt(poly, "dimension", 0);
   p.order = xml.getInt(poly, "order", 0);
   p.coefficients = xml.getDoubles(poly, "coefficients");
-  if (p.dimension < 1 || p.dimension > 16)
-    xml.fail(poly, fmt::format("<dimension> {}: expected 1 to 16 coordinates", p.dimension));
+  if (dimension > 0 && p.dimension != dimension)
+    xml.fail(poly, fmt::format("<dimension> {}: expected {} for {}", p.dimension, dimension, what));
+  if (p.dimension < 1 || p.dimension > 32)
+    xml.fail(poly, fmt::format("<dimension> {}: expected 1 to 32", p.dimension));
   if (p.order < 0 || p.order > 20)
     xml.fail(poly, fmt::format("<order> {}: expected 0 to 20", p.order));
   const long long n = multivariatePolynomialSize(p.dimension, p.order);
@@ -67,14 +61,38 @@ FunctionBasedPathEntry parseFunctionBasedPath(const XmlFile& xml, pugi::xml_node
                          "coefficients, found {}",
                          p.dimension, p.order, p.dimension + p.order, p.order, n,
                          p.coefficients.size()));
+  return p;
+}
+
+/// The model-free part: the polynomials (checked) and the coordinate paths (counted).
+FunctionBasedPathEntry parseFunctionBasedPath(const XmlFile& xml, pugi::xml_node path) {
+  FunctionBasedPathEntry out;
+  out.force = path.attribute("name").value();
+  out.origin = fmt::format("{}:{}", xml.file(), xml.lineOf(path));
+  const pugi::xml_node lengthNode = path.child("length_function");
+  if (!lengthNode) xml.fail(path, "missing <length_function>");
+  const pugi::xml_node lengthElement = firstElement(lengthNode);
+  if (!lengthElement) xml.fail(lengthNode, "expected a MultivariatePolynomialFunction");
+  out.polynomial = readPolynomial(xml, lengthElement, 0, "length_function");
+  const int d = out.polynomial.dimension;
   const pugi::xml_node coordsNode = path.child("coordinate_paths");
-  const std::vector<std::string> refs = xml.getNames(path, "coordinate_paths");
-  if (static_cast<int>(refs.size()) != p.dimension)
+  out.coordinatePaths = xml.getNames(path, "coordinate_paths");
+  if (static_cast<int>(out.coordinatePaths.size()) != d)
     xml.fail(coordsNode ? coordsNode : path,
              fmt::format("{} coordinate paths for a polynomial of dimension {} (expected one "
                          "per dimension)",
-                         refs.size(), p.dimension));
-  out.coordinatePaths = refs;
+                         out.coordinatePaths.size(), d));
+  if (const pugi::xml_node arms = path.child("moment_arm_functions")) {
+    for (pugi::xml_node f = firstElement(arms); f; f = f.next_sibling())
+      if (f.type() == pugi::node_element)
+        out.momentArms.push_back(readPolynomial(xml, f, d, "moment_arm_functions"));
+    if (!out.momentArms.empty() && static_cast<int>(out.momentArms.size()) != d)
+      xml.fail(arms, fmt::format("{} moment arm functions for {} coordinates (expected one each)",
+                                 out.momentArms.size(), d));
+  }
+  if (const pugi::xml_node speed = path.child("lengthening_speed_function"))
+    if (const pugi::xml_node f = firstElement(speed))
+      out.lengtheningSpeed = readPolynomial(xml, f, 2 * d, "lengthening_speed_function");
   return out;
 }
 
@@ -86,6 +104,8 @@ FunctionBasedPathSpec readFunctionBasedPath(const XmlFile& xml, pugi::xml_node p
   FunctionBasedPathSpec out;
   out.origin = entry.origin;
   out.length = std::move(entry.polynomial);
+  out.momentArms = std::move(entry.momentArms);
+  out.lengtheningSpeed = std::move(entry.lengtheningSpeed);
   const pugi::xml_node coordsNode = path.child("coordinate_paths");
   for (const std::string& ref : entry.coordinatePaths) {
     const int c = resolveCoordinate(xml, coordsNode, spec, ref);
@@ -153,6 +173,23 @@ std::vector<FunctionBasedPathEntry> readFunctionBasedPathSet(const std::string& 
   return out;
 }
 
+namespace {
+
+/// A <MultivariatePolynomialFunction> element at `indent` tabs, full-precision coefficients.
+std::string formatPolynomial(const MultivariatePolynomialSpec& p, int indent) {
+  const std::string tab(indent, '\t');
+  std::string coefficients;
+  for (double c : p.coefficients)
+    coefficients += (coefficients.empty() ? "" : " ") + fmt::format("{:.17g}", c);
+  return fmt::format(
+      "{0}<MultivariatePolynomialFunction>\n{0}\t<coefficients>{1}</coefficients>\n"
+      "{0}\t<dimension>{2}</dimension>\n{0}\t<order>{3}</order>\n"
+      "{0}</MultivariatePolynomialFunction>\n",
+      tab, coefficients, p.dimension, p.order);
+}
+
+}  // namespace
+
 std::string formatFunctionBasedPathSet(const ModelSpec& spec) {
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40600\">\n"
@@ -160,7 +197,7 @@ std::string formatFunctionBasedPathSet(const ModelSpec& spec) {
   for (const MuscleSpec& m : spec.muscles) {
     if (!m.functionBasedPath) continue;
     const FunctionBasedPathSpec& f = *m.functionBasedPath;
-    std::string coordinates, coefficients;
+    std::string coordinates;
     for (int c : f.coordinates) {
       if (c < 0)
         throw Error("formatFunctionBasedPathSet: muscle '" + m.name +
@@ -169,17 +206,20 @@ std::string formatFunctionBasedPathSet(const ModelSpec& spec) {
       coordinates += (coordinates.empty() ? "" : " ") + std::string("/jointset/") +
                      spec.joints[coord.joint].name + "/" + coord.name;
     }
-    for (double c : f.length.coefficients)
-      coefficients += (coefficients.empty() ? "" : " ") + fmt::format("{:.17g}", c);
     out += fmt::format(
         "\t\t\t<FunctionBasedPath name=\"/forceset/{}\">\n"
         "\t\t\t\t<coordinate_paths>{}</coordinate_paths>\n"
-        "\t\t\t\t<length_function>\n\t\t\t\t\t<MultivariatePolynomialFunction>\n"
-        "\t\t\t\t\t\t<coefficients>{}</coefficients>\n"
-        "\t\t\t\t\t\t<dimension>{}</dimension>\n\t\t\t\t\t\t<order>{}</order>\n"
-        "\t\t\t\t\t</MultivariatePolynomialFunction>\n\t\t\t\t</length_function>\n"
-        "\t\t\t</FunctionBasedPath>\n",
-        m.name, coordinates, coefficients, f.length.dimension, f.length.order);
+        "\t\t\t\t<length_function>\n{}\t\t\t\t</length_function>\n",
+        m.name, coordinates, formatPolynomial(f.length, 5));
+    if (!f.momentArms.empty()) {
+      out += "\t\t\t\t<moment_arm_functions>\n";
+      for (const MultivariatePolynomialSpec& r : f.momentArms) out += formatPolynomial(r, 5);
+      out += "\t\t\t\t</moment_arm_functions>\n";
+    }
+    if (f.lengtheningSpeed)
+      out += "\t\t\t\t<lengthening_speed_function>\n" + formatPolynomial(*f.lengtheningSpeed, 5) +
+             "\t\t\t\t</lengthening_speed_function>\n";
+    out += "\t\t\t</FunctionBasedPath>\n";
   }
   return out + "\t\t</objects>\n\t</Set_FunctionBasedPath_>\n</OpenSimDocument>\n";
 }

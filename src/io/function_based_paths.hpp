@@ -10,13 +10,17 @@
 // and from a `Set_FunctionBasedPath_` file whose objects are named by the force's path
 // ("/forceset/addbrev_r"), applied here as Moco's ModOpReplacePathsWithFunctionBasedPaths:
 // each named muscle's path is replaced, the others keep theirs. The coefficient order is
-// OpenSim's (signal/multivariate_polynomial.hpp). Only a polynomial length_function is read;
-// speed and moment arms follow from its derivatives (model/function_based_path.hpp), so an
-// explicit moment_arm_functions or lengthening_speed_function is refused rather than ignored.
+// OpenSim's (signal/multivariate_polynomial.hpp). Every function must be a
+// MultivariatePolynomialFunction: length_function (dimension d = the coordinate count),
+// optionally moment_arm_functions (d of them, dimension d) and lengthening_speed_function
+// (dimension 2d: values then speeds), which OpenSim then uses instead of the derivatives of
+// length_function (model/function_based_path.hpp).
 //
 // Errors (InputError naming file, line and element): an unknown muscle or coordinate, a
 // coordinate path naming the wrong joint, coordinate_paths not matching the dimension, a
-// coefficient count other than C(d + p, p), another function type.
+// coefficient count other than C(d + p, p), another function type, moment arm functions not one
+// per coordinate, a function of the wrong dimension.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +33,9 @@ struct FunctionBasedPathEntry {
   std::string force;                         ///< the name attribute ("/forceset/addbrev_r")
   std::vector<std::string> coordinatePaths;  ///< one per dimension
   MultivariatePolynomialSpec polynomial;     ///< checked: C(d + p, p) coefficients
-  std::string origin;                        ///< "file:line"
+  std::vector<MultivariatePolynomialSpec> momentArms;          ///< empty or d, dimension d
+  std::optional<MultivariatePolynomialSpec> lengtheningSpeed;  ///< dimension 2d
+  std::string origin;                                          ///< "file:line"
 };
 
 /// The paths of a FunctionBasedPathSet file, checked as far as no model is needed.

@@ -93,14 +93,18 @@ inline long long multivariatePolynomialSize(int dimension, int order) {
   return n;
 }
 
-/// OpenSim 4.5's FunctionBasedPath with a MultivariatePolynomialFunction length_function:
-/// lMT = P(x), x_i = q(coordinates[i]), or frozenValues[i] where coordinates[i] = −1 (a
-/// coordinate removed by a weld, held at its default-pose value). Speed and moment arms follow
-/// from the gradient (model/function_based_path.hpp).
+/// OpenSim 4.5's FunctionBasedPath with MultivariatePolynomialFunctions: lMT = P(x),
+/// x_i = q(coordinates[i]), or frozenValues[i] where coordinates[i] = −1 (a coordinate removed
+/// by a weld, held at its default-pose value). Moment arms and speed follow from the gradient of
+/// P unless the file gives their own functions (model/function_based_path.hpp).
 struct FunctionBasedPathSpec {
   std::vector<int> coordinates;      ///< per polynomial argument: index into ModelSpec::coordinates
   std::vector<double> frozenValues;  ///< per argument: the value used where coordinates[i] < 0
   MultivariatePolynomialSpec length;
+  /// Empty, or one per argument: r_i(x) (moment_arm_functions, dimension d).
+  std::vector<MultivariatePolynomialSpec> momentArms;
+  /// l̇(x, ẋ) (lengthening_speed_function, dimension 2d: the d values, then the d speeds).
+  std::optional<MultivariatePolynomialSpec> lengtheningSpeed;
   std::string origin;  ///< "file:line" of the <FunctionBasedPath>, for messages and `musco info`
 };
 

@@ -20,13 +20,30 @@ FunctionBasedPath::FunctionBasedPath(const ModelSpec& model, const FunctionBased
   for (int c : spec.coordinates)
     if (c >= numCoordinates_)
       throw InputError(fmt::format("{}: coordinate index {} out of range", spec.origin, c));
+  if (!spec.momentArms.empty() && static_cast<int>(spec.momentArms.size()) != d)
+    throw InputError(fmt::format("{}: {} moment arm functions for {} coordinates", spec.origin,
+                                 spec.momentArms.size(), d));
+  for (const MultivariatePolynomialSpec& r : spec.momentArms) {
+    momentArms_.emplace_back(r, spec.origin + " moment_arm_functions");
+    if (r.dimension != d)
+      throw InputError(fmt::format("{}: a moment arm function of dimension {} (expected {})",
+                                   spec.origin, r.dimension, d));
+  }
+  if (spec.lengtheningSpeed) {
+    speed_.emplace(*spec.lengtheningSpeed, spec.origin + " lengthening_speed_function");
+    if (spec.lengtheningSpeed->dimension != 2 * d)
+      throw InputError(fmt::format("{}: a lengthening speed function of dimension {} (expected {})",
+                                   spec.origin, spec.lengtheningSpeed->dimension, 2 * d));
+  }
 }
 
 FunctionBasedPath::Workspace FunctionBasedPath::makeWorkspace() const {
   Workspace ws;
   ws.x.resize(polynomial_.dimension());
   ws.dPdx.resize(polynomial_.dimension());
-  ws.gradient = Eigen::VectorXd::Zero(numCoordinates_);
+  ws.r.resize(polynomial_.dimension());
+  ws.state.resize(2 * polynomial_.dimension());
+  ws.unitTensionForce = Eigen::VectorXd::Zero(numCoordinates_);
   return ws;
 }
 
@@ -82,15 +99,26 @@ double FunctionBasedPath::calcFrame(const BodyKinematics& kin, Workspace& ws, do
   for (int i = 0; i < d; ++i) {
     const int c = spec_.coordinates[i];
     ws.x[i] = c >= 0 ? kin.coordinateValue(c) : spec_.frozenValues[i];
+    ws.state[d + i] = c >= 0 ? kin.coordinateSpeed(c) : 0.0;
   }
-  const double l = polynomial_.calcGradient(ws.x, ws.dPdx);
-  ws.gradient.setZero();
+  double l = 0.0;
+  if (momentArms_.empty()) {
+    l = polynomial_.calcGradient(ws.x, ws.dPdx);
+    ws.r = -ws.dPdx;
+  } else {
+    l = polynomial_.calcValue(ws.x);
+    for (int i = 0; i < d; ++i) ws.r[i] = momentArms_[i].calcValue(ws.x);
+  }
+  ws.unitTensionForce.setZero();
   speed = 0.0;
   for (int i = 0; i < d; ++i) {
     const int c = spec_.coordinates[i];
-    if (c < 0) continue;
-    ws.gradient[c] += ws.dPdx[i];
-    speed += ws.dPdx[i] * kin.coordinateSpeed(c);
+    if (c >= 0) ws.unitTensionForce[c] += ws.r[i];
+    speed -= ws.r[i] * ws.state[d + i];
+  }
+  if (speed_) {
+    ws.state.head(d) = ws.x;
+    speed = speed_->calcValue(ws.state);
   }
   return l;
 }

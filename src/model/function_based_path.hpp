@@ -1,20 +1,25 @@
 #pragma once
 // One muscle's OpenSim FunctionBasedPath (OpenSim 4.5, Simulation/Model/FunctionBasedPath) whose
-// length_function is a MultivariatePolynomialFunction P (signal/multivariate_polynomial.hpp):
-// with x_i = q(coordinates[i]) (a welded argument is frozen at its default-pose value),
+// functions are MultivariatePolynomialFunctions (signal/multivariate_polynomial.hpp): with
+// x_i = q(coordinates[i]) and ẋ_i = u(coordinates[i]) (a welded argument is frozen at its
+// default-pose value, ẋ_i = 0),
 //
 //   lMT(q)      = P(x)                                          (m)
 //   g = ∂l/∂q   g_c = Σ_{i: coordinates[i] = c} ∂P/∂x_i,  0 for every other coordinate
-//   l̇MT(q, u)   = g · u = Σ_c g_c u_c                           (m/s)
-//   τ           = −g: the generalized force of a unit tension (OpenSim applies −∂P/∂x_i to
-//               coordinate i: FunctionBasedPath::computeMomentArm and produceForces)
-//   r           = Cᵀ τ = −Cᵀ g (m, or dimensionless for translations), C the coordinate coupling
-//               of BodyKinematics; the unit-tension and length-derivative moment arms of
-//               geometry_batch.hpp coincide here
+//   r_i         = −∂P/∂x_i, or R_i(x) where the file gives moment_arm_functions R
+//   τ           τ_c = Σ_{i: coordinates[i] = c} r_i: the generalized force of a unit tension
+//               (OpenSim applies r_i to coordinate i: computeMomentArm, produceForces)
+//   r           = Cᵀ τ (m, or dimensionless for translations), C the coordinate coupling of
+//               BodyKinematics; = −Cᵀ g without moment_arm_functions, where the unit-tension and
+//               length-derivative moment arms of geometry_batch.hpp coincide
+//   l̇MT(q, u)   = −Σ_i r_i ẋ_i (= g·u without moment_arm_functions), or S(x, ẋ) where the file
+//               gives a lengthening_speed_function S (arguments: the d values, then the d speeds)
 //   H = ∂²l/∂q² H_cd = Σ_{i→c, j→d} ∂²P/∂x_i∂x_j  (numCoordinates × numCoordinates)
 // Exact, closed form; no state, so one path serves any number of threads.
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "io/model_spec.hpp"
 #include "model/body_kinematics.hpp"
@@ -44,12 +49,12 @@ class FunctionBasedPath {
                            Eigen::Ref<Eigen::MatrixXd> hessian) const;
 
   struct Workspace {
-    Eigen::VectorXd x, dPdx;
-    Eigen::VectorXd gradient;  ///< g = ∂l/∂q of the last calcFrame
+    Eigen::VectorXd x, dPdx, r, state;  ///< state: (x, ẋ) for a lengthening_speed_function
+    Eigen::VectorXd unitTensionForce;   ///< τ (size numCoordinates) of the last calcFrame
   };
   Workspace makeWorkspace() const;
-  /// At the state of `kin`: returns l, sets speed = g·u and ws.gradient = g (the moment arms are
-  /// then r = −Cᵀ ws.gradient). Allocates nothing.
+  /// At the state of `kin`: returns l, sets `speed` and ws.unitTensionForce = τ (the moment arms
+  /// are then r = Cᵀ τ). Allocates nothing.
   double calcFrame(const BodyKinematics& kin, Workspace& ws, double& speed) const;
 
  private:
@@ -61,6 +66,8 @@ class FunctionBasedPath {
   int numCoordinates_ = 0;
   FunctionBasedPathSpec spec_;
   MultivariatePolynomial polynomial_;
+  std::vector<MultivariatePolynomial> momentArms_;  ///< empty, or one per argument
+  std::optional<MultivariatePolynomial> speed_;
 };
 
 }  // namespace musco

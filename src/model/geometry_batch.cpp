@@ -54,7 +54,7 @@ void MuscleGeometry::calcFrame(const BodyKinematics& kin, Workspace& ws,
     if (slots_[m].functionBased) {
       FunctionBasedPath::Workspace& fws = ws.functionPaths[i];
       lengths[m] = functionPaths_[i].calcFrame(kin, fws, speeds[m]);
-      if (momentArms) momentArms->col(m).noalias() = -(coupling.transpose() * fws.gradient);
+      if (momentArms) momentArms->col(m).noalias() = coupling.transpose() * fws.unitTensionForce;
       continue;
     }
     const PathGeometry& path = paths_[i];

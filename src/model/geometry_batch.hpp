@@ -14,8 +14,8 @@
 // They agree on unwrapped paths; on wrapped ones OpenSim's tangent points are not geodesics
 // and two-wrap paths mix stale tangent-point positions into L, so they differ there.
 // A muscle with a FunctionBasedPath (MuscleSpec::functionBasedPath) is evaluated by its
-// polynomial instead (model/function_based_path.hpp): l = P(q), l̇ = ∇l·u, r = −Cᵀ∇l, the same
-// under both definitions. One path per muscle is built once (MuscleGeometry) and reused for
+// polynomials instead (model/function_based_path.hpp): l = P(q), l̇ = ∇l·u, r = −Cᵀ∇l (the same
+// under both definitions), or the file's own moment-arm and speed functions. One path per muscle is built once (MuscleGeometry) and reused for
 // every frame, so the solver's precompute can call calcFrame directly with its own
 // BodyKinematics.
 #include <Eigen/Dense>

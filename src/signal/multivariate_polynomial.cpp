@@ -79,10 +79,10 @@ void MultivariatePolynomial::calcTerms(const std::vector<std::vector<int>>& e,
 MultivariatePolynomial::MultivariatePolynomial(const MultivariatePolynomialSpec& spec,
                                                const std::string& where)
     : dimension_(spec.dimension), order_(spec.order), coefficients_(spec.coefficients) {
-  if (dimension_ < 1 || dimension_ > 16)
+  if (dimension_ < 1 || dimension_ > 32)
     throw InputError(
         fmt::format("{}: MultivariatePolynomialFunction dimension {}: expected 1 "
-                    "to 16 coordinates",
+                    "to 32 arguments",
                     where, dimension_));
   if (order_ < 0 || order_ > 20)
     throw InputError(fmt::format("{}: MultivariatePolynomialFunction order {}: expected 0 to 20",

@@ -129,13 +129,61 @@ TEST(FunctionBasedPaths, OtherLengthFunction) {
                  "expected a MultivariatePolynomialFunction as length_function");
 }
 
-TEST(FunctionBasedPaths, ExplicitMomentArmFunctionsRefused) {
+/// kGood with `extra` inserted before its <length_function>.
+std::string withFunctions(const std::string& extra) {
   std::string xml = setFile(kGood);
-  const std::string at = "<length_function>";
-  xml.insert(xml.find(at),
-             "<moment_arm_functions>\n<Constant><value>0</value></Constant>\n"
-             "</moment_arm_functions>\n");
-  expectSetError(xml, "<moment_arm_functions>", "not supported");
+  xml.insert(xml.find("<length_function>"), extra);
+  return xml;
+}
+
+std::string polynomialElement(int dimension, int order, const std::string& coefficients) {
+  return "<MultivariatePolynomialFunction><coefficients>" + coefficients +
+         "</coefficients><dimension>" + std::to_string(dimension) + "</dimension><order>" +
+         std::to_string(order) + "</order></MultivariatePolynomialFunction>\n";
+}
+
+TEST(FunctionBasedPaths, MomentArmAndSpeedFunctions) {
+  ModelSpec spec = test::tinyModel();
+  const std::string xml =
+      withFunctions("<moment_arm_functions>\n" + polynomialElement(2, 1, "0.01 0 0.002") +
+                    polynomialElement(2, 0, "-0.03") + "</moment_arm_functions>\n" +
+                    "<lengthening_speed_function>\n" + polynomialElement(4, 1, "0 0.5 0.25 0 0") +
+                    "</lengthening_speed_function>\n");
+  applyFunctionBasedPathSetString(xml, "paths.xml", spec);
+  const FunctionBasedPathSpec& f = *spec.muscles[0].functionBasedPath;
+  ASSERT_EQ(f.momentArms.size(), 2u);
+  EXPECT_EQ(f.momentArms[1].coefficients, (std::vector<double>{-0.03}));
+  ASSERT_TRUE(f.lengtheningSpeed.has_value());
+  EXPECT_EQ(f.lengtheningSpeed->dimension, 4);
+  // Written and read back unchanged.
+  ModelSpec again = test::tinyModel();
+  applyFunctionBasedPathSetString(formatFunctionBasedPathSet(spec), "again.xml", again);
+  const FunctionBasedPathSpec& g = *again.muscles[0].functionBasedPath;
+  EXPECT_EQ(g.momentArms[0].coefficients, f.momentArms[0].coefficients);
+  EXPECT_EQ(g.lengtheningSpeed->coefficients, f.lengtheningSpeed->coefficients);
+  EXPECT_EQ(g.length.coefficients, f.length.coefficients);
+}
+
+TEST(FunctionBasedPaths, MomentArmFunctionOfAnotherType) {
+  const std::string xml = withFunctions(
+      "<moment_arm_functions>\n<Constant><value>0</value></Constant>\n</moment_arm_functions>\n");
+  expectSetError(xml, "<Constant>",
+                 "<Constant>: expected a MultivariatePolynomialFunction as moment_arm_functions");
+}
+
+TEST(FunctionBasedPaths, MomentArmFunctionsOnePerCoordinate) {
+  const std::string xml = withFunctions(
+      "<moment_arm_functions>\n" + polynomialElement(2, 0, "0.01") + "</moment_arm_functions>\n");
+  expectSetError(xml, "<moment_arm_functions>",
+                 "1 moment arm functions for 2 coordinates (expected one each)");
+}
+
+TEST(FunctionBasedPaths, SpeedFunctionOfTheWrongDimension) {
+  const std::string xml =
+      withFunctions("<lengthening_speed_function>\n" + polynomialElement(2, 0, "0.01") +
+                    "</lengthening_speed_function>\n");
+  expectSetError(xml, "<MultivariatePolynomialFunction><coefficients>0.01",
+                 "<dimension> 2: expected 4 for lengthening_speed_function");
 }
 
 TEST(FunctionBasedPaths, SecondPathForAMuscle) {

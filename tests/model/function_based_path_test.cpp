@@ -317,3 +317,46 @@ TEST(FunctionBasedPath, WeldFreezesAnArgumentAtTheDefaultPose) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+// A file's own moment_arm_functions and lengthening_speed_function replace the derivatives of
+// length_function, as in OpenSim: soleus_r (a polynomial of ankle_angle_r alone) given
+// R(x) = 0.04 − 0.01 x and S(x, ẋ) = 0.3 ẋ.
+TEST(FunctionBasedPath, MomentArmAndSpeedFunctionsFromTheFile) {
+  ModelSpec spec = functionBasedModel();
+  int soleus = 0;
+  while (spec.muscles[soleus].name != "soleus_r") ++soleus;
+  FunctionBasedPathSpec& f = *spec.muscles[soleus].functionBasedPath;
+  ASSERT_EQ(f.length.dimension, 1);
+  f.momentArms = {MultivariatePolynomialSpec{1, 1, {0.04, -0.01}}};
+  f.lengtheningSpeed = MultivariatePolynomialSpec{2, 1, {0.0, 0.3, 0.0}};  // 1, ẋ, x
+  const int ankle = f.coordinates[0];
+  const Frames frames = framesOf(spec, 300);
+  const SimbodyModel model(spec);
+  const MuscleGeometry geometry(spec);
+  SimbodyModel::Workspace sws = model.makeWorkspace();
+  MuscleGeometry::Workspace gws = geometry.makeWorkspace();
+  Eigen::VectorXd lengths(80), speeds(80);
+  Eigen::MatrixXd arms;
+  for (Eigen::Index s = 0; s < frames.q.rows(); ++s) {
+    const Eigen::VectorXd q = frames.q.row(s).transpose(), u = frames.u.row(s).transpose();
+    model.setState(sws, frames.time[s], q, u);
+    geometry.calcFrame(model.kinematics(sws), gws, lengths, speeds, &arms);
+    EXPECT_DOUBLE_EQ(arms(ankle, soleus), 0.04 - 0.01 * q[ankle]);
+    EXPECT_DOUBLE_EQ(speeds[soleus], 0.3 * u[ankle]);
+    EXPECT_EQ(lengths[soleus], geometry.functionPath(soleus).calcLength(q));  // still P
+  }
+  // Without a speed function the speed is −Σ r_i ẋ_i with the file's moment arms.
+  f.lengtheningSpeed.reset();
+  const MuscleGeometry armsOnly(spec);
+  MuscleGeometry::Workspace aws = armsOnly.makeWorkspace();
+  const Eigen::VectorXd q = frames.q.row(1).transpose(), u = frames.u.row(1).transpose();
+  model.setState(sws, frames.time[1], q, u);
+  armsOnly.calcFrame(model.kinematics(sws), aws, lengths, speeds, nullptr);
+  EXPECT_DOUBLE_EQ(speeds[soleus], -(0.04 - 0.01 * q[ankle]) * u[ankle]);
+}
+
+}  // namespace
+}  // namespace musco
