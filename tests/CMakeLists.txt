@@ -33,3 +33,10 @@ if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
   add_dependencies(test_cli musco)
 endif()
+
+# `musco solve`: problem files run through the executable, compared with the library.
+musco_add_test_area(solve musco_solve)
+if(TARGET test_solve)
+  target_compile_definitions(test_solve PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
+  add_dependencies(test_solve musco)
+endif()

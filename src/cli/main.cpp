@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
 
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.size() >= 2) {
+    // `musco solve PROBLEM.toml`: a problem file of its own structure (docs/solve.md), read by
+    // the command, not a setup file of option names.
+    if (args.size() >= 2 && args[0] != "solve") {
       std::vector<std::string> rest(args.begin() + 1, args.end());
       rest = expandSetupFile(rest);
       args.resize(1);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "ocp/function_check.hpp"
+#include "ocp/goals/state_tracking_goal.hpp"
 #include "ocp/time_scaled_function.hpp"
 #include "test_problems.hpp"
 
@@ -30,6 +31,11 @@ std::vector<std::shared_ptr<const OcpFunction>> registry() {
                                                      0.2, 1.1));
   all.push_back(
       std::make_shared<TimeScaledFunction>(std::make_shared<FinalTimeGoal>(5), 4, 0.0, 2.0));
+  // State tracking: a reference row per grid point (the checks use grid 0..4).
+  Eigen::MatrixXd reference(5, 2);
+  reference << 0.1, -0.3, 0.2, 0.4, -0.5, 0.0, 1.0, -1.0, 0.7, 0.25;
+  all.push_back(std::make_shared<StateTrackingGoal>("state tracking", 4, std::vector<int>{3, 1},
+                                                    std::vector<double>{2.0, 0.5}, reference));
   return all;
 }
 

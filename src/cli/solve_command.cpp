@@ -1,0 +1,84 @@
+// `musco solve PROBLEM.toml`: a general optimal control problem on an OpenSim model (q and u as
+// variables, explicit multibody dynamics), from a problem file (docs/solve.md). Thin: problem
+// file → library (solve/) → solution table and summary.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <memory>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "io/table_writer.hpp"
+#include "solve/problem_file.hpp"
+#include "solve/solve_case.hpp"
+#include "solve/solve_solution.hpp"
+
+namespace musco::cli {
+namespace {
+
+struct SolveCommandOptions {
+  std::string problem, output;
+  bool quiet = false;
+};
+
+int runSolve(const SolveCommandOptions& o) {
+  setQuiet(o.quiet);
+  ProblemFile file = readProblemFile(o.problem);
+  if (!o.output.empty()) file.output = o.output;
+  if (file.output.empty())
+    throw InputError(o.problem, 0, "no output: give output.solution in the file or --output");
+  const auto prepared = prepareSolve(file);
+  const SolveCase& c = *prepared;
+  for (const std::string& note : c.notes) progress("{}", note);
+  const Transcription& tr = *c.transcription;
+  progress("{} on {} intervals ({} grid points): {} variables, {} constraints",
+           toString(file.transcription.scheme), tr.getMesh().numIntervals,
+           tr.getMesh().numGridPoints(), tr.numVariables(), tr.numConstraints());
+
+  const SolveSolution s = solveCase(c, !o.quiet);
+  writeTable(file.output, makeSolveSolutionTable(c, s));
+
+  const SolveResult& r = s.result;
+  fmt::print("musco solve: model '{}', {} coordinates ({} states), {} controls\n",
+             c.model->spec.name, c.model->coordinates.size(), c.ocp->numStates(),
+             c.ocp->numControls());
+  for (const std::string& note : c.notes) fmt::print("  {}\n", note);
+  fmt::print("transcription: {}, {} intervals on [{:.6g}, {:.6g}] s{}\n",
+             toString(file.transcription.scheme), tr.getMesh().numIntervals, s.times.front(),
+             s.times.back(), c.ocp->hasFreeFinalTime() ? " (final time free)" : "");
+  fmt::print("ipopt: {} ({}), {} iterations, objective {:.10g} (hessian {})\n", r.statusText,
+             r.success ? "success" : "FAILED", r.iterations, r.objective, file.hessian);
+  for (size_t i = 0; i < r.objectiveTerms.size(); ++i)
+    fmt::print("  objective_{:<24} {:.10g}\n", c.costNames[i], r.objectiveTerms[i].second);
+  fmt::print("final time: {:.10g} s\n", s.times.back());
+  fmt::print("time: solve {:.3f} s ({:.2f} ms/iteration)\n", s.seconds,
+             r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0);
+  fmt::print("output: {}\n", file.output);
+  if (!r.success) {
+    std::fprintf(stderr,
+                 "error: the solve did not succeed (%s); the last iterate was written with "
+                 "success=false\n",
+                 r.statusText.c_str());
+    return kFailed;
+  }
+  return kSuccess;
+}
+
+void addSolveCommand(CLI::App& app) {
+  auto o = std::make_shared<SolveCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "solve",
+      "A general optimal control problem on an OpenSim model (coordinate values and speeds as "
+      "states, CoordinateActuators as controls), from a problem file (docs/solve.md)");
+  cmd->add_option("problem", o->problem, "Problem file (.toml)")->required();
+  cmd->add_option("--output", o->output, "Solution table (.sto); overrides output.solution");
+  cmd->add_flag("--quiet", o->quiet, "No progress messages");
+  cmd->callback([o] { setExitCode(runSolve(*o)); });
+}
+
+}  // namespace
+
+MUSCO_REGISTER_COMMAND(42, addSolveCommand);
+
+}  // namespace musco::cli

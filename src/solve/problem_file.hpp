@@ -1,0 +1,80 @@
+#pragma once
+// The problem file of `musco solve` (TOML; the reference is docs/solve.md): a general optimal
+// control problem on an OpenSim model whose coordinate values and speeds are states and whose
+// CoordinateActuators are controls. readProblemFile checks every key and value and resolves
+// relative paths against the file's folder; nothing is loaded here (the model and tables are
+// read by prepareSolve, solve/solve_case.hpp). Every InputError names the file, the line and
+// the key (`time.final`, `bounds."/forceset/tau"`).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ocp/variable.hpp"
+#include "transcription/mesh.hpp"
+
+namespace musco {
+
+/// Where a key sits, for messages that name it.
+struct KeyLocation {
+  std::string key;  ///< dotted path, e.g. bounds."/jointset/pin/theta/value".final
+  int line = 0;
+};
+
+/// [bounds] "<path>" = { bounds, initial, final }: a number fixes, [lo, hi] bounds.
+struct VariableBoundsEntry {
+  std::string path;  ///< /jointset/<joint>/<coord>/value|speed or /forceset/<actuator>
+  KeyLocation where;
+  std::optional<Bounds> bounds, initial, final;
+};
+
+enum class GoalType { ControlEffort, FinalTime, StateTracking };
+enum class GoalMode { Cost, EndpointConstraint };
+
+struct GoalEntry {
+  std::string name;  ///< the table's name under [goals]: objective_<name> in the solution
+  KeyLocation where;
+  GoalType type = GoalType::ControlEffort;
+  GoalMode mode = GoalMode::Cost;
+  double weight = 1.0;
+  /// Per control (effort) or per reference column (tracking); others default to 1.
+  std::vector<std::pair<std::string, double>> weights;
+  KeyLocation weightsWhere;
+  std::string reference;  ///< state tracking: the table file
+  /// Endpoint-constraint form of final-time: t_f − t_0 ∈ bounds.
+  std::optional<Bounds> bounds;
+};
+
+struct ProblemFile {
+  std::string file;  ///< the problem file itself
+  // [model]
+  std::string model;
+  std::vector<std::string> weld;
+  std::string actuators;
+  std::optional<double> reserves, reserveBound;
+  bool removeMuscles = false;
+  // [dynamics]
+  std::string dynamicsMode = "explicit";
+  // [transcription]
+  TranscriptionOptions transcription;
+  // [time]
+  double initialTime = 0, finalTime = 1;  ///< with a free final time, finalTime is the guess
+  std::optional<Bounds> finalTimeBounds;  ///< set: t_f free within these
+  // [bounds]
+  std::vector<VariableBoundsEntry> bounds;
+  // [goals.<name>]
+  std::vector<GoalEntry> goals;
+  // [initial-guess]
+  std::string guessFile;  ///< empty: from the bounds
+  // [solver]
+  double tolerance = 1e-4, constraintTolerance = 1e-4;
+  int maxIterations = 3000;
+  std::string hessian = "limited-memory";
+  // [output]
+  std::string output;
+};
+
+/// Throws InputError (file, line, key) on malformed TOML, an unknown key, a value of the wrong
+/// type or out of range, or a missing required key (model.file).
+ProblemFile readProblemFile(const std::string& path);
+
+}  // namespace musco

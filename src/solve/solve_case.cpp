@@ -1,0 +1,204 @@
+#include "solve/solve_case.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "common/error.hpp"
+#include "dynamics/multibody_explicit_dynamics.hpp"
+#include "io/table_reader.hpp"
+#include "model/simbody_model.hpp"
+#include "nlp/ipopt_solver.hpp"
+#include "ocp/goals/final_time_goal.hpp"
+#include "ocp/goals/state_tracking_goal.hpp"
+#include "ocp/linear_function.hpp"
+#include "ocp/sum_of_squares.hpp"
+#include "solve/solve_guess.hpp"
+#include "solve/tracking_reference.hpp"
+
+namespace musco {
+namespace {
+
+constexpr double kSpeedBound = 50.0;  // Moco's MocoPhase default_speed_bounds [−50, 50]
+
+Bounds controlBounds(const ActuatorSpec& a) {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {a.minControl <= -1e300 ? -inf : a.minControl, a.maxControl >= 1e300 ? inf : a.maxControl};
+}
+
+/// The problem's variables with their default bounds, then the [bounds] entries applied.
+std::vector<VariableInfo> makeVariables(const ProblemFile& p, const SolveModel& m) {
+  std::vector<VariableInfo> vars;
+  for (int c : m.coordinates) {
+    const CoordinateSpec& coord = m.spec.coordinates[c];
+    vars.push_back(
+        {coordinatePath(m.spec, c) + "/value", {coord.range[0], coord.range[1]}, {}, {}, 0.0});
+    vars.push_back(
+        {coordinatePath(m.spec, c) + "/speed", {-kSpeedBound, kSpeedBound}, {}, {}, 0.0});
+  }
+  for (int a : m.actuators)
+    vars.push_back(
+        {"/forceset/" + m.spec.actuators[a].name, controlBounds(m.spec.actuators[a]), {}, {}, 0.0});
+  for (const VariableBoundsEntry& b : p.bounds) {
+    auto it = std::find_if(vars.begin(), vars.end(),
+                           [&](const VariableInfo& v) { return v.name == b.path; });
+    if (it == vars.end()) {
+      std::string known;
+      for (const VariableInfo& v : vars) known += (known.empty() ? "" : ", ") + v.name;
+      std::string why = "names no state or control of the model";
+      for (size_t c = 0; c < m.spec.coordinates.size(); ++c)
+        if (b.path.rfind(coordinatePath(m.spec, static_cast<int>(c)) + "/", 0) == 0)
+          why = "is a locked or coupled coordinate's, not a state";
+      throw InputError(
+          p.file, b.where.line,
+          b.where.key + ": '" + b.path + "' " + why + " (the problem's: " + known + ")");
+    }
+    if (b.bounds) it->bounds = *b.bounds;
+    if (b.initial) it->initial = *b.initial;
+    if (b.final) it->final = *b.final;
+  }
+  return vars;
+}
+
+int findControl(const SolveModel& m, const std::string& name) {
+  for (size_t a = 0; a < m.controlNames.size(); ++a)
+    if (m.controlNames[a] == name) return static_cast<int>(a);
+  return -1;
+}
+
+/// Returns the goal name of each cost added.
+std::vector<std::string> addGoals(const ProblemFile& p, const SolveModel& m,
+                                  const std::vector<double>& times, OcpProblem& ocp) {
+  std::vector<std::string> names;
+  const int nz = ocp.numPointVariables(), nu = ocp.offsetOf(VariableKind::Control);
+  for (const GoalEntry& g : p.goals) {
+    if (g.mode == GoalMode::Cost) names.push_back(g.name);
+    switch (g.type) {
+      case GoalType::ControlEffort: {
+        std::vector<SquaredTerm> terms;
+        for (int a = 0; a < ocp.numControls(); ++a) terms.push_back({nu + a, 1.0, 0.0});
+        for (const auto& [name, weight] : g.weights) {
+          const int a = findControl(m, name);
+          if (a < 0)
+            throw InputError(p.file, g.weightsWhere.line,
+                             g.weightsWhere.key + ": '" + name + "' names no control of the model");
+          terms[a].weight = weight;
+        }
+        if (terms.empty())
+          throw InputError(p.file, g.where.line,
+                           g.where.key +
+                               ": a control-effort goal needs a control (the model has "
+                               "no CoordinateActuator: add model.reserves)");
+        ocp.addCost(std::make_shared<SumOfSquares>(g.name, nz, std::move(terms)), g.weight);
+        break;
+      }
+      case GoalType::FinalTime:
+        if (g.mode == GoalMode::Cost) {
+          ocp.addCost(std::make_shared<FinalTimeGoal>(nz), g.weight);
+        } else {
+          if (!ocp.hasFreeFinalTime())
+            throw InputError(p.file, g.where.line,
+                             g.where.key +
+                                 ": the endpoint-constraint form needs a free final "
+                                 "time (time.final = [lower, upper])");
+          const int col = nz + ocp.offsetOf(VariableKind::Parameter) + ocp.getFinalTimeParameter();
+          ocp.addEndpointConstraint(std::make_shared<LinearFunction>(
+                                        g.name, 2 * nz, 1, std::vector<LinearTerm>{{0, col, 1.0}},
+                                        std::vector<double>{-ocp.getInitialTime()}),
+                                    {g.bounds->lower}, {g.bounds->upper});
+        }
+        break;
+      case GoalType::StateTracking: {
+        if (ocp.hasFreeFinalTime())
+          throw InputError(p.file, g.where.line,
+                           g.where.key +
+                               ": state tracking needs a fixed final time (its "
+                               "reference depends on time)");
+        TrackingReference r = calcTrackingReference(g, p, m, times);
+        ocp.addCost(std::make_shared<StateTrackingGoal>(g.name, nz, std::move(r.columns),
+                                                        std::move(r.weights), std::move(r.values)),
+                    g.weight);
+        break;
+      }
+    }
+  }
+  if (ocp.getCosts().empty())
+    throw InputError(p.file, 0, "no goal with mode 'cost': add one under [goals]");
+  return names;
+}
+
+}  // namespace
+
+std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
+  auto c = std::make_unique<SolveCase>();
+  c->problem = p;
+  c->model = loadSolveModel(p);
+  const SolveModel& m = *c->model;
+
+  Table guessTable;
+  double finalTime = p.finalTime;
+  if (!p.guessFile.empty()) {
+    guessTable = readTable(p.guessFile);
+    if (p.finalTimeBounds && guessTable.numRows() > 1)
+      finalTime = std::clamp(guessTable.time.back() - guessTable.time.front() + p.initialTime,
+                             p.finalTimeBounds->lower, p.finalTimeBounds->upper);
+  }
+  c->ocp = std::make_unique<OcpProblem>(p.initialTime, finalTime);
+  OcpProblem& ocp = *c->ocp;
+  const std::vector<VariableInfo> vars = makeVariables(p, m);
+  const size_t ns = m.stateNames.size();
+  for (size_t i = 0; i < vars.size(); ++i) i < ns ? ocp.addState(vars[i]) : ocp.addControl(vars[i]);
+  if (p.finalTimeBounds) ocp.setFreeFinalTime(*p.finalTimeBounds);
+
+  const int nz = ocp.numPointVariables();
+  MultibodyColumns columns;
+  std::vector<CoordinateActuation> actuation;
+  for (size_t i = 0; i < m.coordinates.size(); ++i) {
+    columns.q.push_back(static_cast<int>(2 * i));
+    columns.u.push_back(static_cast<int>(2 * i + 1));
+  }
+  for (size_t a = 0; a < m.actuators.size(); ++a) {
+    const ActuatorSpec& act = m.spec.actuators[m.actuators[a]];
+    actuation.push_back({act.coordinate, act.optimalForce,
+                         ocp.offsetOf(VariableKind::Control) + static_cast<int>(a)});
+  }
+  Eigen::VectorXd locked =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.spec.coordinates.size()));
+  for (size_t j = 0; j < m.spec.coordinates.size(); ++j)
+    locked[static_cast<Eigen::Index>(j)] = m.spec.coordinates[j].defaultValue;
+  ocp.setDynamics(std::make_shared<MultibodyExplicitDynamics>(*m.model, m.coordinates, locked, nz,
+                                                              columns, actuation));
+
+  const std::vector<double> times =
+      gridTimes(p.transcription, ocp.getInitialTime(), ocp.getFinalTime());
+  ocp.setGridTimes(times);
+  c->costNames = addGoals(p, m, times, ocp);
+  ocp.validate();
+  c->transcription = createTranscription(ocp, p.transcription);
+  c->guess = p.guessFile.empty() ? calcBoundsGuess(ocp, c->transcription->gridTimes())
+                                 : calcTableGuess(ocp, c->transcription->gridTimes(), guessTable);
+  c->notes = m.notes;
+  return c;
+}
+
+SolveSolution solveCase(const SolveCase& c, bool progress) {
+  const auto start = std::chrono::steady_clock::now();
+  IpoptOptions ipopt;
+  ipopt.tolerance = c.problem.tolerance;
+  ipopt.constraintTolerance = c.problem.constraintTolerance;
+  ipopt.maxIterations = c.problem.maxIterations;
+  ipopt.hessianApproximation = c.problem.hessian;
+  ipopt.progress = progress;
+  const Transcription& tr = *c.transcription;
+  SolveSolution s;
+  s.result = solveWithIpopt(tr, tr.packTrajectory(c.guess), ipopt);
+  s.trajectory = tr.unpackTrajectory(s.result.x.data());
+  s.times = tr.calcGridTimes(s.result.x.data());
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+}  // namespace musco

@@ -1,0 +1,49 @@
+#pragma once
+// `musco solve` as a library call: a problem file (solve/problem_file.hpp) → the model, the
+// OcpProblem on it, its transcription and initial guess (prepareSolve), then Ipopt (solveCase).
+// The OcpProblem (problem.md §2, explicit multibody dynamics):
+//   z = [ q_0, u_0, q_1, u_1, … (states) | x_a (controls) | t_f (parameter, when free) ]
+//   ẋ = [u; M_r⁻¹(Σ_a x_a F_a C_Iᵀe_a − C_Iᵀτ_ID)] (dynamics/multibody_explicit_dynamics.hpp)
+//   min Σ_goals w_g J_g,  goals: control-effort ∫Σ_a w_a x_a² dt (ocp/sum_of_squares.hpp),
+//   final-time t_f − t_0 (ocp/goals/final_time_goal.hpp), state-tracking
+//   ∫Σ_j w_j (z_j − r_j(t))² dt (ocp/goals/state_tracking_goal.hpp; r: a GCV spline of degree 5
+//   through the reference table, as Moco's MocoStateTrackingGoal); final-time's
+//   endpoint-constraint form t_f − t_0 ∈ [lo, hi] (ocp/linear_function.hpp).
+// Default bounds (Moco's): coordinate values within the coordinate's range, speeds [−50, 50],
+// controls [min_control, max_control] of the actuator; [bounds] entries replace them.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nlp/solve_result.hpp"
+#include "ocp/ocp_problem.hpp"
+#include "solve/problem_file.hpp"
+#include "solve/solve_model.hpp"
+#include "transcription/transcription.hpp"
+
+namespace musco {
+
+struct SolveCase {
+  ProblemFile problem;
+  std::unique_ptr<SolveModel> model;
+  std::unique_ptr<OcpProblem> ocp;
+  std::unique_ptr<Transcription> transcription;
+  Eigen::MatrixXd guess;               ///< G × n_z at the transcription's grid times
+  std::vector<std::string> costNames;  ///< the goal of each cost term, in cost order
+  std::vector<std::string> notes;
+};
+
+/// Throws InputError (naming the problem file and key, or the model or table and element).
+std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& problem);
+
+struct SolveSolution {
+  SolveResult result;
+  Eigen::MatrixXd trajectory;  ///< G × n_z
+  std::vector<double> times;   ///< grid times, stretched to the solved t_f when free
+  double seconds = 0;          ///< wall time of the solve
+};
+
+SolveSolution solveCase(const SolveCase& prepared, bool progress);
+
+}  // namespace musco

@@ -1,0 +1,77 @@
+#include "solve/solve_guess.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace musco {
+namespace {
+
+double midpoint(const Bounds& b) {
+  const bool lo = std::isfinite(b.lower), hi = std::isfinite(b.upper);
+  if (lo && hi) return 0.5 * (b.lower + b.upper);
+  if (lo) return b.lower;
+  if (hi) return b.upper;
+  return 0.0;
+}
+
+bool isFixed(const std::optional<Bounds>& b) { return b && b->lower == b->upper; }
+
+/// Linear interpolation of (t, y) at s, clamped to the end values outside.
+double interpolate(const std::vector<double>& t, const Eigen::VectorXd& y, double s) {
+  if (s <= t.front()) return y[0];
+  if (s >= t.back()) return y[static_cast<Eigen::Index>(t.size()) - 1];
+  const size_t i = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), s) - t.begin()) - 1;
+  const double a = (s - t[i]) / (t[i + 1] - t[i]);
+  return (1 - a) * y[static_cast<Eigen::Index>(i)] + a * y[static_cast<Eigen::Index>(i + 1)];
+}
+
+}  // namespace
+
+Eigen::MatrixXd calcBoundsGuess(const OcpProblem& problem, const std::vector<double>& times) {
+  const int G = static_cast<int>(times.size());
+  Eigen::MatrixXd Z(G, problem.numPointVariables());
+  int col = 0;
+  for (int kind = 0; kind < kNumVariableKinds; ++kind)
+    for (const VariableInfo& v : problem.getVariables(static_cast<VariableKind>(kind))) {
+      const int c = col++;
+      if (static_cast<VariableKind>(kind) == VariableKind::Parameter) {
+        Z.col(c).setConstant(v.guess);
+      } else if (isFixed(v.initial) && isFixed(v.final)) {
+        for (int k = 0; k < G; ++k) {
+          const double s = (times[k] - times.front()) / (times.back() - times.front());
+          Z(k, c) = v.initial->lower + s * (v.final->lower - v.initial->lower);
+        }
+      } else {
+        Z.col(c).setConstant(midpoint(v.bounds));
+      }
+    }
+  return Z;
+}
+
+Eigen::MatrixXd calcTableGuess(const OcpProblem& problem, const std::vector<double>& times,
+                               const Table& table) {
+  if (table.numRows() < 2)
+    throw InputError(table.sourceFile, 0, "an initial guess needs at least 2 rows");
+  const int G = static_cast<int>(times.size());
+  Eigen::MatrixXd Z(G, problem.numPointVariables());
+  const double T0 = table.time.front(), T1 = table.time.back();
+  int col = 0;
+  for (int kind = 0; kind < kNumVariableKinds; ++kind)
+    for (const VariableInfo& v : problem.getVariables(static_cast<VariableKind>(kind))) {
+      const int c = col++;
+      if (static_cast<VariableKind>(kind) == VariableKind::Parameter) {
+        Z.col(c).setConstant(v.guess);
+        continue;
+      }
+      const Eigen::VectorXd y = table.column(v.name);  // throws naming the file and column
+      for (int k = 0; k < G; ++k) {
+        const double s = (times[k] - times.front()) / (times.back() - times.front());
+        Z(k, c) = interpolate(table.time, y, T0 + s * (T1 - T0));
+      }
+    }
+  return Z;
+}
+
+}  // namespace musco

@@ -1,0 +1,129 @@
+#include "solve/toml_table.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+
+namespace musco {
+namespace {
+
+std::string quoteKey(const std::string& key) {
+  return key.find_first_of("/. ") == std::string::npos ? key : "\"" + key + "\"";
+}
+
+}  // namespace
+
+TomlTable::TomlTable(const toml::table& table, std::string file, std::string prefix)
+    : table_(&table), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+std::string TomlTable::qualify(const std::string& key) const {
+  return "key '" + (prefix_.empty() ? "" : prefix_ + ".") + quoteKey(key) + "'";
+}
+
+int TomlTable::lineOf(const std::string& key) const {
+  const toml::node* node = table_->get(key);
+  return node ? static_cast<int>(node->source().begin.line) : line();
+}
+
+int TomlTable::line() const { return static_cast<int>(table_->source().begin.line); }
+
+void TomlTable::fail(const std::string& key, const std::string& what) const {
+  throw InputError(file_, lineOf(key), qualify(key) + ": " + what);
+}
+
+const toml::node* TomlTable::find(const std::string& key) {
+  read_.insert(key);
+  return table_->get(key);
+}
+
+std::optional<std::string> TomlTable::getString(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (auto s = node->value_exact<std::string>()) return *s;
+  fail(key, "expected a string");
+}
+
+std::optional<double> TomlTable::getNumber(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (!node->is_number()) fail(key, "expected a number");
+  const double v = *node->value<double>();
+  if (std::isnan(v)) fail(key, "expected a number, got nan");
+  return v;
+}
+
+std::optional<int> TomlTable::getInteger(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (!node->is_integer()) fail(key, "expected an integer");
+  return static_cast<int>(*node->value<int64_t>());
+}
+
+std::optional<bool> TomlTable::getBoolean(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  if (auto b = node->value_exact<bool>()) return *b;
+  fail(key, "expected true or false");
+}
+
+std::vector<std::string> TomlTable::getStringList(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return {};
+  if (auto s = node->value_exact<std::string>()) return {*s};
+  std::vector<std::string> list;
+  if (const toml::array* array = node->as_array()) {
+    for (const toml::node& element : *array) {
+      auto s = element.value_exact<std::string>();
+      if (!s) fail(key, "expected a string or an array of strings");
+      list.push_back(*s);
+    }
+    return list;
+  }
+  fail(key, "expected a string or an array of strings");
+}
+
+std::optional<Bounds> TomlTable::getBounds(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  const char* expected =
+      "expected a number (fixes the value) or [lower, upper] with lower <= upper";
+  if (node->is_number()) {
+    const double v = *node->value<double>();
+    if (!std::isfinite(v)) fail(key, std::string(expected) + " (a fixed value must be finite)");
+    return Bounds::fixed(v);
+  }
+  const toml::array* array = node->as_array();
+  if (!array || array->size() != 2 || !(*array)[0].is_number() || !(*array)[1].is_number())
+    fail(key, expected);
+  const Bounds b{*(*array)[0].value<double>(), *(*array)[1].value<double>()};
+  if (std::isnan(b.lower) || std::isnan(b.upper) || b.lower > b.upper)
+    fail(key, std::string(expected) + ", got [" + std::to_string(b.lower) + ", " +
+                  std::to_string(b.upper) + "]");
+  return b;
+}
+
+std::optional<TomlTable> TomlTable::getTable(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  const toml::table* table = node->as_table();
+  if (!table) fail(key, "expected a table");
+  return TomlTable(*table, file_, (prefix_.empty() ? "" : prefix_ + ".") + quoteKey(key));
+}
+
+std::vector<std::string> TomlTable::keys() {
+  std::vector<std::string> keys;
+  for (const auto& [key, node] : *table_) {
+    keys.emplace_back(key.str());
+    read_.insert(keys.back());
+  }
+  return keys;
+}
+
+void TomlTable::checkNoUnknownKeys(const std::string& accepted) const {
+  for (const auto& [key, node] : *table_) {
+    const std::string name(key.str());
+    if (!read_.count(name)) fail(name, "unknown key (expected one of: " + accepted + ")");
+  }
+}
+
+}  // namespace musco

@@ -1,0 +1,96 @@
+// Bad problem files for `musco solve`: exit 2, a message naming the file, line and key, and
+// nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "solve_test_util.hpp"
+
+namespace musco {
+namespace {
+
+using test::MuscoRun;
+using test::runMusco;
+using test::swingUpProblem;
+using test::TempDir;
+
+/// Replaces the first `from` in `text` by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+void expectRefused(const std::string& problemText, const std::vector<std::string>& expected) {
+  TempDir dir;
+  const std::string problem = dir.write("bad.toml", problemText);
+  const std::string output = dir.file("sol.sto");
+  const MuscoRun run = runMusco("solve " + problem + " --output " + output + " --quiet");
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  for (const std::string& text : expected)
+    EXPECT_NE(run.err.find(text), std::string::npos) << "expected '" << text << "' in:\n"
+                                                     << run.err;
+  EXPECT_FALSE(std::filesystem::exists(output));
+  EXPECT_EQ(dir.entries().size(), 1u);  // only the problem file
+}
+
+TEST(SolveProblemFile, UnknownKeyIsNamedWithItsLine) {
+  expectRefused(replaced(swingUpProblem(), "tolerance = 1e-6", "tolerence = 1e-6"),
+                {"bad.toml:", "key 'solver.tolerence': unknown key", "tolerance"});
+  expectRefused(swingUpProblem() + "\n[outputs]\nsolution = \"x.sto\"\n",
+                {"key 'outputs': unknown key"});
+}
+
+TEST(SolveProblemFile, UnknownCoordinatePathIsNamed) {
+  expectRefused(replaced(swingUpProblem(), "/jointset/pin/theta/speed", "/jointset/pin/phi/speed"),
+                {"bad.toml:", "key 'bounds.\"/jointset/pin/phi/speed\"'",
+                 "names no state or control of the model", "/jointset/pin/theta/value"});
+}
+
+TEST(SolveProblemFile, BadBoundsAreRefused) {
+  expectRefused(replaced(swingUpProblem(), "bounds = [-1, 1]", "bounds = [1, -1]"),
+                {"key 'bounds.\"/forceset/tau\".bounds'", "lower <= upper"});
+  expectRefused(replaced(swingUpProblem(), "bounds = [-1, 1]", "bounds = [-1, 0, 1]"),
+                {"key 'bounds.\"/forceset/tau\".bounds'"});
+  expectRefused(swingUpProblem("final = [2, 1]"), {"key 'time.final'"});
+  expectRefused(swingUpProblem("final = -1"), {"key 'time.final'", "must exceed"});
+}
+
+TEST(SolveProblemFile, ImplicitModeIsNotAvailableYet) {
+  expectRefused(swingUpProblem() + "\n[dynamics]\nmode = \"implicit\"\n",
+                {"key 'dynamics.mode'", "implicit multibody dynamics is not available yet"});
+}
+
+TEST(SolveProblemFile, OtherMistakesNameTheirKey) {
+  expectRefused(replaced(swingUpProblem(), "\"control-effort\"", "\"effort\""),
+                {"key 'goals.effort.type'", "control-effort, final-time or state-tracking"});
+  expectRefused(replaced(swingUpProblem(), "num-intervals = 30", "num-intervals = 0"),
+                {"key 'transcription.num-intervals'"});
+  expectRefused(replaced(swingUpProblem(), "hessian = \"exact\"", "hessian = \"bfgs\""),
+                {"key 'solver.hessian'"});
+  expectRefused(swingUpProblem("final = 2",
+                               "[goals.effort]\ntype = \"control-effort\"\n"
+                               "weights = { \"/forceset/tau2\" = 1 }\n"),
+                {"key 'goals.effort.weights'", "/forceset/tau2", "names no control"});
+  expectRefused("[model]\nfile = \"" + test::pendulumModel() + "\"\n", {"[time] is required"});
+  expectRefused("not toml = = 1\n", {"bad.toml:1:", "invalid TOML"});
+  // State tracking with a free final time; final-time's endpoint form with a fixed one.
+  expectRefused(swingUpProblem("final = [1, 3]",
+                               "[goals.track]\ntype = \"state-tracking\"\nreference = \"r.sto\"\n"),
+                {"key 'goals.track'", "fixed final time"});
+  expectRefused(swingUpProblem("final = 2",
+                               "[goals.effort]\ntype = \"control-effort\"\n[goals.t]\n"
+                               "type = \"final-time\"\nmode = \"endpoint-constraint\"\n"
+                               "bounds = [1, 2]\n"),
+                {"key 'goals.t'", "needs a free final time"});
+}
+
+TEST(SolveProblemFile, MusclesAreRefusedUnlessRemoved) {
+  const std::string model = test::sourcePath("models/gait10dof18musc/gait10dof18musc.osim");
+  const std::string text = "[model]\nfile = \"" + model +
+                           "\"\n[time]\nfinal = 1\n[goals.effort]\ntype = \"control-effort\"\n";
+  expectRefused(text, {"gait10dof18musc.osim", "muscle '", "model.remove-muscles = true"});
+}
+
+}  // namespace
+}  // namespace musco

@@ -1,0 +1,189 @@
+// `musco solve` end to end: the pendulum swing-up problem file against the same problem built
+// by hand through the library (identical objective), a free final time, a state-tracking goal,
+// a previous solution as the initial guess, and the bundled example.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "dynamics/multibody_explicit_dynamics.hpp"
+#include "io/osim_reader.hpp"
+#include "io/table_reader.hpp"
+#include "io/table_writer.hpp"
+#include "model/simbody_model.hpp"
+#include "nlp/ipopt_solver.hpp"
+#include "ocp/ocp_problem.hpp"
+#include "ocp/sum_of_squares.hpp"
+#include "solve_test_util.hpp"
+#include "transcription/transcription.hpp"
+
+namespace musco {
+namespace {
+
+using test::MuscoRun;
+using test::runMusco;
+using test::swingUpProblem;
+using test::TempDir;
+
+double headerNumber(const Table& t, const std::string& key) {
+  return std::stod(t.metadataValue(key).value_or("nan"));
+}
+
+/// The swing-up built by hand, as tests/dynamics builds it: z = [θ, ω | τ].
+SolveResult solveByHand(const SimbodyModel& model) {
+  const ModelSpec& spec = model.spec();
+  OcpProblem p(0.0, 2.0);
+  p.addState({"/jointset/pin/theta/value", {-10, 10}, Bounds::fixed(0), Bounds::fixed(M_PI), 0});
+  p.addState({"/jointset/pin/theta/speed", {-50, 50}, Bounds::fixed(0), Bounds::fixed(0), 0});
+  p.addControl({"/forceset/tau", {-1, 1}, {}, {}, 0});
+  p.setDynamics(std::make_shared<MultibodyExplicitDynamics>(
+      model, std::vector<int>{0}, Eigen::VectorXd::Zero(1), 3, MultibodyColumns{{0}, {1}},
+      std::vector<CoordinateActuation>{{0, spec.actuators[0].optimalForce, 2}}));
+  p.addCost(std::make_shared<SumOfSquares>("effort", 3, std::vector<SquaredTerm>{{2, 1.0, 0.0}}));
+  TranscriptionOptions o;
+  o.scheme = Scheme::HermiteSimpson;
+  o.numIntervals = 30;
+  const auto tr = createTranscription(p, o);
+  Eigen::MatrixXd guess = Eigen::MatrixXd::Zero(61, 3);  // θ on the straight line 0 → π
+  for (int k = 0; k < 61; ++k) guess(k, 0) = M_PI * k / 60.0;
+  IpoptOptions ipopt;
+  ipopt.tolerance = 1e-6;
+  ipopt.constraintTolerance = 1e-8;
+  ipopt.hessianApproximation = "exact";
+  ipopt.progress = false;
+  return solveWithIpopt(*tr, tr->packTrajectory(guess), ipopt);
+}
+
+TEST(SolveCommand, PendulumSwingUpEqualsTheProblemBuiltByHand) {
+  TempDir dir;
+  const std::string problem = dir.write("swing_up.toml", swingUpProblem());
+  const std::string solution = dir.file("sol.sto");
+  const MuscoRun run = runMusco("solve " + problem + " --output " + solution + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  std::cout << run.out;
+  EXPECT_NE(run.out.find("Solve_Succeeded"), std::string::npos);
+  EXPECT_NE(run.out.find("objective_effort"), std::string::npos);
+
+  const Table sol = readTable(solution);
+  EXPECT_EQ(sol.numRows(), 61);
+  EXPECT_EQ(sol.labels, (std::vector<std::string>{"/jointset/pin/theta/value",
+                                                  "/jointset/pin/theta/speed", "/forceset/tau"}));
+  for (const char* key : {"num_states", "num_controls", "num_multipliers", "num_derivatives",
+                          "num_parameters", "success", "status", "objective", "num_iterations",
+                          "solver_duration", "objective_effort", "final_time"})
+    EXPECT_TRUE(sol.metadataValue(key)) << key;
+  EXPECT_EQ(sol.metadataValue("num_states").value_or(""), "2");
+  EXPECT_EQ(sol.metadataValue("success").value_or(""), "true");
+  EXPECT_DOUBLE_EQ(sol.time.back(), 2.0);
+  EXPECT_NEAR(sol.column("/jointset/pin/theta/value")[60], M_PI, 1e-8);
+
+  const SimbodyModel model(readOsim(test::pendulumModel()));
+  const SolveResult byHand = solveByHand(model);
+  ASSERT_TRUE(byHand.success) << byHand.statusText;
+  const double objective = headerNumber(sol, "objective");
+  std::printf(
+      "swing-up: musco solve objective %.12f (%d iterations) vs by hand %.12f (%d): |Δ| %.1e\n",
+      objective, static_cast<int>(headerNumber(sol, "num_iterations")), byHand.objective,
+      byHand.iterations, std::abs(objective - byHand.objective));
+  // The same NLP from the same guess: the same iterates (the file prints 17 digits).
+  EXPECT_NEAR(objective, byHand.objective, 1e-12 * byHand.objective);
+  EXPECT_EQ(static_cast<int>(headerNumber(sol, "num_iterations")), byHand.iterations);
+}
+
+TEST(SolveCommand, FreeFinalTimeStretchesTheGridAndAgreesWithTheFixedTimeProblem) {
+  TempDir dir;
+  const std::string goals =
+      "[goals.effort]\ntype = \"control-effort\"\n\n[goals.time]\ntype = \"final-time\"\n"
+      "weight = 0.1\n";
+  const std::string problem =
+      dir.write("free.toml", swingUpProblem("final = [0.5, 4]\nfinal-guess = 2", goals));
+  const MuscoRun run =
+      runMusco("solve " + problem + " --output " + dir.file("free.sto") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  std::cout << run.out;
+  const Table free = readTable(dir.file("free.sto"));
+  const double tf = free.time.back();
+  EXPECT_DOUBLE_EQ(headerNumber(free, "final_time"), tf);
+  EXPECT_NEAR(headerNumber(free, "objective_time"), 0.1 * tf, 1e-9);
+  EXPECT_GT(tf, 0.5);
+  EXPECT_LT(tf, 4.0);
+  for (int k = 0; k < free.numRows(); ++k) EXPECT_NEAR(free.time[k], tf * k / 60.0, 1e-12);
+
+  // At the solved t_f, the fixed-time problem has the same effort optimum.
+  char fixed[64];
+  std::snprintf(fixed, sizeof fixed, "final = %.17g", tf);
+  const std::string again = dir.write("fixed.toml", swingUpProblem(fixed));
+  const MuscoRun run2 =
+      runMusco("solve " + again + " --output " + dir.file("fixed.sto") + " --quiet");
+  ASSERT_EQ(run2.exitCode, 0) << run2.out << run2.err;
+  const Table fixedSol = readTable(dir.file("fixed.sto"));
+  const double effortFree = headerNumber(free, "objective_effort");
+  const double effortFixed = headerNumber(fixedSol, "objective_effort");
+  const double dz = (free.data - fixedSol.data).cwiseAbs().maxCoeff();
+  std::printf(
+      "free final time: t_f = %.9f s, effort %.9f; fixed at that t_f: effort %.9f, "
+      "max |Δz| %.2e\n",
+      tf, effortFree, effortFixed, dz);
+  EXPECT_NEAR(effortFree, effortFixed, 1e-6 * effortFixed);
+  EXPECT_LT(dz, 1e-4);
+}
+
+TEST(SolveCommand, StateTrackingReproducesItsReferenceAndAPreviousSolutionIsAGuess) {
+  TempDir dir;
+  const MuscoRun reference = runMusco("solve " + dir.write("ref.toml", swingUpProblem()) +
+                                      " --output " + dir.file("ref.sto") + " --quiet");
+  ASSERT_EQ(reference.exitCode, 0) << reference.out << reference.err;
+  const Table ref = readTable(dir.file("ref.sto"));
+
+  // Track θ only (its bare name as the column label, in degrees) with free end values.
+  Table degrees;
+  degrees.time = ref.time;
+  degrees.labels = {"theta"};
+  degrees.inDegrees = true;
+  degrees.data = ref.data.col(0) * (180.0 / M_PI);
+  writeTable(dir.file("theta_deg.sto"), degrees);
+  const std::string tracking =
+      "[goals.effort]\ntype = \"control-effort\"\nweight = 0.001\n\n[goals.track]\n"
+      "type = \"state-tracking\"\nreference = \"" +
+      dir.file("theta_deg.sto") + "\"\nweight = 100\nweights = { theta = 2 }\n";
+  std::string problem = swingUpProblem("final = 2", tracking);
+  const MuscoRun run = runMusco("solve " + dir.write("track.toml", problem) + " --output " +
+                                dir.file("track.sto") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table track = readTable(dir.file("track.sto"));
+  const double worst =
+      (track.column("/jointset/pin/theta/value") - ref.column("/jointset/pin/theta/value"))
+          .cwiseAbs()
+          .maxCoeff();
+  std::printf(
+      "state tracking of the swing-up's θ (weight 200 vs effort 0.001): max |Δθ| %.2e rad\n",
+      worst);
+  EXPECT_LT(worst, 1e-3);
+
+  // The reference solution as the guess: converged from the start.
+  const std::string guessed =
+      swingUpProblem() + "\n[initial-guess]\nfile = \"" + dir.file("ref.sto") + "\"\n";
+  const MuscoRun warm = runMusco("solve " + dir.write("warm.toml", guessed) + " --output " +
+                                 dir.file("warm.sto") + " --quiet");
+  ASSERT_EQ(warm.exitCode, 0) << warm.out << warm.err;
+  const Table w = readTable(dir.file("warm.sto"));
+  std::printf("previous solution as guess: %g iterations (cold start %g)\n",
+              headerNumber(w, "num_iterations"), headerNumber(ref, "num_iterations"));
+  EXPECT_LT(headerNumber(w, "num_iterations"), headerNumber(ref, "num_iterations"));
+  EXPECT_NEAR(headerNumber(w, "objective"), headerNumber(ref, "objective"),
+              1e-6 * headerNumber(ref, "objective"));
+}
+
+TEST(SolveCommand, TheBundledExampleSolves) {
+  TempDir dir;
+  const MuscoRun run =
+      runMusco("solve " + test::sourcePath("examples/pendulum_swing_up_solve.toml") + " --output " +
+               dir.file("sol.sto") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  std::cout << run.out;
+  EXPECT_NE(run.out.find("Solve_Succeeded"), std::string::npos);
+  EXPECT_NE(run.out.find("output: " + dir.file("sol.sto")), std::string::npos);
+}
+
+}  // namespace
+}  // namespace musco
