@@ -6,12 +6,11 @@
 
 #include "common/error.hpp"
 #include "model/kinematics_prescription.hpp"
+#include "nlp/moco_header.hpp"
 #include "nlp/solve_result.hpp"
 
 namespace musco {
 namespace {
-
-std::string number(double v) { return fmt::format("{}", v); }
 
 void setTimes(Table& table, const MuscleRedundancyData& data) {
   table.time = data.times;
@@ -49,19 +48,7 @@ Table makeSolutionTable(const InverseCase& c, const InverseSolution& s) {
     t.data.row(k).tail(nx + nu + nv) = s.trajectory.row(k);
   }
 
-  const SolveResult& r = s.result;
-  t.metadata = {{"num_states", std::to_string(2 * nc + nx)},
-                {"num_controls", std::to_string(nu)},
-                {"num_multipliers", "0"},
-                {"num_derivatives", std::to_string(nv)},
-                {"num_parameters", "0"},
-                {"success", r.success ? "true" : "false"},
-                {"status", r.statusText},
-                {"objective", number(r.objective)},
-                {"num_iterations", std::to_string(r.iterations)},
-                {"solver_duration", number(r.solveTime)}};
-  for (const auto& [name, value] : r.objectiveTerms)
-    t.metadata.emplace_back("objective_" + name, number(value));
+  t.metadata = makeMocoHeader(s.result, {2 * nc + nx, nu, 0, nv, 0});
   return t;
 }
 

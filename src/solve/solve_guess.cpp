@@ -27,51 +27,49 @@ double interpolate(const std::vector<double>& t, const Eigen::VectorXd& y, doubl
   return (1 - a) * y[static_cast<Eigen::Index>(i)] + a * y[static_cast<Eigen::Index>(i + 1)];
 }
 
-}  // namespace
-
-Eigen::MatrixXd calcBoundsGuess(const OcpProblem& problem, const std::vector<double>& times) {
+/// The G × n_z guess whose column of every state, control and algebraic variable is
+/// fill(variable, s_k) at the normalised times s_k = (t_k − t_0)/(t_f − t_0); parameters keep
+/// their VariableInfo::guess.
+template <class Fill>
+Eigen::MatrixXd makeGuess(const OcpProblem& problem, const std::vector<double>& times, Fill fill) {
   const int G = static_cast<int>(times.size());
   Eigen::MatrixXd Z(G, problem.numPointVariables());
   int col = 0;
   for (int kind = 0; kind < kNumVariableKinds; ++kind)
     for (const VariableInfo& v : problem.getVariables(static_cast<VariableKind>(kind))) {
-      const int c = col++;
-      if (static_cast<VariableKind>(kind) == VariableKind::Parameter) {
-        Z.col(c).setConstant(v.guess);
-      } else if (isFixed(v.initial) && isFixed(v.final)) {
-        for (int k = 0; k < G; ++k) {
-          const double s = (times[k] - times.front()) / (times.back() - times.front());
-          Z(k, c) = v.initial->lower + s * (v.final->lower - v.initial->lower);
-        }
-      } else {
-        Z.col(c).setConstant(midpoint(v.bounds));
-      }
+      for (int k = 0; k < G; ++k)
+        Z(k, col) = static_cast<VariableKind>(kind) == VariableKind::Parameter
+                        ? v.guess
+                        : fill(v, (times[k] - times.front()) / (times.back() - times.front()));
+      ++col;
     }
   return Z;
+}
+
+}  // namespace
+
+Eigen::MatrixXd calcBoundsGuess(const OcpProblem& problem, const std::vector<double>& times) {
+  return makeGuess(problem, times, [](const VariableInfo& v, double s) {
+    if (isFixed(v.initial) && isFixed(v.final))
+      return v.initial->lower + s * (v.final->lower - v.initial->lower);
+    return midpoint(v.bounds);
+  });
 }
 
 Eigen::MatrixXd calcTableGuess(const OcpProblem& problem, const std::vector<double>& times,
                                const Table& table) {
   if (table.numRows() < 2)
     throw InputError(table.sourceFile, 0, "an initial guess needs at least 2 rows");
-  const int G = static_cast<int>(times.size());
-  Eigen::MatrixXd Z(G, problem.numPointVariables());
   const double T0 = table.time.front(), T1 = table.time.back();
-  int col = 0;
-  for (int kind = 0; kind < kNumVariableKinds; ++kind)
-    for (const VariableInfo& v : problem.getVariables(static_cast<VariableKind>(kind))) {
-      const int c = col++;
-      if (static_cast<VariableKind>(kind) == VariableKind::Parameter) {
-        Z.col(c).setConstant(v.guess);
-        continue;
-      }
-      const Eigen::VectorXd y = table.column(v.name);  // throws naming the file and column
-      for (int k = 0; k < G; ++k) {
-        const double s = (times[k] - times.front()) / (times.back() - times.front());
-        Z(k, c) = interpolate(table.time, y, T0 + s * (T1 - T0));
-      }
+  std::string name;
+  Eigen::VectorXd y;
+  return makeGuess(problem, times, [&](const VariableInfo& v, double s) {
+    if (v.name != name) {
+      y = table.column(v.name);  // throws naming the file and the column
+      name = v.name;
     }
-  return Z;
+    return interpolate(table.time, y, T0 + s * (T1 - T0));
+  });
 }
 
 }  // namespace musco

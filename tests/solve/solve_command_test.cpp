@@ -126,6 +126,61 @@ TEST(SolveCommand, FreeFinalTimeStretchesTheGridAndAgreesWithTheFixedTimeProblem
       tf, effortFree, effortFixed, dz);
   EXPECT_NEAR(effortFree, effortFixed, 1e-6 * effortFixed);
   EXPECT_LT(dz, 1e-4);
+  EXPECT_NEAR(tf, 1.0862, 1e-4);  // measured 1.086178067 s
+}
+
+TEST(SolveCommand, FinalTimeAsAnEndpointConstraintFixesIt) {
+  TempDir dir;
+  const std::string goals =
+      "[goals.effort]\ntype = \"control-effort\"\n\n[goals.duration]\ntype = \"final-time\"\n"
+      "mode = \"endpoint-constraint\"\nbounds = [1.5, 1.5]\n";
+  const MuscoRun run = runMusco(
+      "solve " + dir.write("c.toml", swingUpProblem("final = [0.5, 4]\nfinal-guess = 1.5", goals)) +
+      " --output " + dir.file("c.sto") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const MuscoRun fixed = runMusco("solve " + dir.write("f.toml", swingUpProblem("final = 1.5")) +
+                                  " --output " + dir.file("f.sto") + " --quiet");
+  ASSERT_EQ(fixed.exitCode, 0) << fixed.out << fixed.err;
+  const Table c = readTable(dir.file("c.sto")), f = readTable(dir.file("f.sto"));
+  EXPECT_NEAR(c.time.back(), 1.5, 1e-8);
+  EXPECT_FALSE(c.metadataValue("objective_duration"));  // a constraint, not a cost term
+  // From the same guess (t_f = 1.5) the same optimum. (From final-guess 2.25 Ipopt finds another
+  // local optimum of the swing-up, 0.10184 against 0.11943; warm-started from it the
+  // fixed-time problem finds it too.)
+  EXPECT_NEAR(headerNumber(c, "objective"), headerNumber(f, "objective"),
+              1e-6 * headerNumber(f, "objective"));
+}
+
+TEST(SolveCommand, LimitedMemoryHessianAndTrapezoidalReachTheirOptima) {
+  TempDir dir;
+  // The default Hessian (limited-memory) against the exact one; trapezoidal against
+  // Hermite–Simpson (a different discretisation: close, not equal).
+  std::string limited = swingUpProblem();
+  limited.replace(limited.find("hessian = \"exact\""), 17, "hessian = \"limited-memory\"");
+  std::string trapezoidal = swingUpProblem();
+  trapezoidal.replace(trapezoidal.find("\"hermite-simpson\""), 17, "\"trapezoidal\"");
+  double objective[3];
+  int iterations[3];
+  const std::string problems[3] = {swingUpProblem(), limited, trapezoidal};
+  for (int i = 0; i < 3; ++i) {
+    const std::string sol = dir.file("s" + std::to_string(i) + ".sto");
+    const MuscoRun run =
+        runMusco("solve " + dir.write("p" + std::to_string(i) + ".toml", problems[i]) +
+                 " --output " + sol + " --quiet");
+    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+    const Table t = readTable(sol);
+    objective[i] = headerNumber(t, "objective");
+    iterations[i] = static_cast<int>(headerNumber(t, "num_iterations"));
+    if (i == 2) {
+      EXPECT_EQ(t.numRows(), 31);
+    }
+  }
+  std::printf(
+      "swing-up objective: exact Hessian %.9f (%d iterations), limited-memory %.9f (%d), "
+      "trapezoidal %.9f (%d)\n",
+      objective[0], iterations[0], objective[1], iterations[1], objective[2], iterations[2]);
+  EXPECT_NEAR(objective[1], objective[0], 1e-4 * objective[0]);
+  EXPECT_NEAR(objective[2], objective[0], 0.05 * objective[0]);
 }
 
 TEST(SolveCommand, StateTrackingReproducesItsReferenceAndAPreviousSolutionIsAGuess) {
