@@ -1,7 +1,7 @@
 // musco: the command-line tool. Thin: parse options, call the library, print the summary.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
 
@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Run `musco <command> --help` for a command's options. A command may take a TOML setup\n"
-      "file as its first argument; its keys are the long option names.\n"
+      "file as its first argument; its keys are the long option names (musco solve's\n"
+      "problem file has its own tables: docs/solve.md).\n"
       "Exit codes: 0 success; 1 the computation ran but failed (solver or verification);\n"
       "2 bad command line or input file (nothing written); 3 internal error (a bug).");
 

@@ -93,10 +93,15 @@ struct Reader {
 
   void readBounds(TomlTable t, ProblemFile& p) const {
     for (const std::string& path : t.keys()) {
-      std::optional<TomlTable> entry = t.getTable(path);
       VariableBoundsEntry b;
       b.path = path;
       b.where = {t.qualify(path), t.lineOf(path)};
+      if (!t.isTable(path)) {  // "<path>" = [lo, hi] or a number: the bounds alone
+        b.bounds = t.getBounds(path);
+        p.bounds.push_back(std::move(b));
+        continue;
+      }
+      std::optional<TomlTable> entry = t.getTable(path);
       b.bounds = entry->getBounds("bounds");
       b.initial = entry->getBounds("initial");
       b.final = entry->getBounds("final");

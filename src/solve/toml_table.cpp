@@ -110,6 +110,11 @@ std::optional<TomlTable> TomlTable::getTable(const std::string& key) {
   return TomlTable(*table, file_, (prefix_.empty() ? "" : prefix_ + ".") + quoteKey(key));
 }
 
+bool TomlTable::isTable(const std::string& key) const {
+  const toml::node* node = table_->get(key);
+  return node && node->is_table();
+}
+
 std::vector<std::string> TomlTable::keys() {
   std::vector<std::string> keys;
   for (const auto& [key, node] : *table_) {

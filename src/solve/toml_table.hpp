@@ -28,6 +28,7 @@ class TomlTable {
   /// A number fixes the value ([v, v]); [lower, upper] with lower ≤ upper bounds it.
   std::optional<Bounds> getBounds(const std::string& key);
   std::optional<TomlTable> getTable(const std::string& key);
+  bool isTable(const std::string& key) const;
   /// The keys of this table, in file order (each marked read).
   std::vector<std::string> keys();
 

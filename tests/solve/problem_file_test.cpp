@@ -85,6 +85,11 @@ TEST(SolveProblemFile, OtherMistakesNameTheirKey) {
                 {"key 'goals.t'", "needs a free final time"});
 }
 
+TEST(SolveProblemFile, AModelWithNothingToSolveForIsRefused) {
+  expectRefused(replaced(swingUpProblem(), "[transcription]", "weld = \"pin\"\n\n[transcription]"),
+                {"single_pendulum.osim", "no unlocked, independent coordinate"});
+}
+
 TEST(SolveProblemFile, MusclesAreRefusedUnlessRemoved) {
   const std::string model = test::sourcePath("models/gait10dof18musc/gait10dof18musc.osim");
   const std::string text = "[model]\nfile = \"" + model +

@@ -149,6 +149,16 @@ TEST(SolveCommand, FinalTimeAsAnEndpointConstraintFixesIt) {
   // fixed-time problem finds it too.)
   EXPECT_NEAR(headerNumber(c, "objective"), headerNumber(f, "objective"),
               1e-6 * headerNumber(f, "objective"));
+  const MuscoRun other =
+      runMusco("solve " + dir.write("o.toml", swingUpProblem("final = [0.5, 4]", goals)) +
+               " --output " + dir.file("o.sto") + " --quiet");
+  ASSERT_EQ(other.exitCode, 0) << other.out << other.err;
+  const Table o = readTable(dir.file("o.sto"));
+  std::printf("swing-up in 1.5 s: objective %.9f from t_f guess 1.5, %.9f from 2.25\n",
+              headerNumber(c, "objective"), headerNumber(o, "objective"));
+  EXPECT_NEAR(o.time.back(), 1.5, 1e-8);
+  EXPECT_NEAR(headerNumber(o, "objective"), 0.101836, 1e-5);  // measured 0.1018361482
+  EXPECT_NEAR(headerNumber(c, "objective"), 0.119431, 1e-5);  // measured 0.1194310506
 }
 
 TEST(SolveCommand, LimitedMemoryHessianAndTrapezoidalReachTheirOptima) {
