@@ -239,6 +239,51 @@ TEST(SolveCommand, StateTrackingReproducesItsReferenceAndAPreviousSolutionIsAGue
               1e-6 * headerNumber(ref, "objective"));
 }
 
+// A second actuator on θ from an actuators file: with two equal actuators the least-effort split
+// is x1 = x2 = x/2, so the optimum is exactly half the one-actuator optimum (whose |τ| ≤ 0.3
+// stays inside the bounds); weights w1 = 1, w2 = 3 split x 3:1 and give 3/4 of it.
+TEST(SolveCommand, ActuatorsFileAndPerControlWeightsSplitTheEffortAsTheyMust) {
+  TempDir dir;
+  const std::string forceSet = dir.write(
+      "tau2.xml",
+      "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40000\">\n"
+      "<ForceSet name=\"extra\"><objects><CoordinateActuator name=\"tau2\">"
+      "<coordinate>theta</coordinate><optimal_force>10</optimal_force><min_control>-1"
+      "</min_control><max_control>1</max_control></CoordinateActuator></objects></ForceSet>\n"
+      "</OpenSimDocument>\n");
+  auto withActuators = [&](const std::string& goals) {
+    std::string text = swingUpProblem("final = 2", goals);
+    const std::string model = "\n\n[transcription]";
+    text.replace(text.find(model), model.size(), "\nactuators = \"" + forceSet + "\"" + model);
+    return text;
+  };
+  double objective[3];
+  const std::string problems[3] = {
+      swingUpProblem(), withActuators("[goals.effort]\ntype = \"control-effort\"\n"),
+      withActuators(
+          "[goals.effort]\ntype = \"control-effort\"\nweights = { \"/forceset/tau2\" = 3 }\n")};
+  for (int i = 0; i < 3; ++i) {
+    const std::string sol = dir.file("s" + std::to_string(i) + ".sto");
+    const MuscoRun run =
+        runMusco("solve " + dir.write("p" + std::to_string(i) + ".toml", problems[i]) +
+                 " --output " + sol + " --quiet");
+    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+    const Table t = readTable(sol);
+    objective[i] = headerNumber(t, "objective");
+    if (i > 0) {
+      EXPECT_TRUE(t.findColumn("/forceset/tau2"));
+      EXPECT_EQ(t.metadataValue("num_controls").value_or(""), "2");
+    }
+  }
+  std::printf(
+      "effort split: one actuator %.10f, two %.10f (ratio %.8f), weights 1 and 3 %.10f "
+      "(ratio %.8f)\n",
+      objective[0], objective[1], objective[1] / objective[0], objective[2],
+      objective[2] / objective[0]);
+  EXPECT_NEAR(objective[1] / objective[0], 0.5, 1e-6);
+  EXPECT_NEAR(objective[2] / objective[0], 0.75, 1e-6);
+}
+
 TEST(SolveCommand, TheBundledExampleSolves) {
   TempDir dir;
   const MuscoRun run =
