@@ -7,6 +7,7 @@
 #include <set>
 
 #include "common/error.hpp"
+#include "solve/toml_table.hpp"
 
 namespace musco::cli {
 namespace {
@@ -14,12 +15,13 @@ namespace {
 namespace fs = std::filesystem;
 
 // Keys whose values are file or folder paths: resolved against the setup file's folder.
-const std::set<std::string> kPathKeys = {"model",  "kinematics", "external-loads", "output",
-                                         "outputs", "actuators", "solution",       "plots",
+const std::set<std::string> kPathKeys = {"model",   "kinematics",        "external-loads", "output",
+                                         "outputs", "actuators",         "solution",       "plots",
                                          "emg",     "initial-guess-file"};
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string scalarText(const toml::node& node, const std::string& file, const std::string& key) {
@@ -40,14 +42,7 @@ std::string scalarText(const toml::node& node, const std::string& file, const st
 std::vector<std::string> expandSetupFile(const std::vector<std::string>& args) {
   if (args.empty() || !endsWith(args[0], ".toml")) return args;
   const std::string file = args[0];
-  if (!fs::exists(file)) throw InputError(file, 0, "setup file not found");
-  toml::table table;
-  try {
-    table = toml::parse_file(file);
-  } catch (const toml::parse_error& e) {
-    throw InputError(file, static_cast<int>(e.source().begin.line),
-                     std::string("invalid TOML: ") + std::string(e.description()));
-  }
+  const toml::table table = parseTomlFile(file, "setup file");
   const fs::path base = fs::path(file).parent_path();
 
   std::set<std::string> explicitKeys;

@@ -180,14 +180,7 @@ struct Reader {
 }  // namespace
 
 ProblemFile readProblemFile(const std::string& path) {
-  if (!fs::exists(path)) throw InputError(path, 0, "problem file not found");
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw InputError(path, static_cast<int>(e.source().begin.line),
-                     std::string("invalid TOML: ") + std::string(e.description()));
-  }
+  const toml::table root = parseTomlFile(path, "problem file");
   const Reader reader{path, fs::path(path).parent_path()};
   ProblemFile p;
   p.file = path;

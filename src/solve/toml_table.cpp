@@ -1,6 +1,7 @@
 #include "solve/toml_table.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include "common/error.hpp"
 
@@ -12,6 +13,16 @@ std::string quoteKey(const std::string& key) {
 }
 
 }  // namespace
+
+toml::table parseTomlFile(const std::string& path, const std::string& what) {
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, what + " not found");
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path, static_cast<int>(e.source().begin.line),
+                     std::string("invalid TOML: ") + std::string(e.description()));
+  }
+}
 
 TomlTable::TomlTable(const toml::table& table, std::string file, std::string prefix)
     : table_(&table), file_(std::move(file)), prefix_(std::move(prefix)) {}

@@ -14,6 +14,9 @@
 
 namespace musco {
 
+/// Parses a TOML file; InputError "file: <what> not found" or "file:line: invalid TOML: …".
+toml::table parseTomlFile(const std::string& path, const std::string& what);
+
 class TomlTable {
  public:
   /// `prefix`: the dotted path of this table ("" for the root), for messages.

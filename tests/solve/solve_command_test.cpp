@@ -29,6 +29,22 @@ double headerNumber(const Table& t, const std::string& key) {
   return std::stod(t.metadataValue(key).value_or("nan"));
 }
 
+/// Solves each problem text with `musco solve` (files p<i>.toml, s<i>.sto in `dir`); the
+/// solutions, or fewer when one fails (with the failure reported).
+std::vector<Table> solveAll(const TempDir& dir, const std::vector<std::string>& problems) {
+  std::vector<Table> solutions;
+  for (size_t i = 0; i < problems.size(); ++i) {
+    const std::string sol = dir.file("s" + std::to_string(i) + ".sto");
+    const MuscoRun run =
+        runMusco("solve " + dir.write("p" + std::to_string(i) + ".toml", problems[i]) +
+                 " --output " + sol + " --quiet");
+    EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+    if (run.exitCode != 0) break;
+    solutions.push_back(readTable(sol));
+  }
+  return solutions;
+}
+
 /// The swing-up built by hand, as tests/dynamics builds it: z = [θ, ω | τ].
 SolveResult solveByHand(const SimbodyModel& model) {
   const ModelSpec& spec = model.spec();
@@ -172,19 +188,13 @@ TEST(SolveCommand, LimitedMemoryHessianAndTrapezoidalReachTheirOptima) {
   double objective[3];
   int iterations[3];
   const std::string problems[3] = {swingUpProblem(), limited, trapezoidal};
+  const std::vector<Table> solutions = solveAll(dir, {problems, problems + 3});
+  ASSERT_EQ(solutions.size(), 3u);
   for (int i = 0; i < 3; ++i) {
-    const std::string sol = dir.file("s" + std::to_string(i) + ".sto");
-    const MuscoRun run =
-        runMusco("solve " + dir.write("p" + std::to_string(i) + ".toml", problems[i]) +
-                 " --output " + sol + " --quiet");
-    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
-    const Table t = readTable(sol);
-    objective[i] = headerNumber(t, "objective");
-    iterations[i] = static_cast<int>(headerNumber(t, "num_iterations"));
-    if (i == 2) {
-      EXPECT_EQ(t.numRows(), 31);
-    }
+    objective[i] = headerNumber(solutions[i], "objective");
+    iterations[i] = static_cast<int>(headerNumber(solutions[i], "num_iterations"));
   }
+  EXPECT_EQ(solutions[2].numRows(), 31);
   std::printf(
       "swing-up objective: exact Hessian %.9f (%d iterations), limited-memory %.9f (%d), "
       "trapezoidal %.9f (%d)\n",
@@ -262,18 +272,12 @@ TEST(SolveCommand, ActuatorsFileAndPerControlWeightsSplitTheEffortAsTheyMust) {
       swingUpProblem(), withActuators("[goals.effort]\ntype = \"control-effort\"\n"),
       withActuators(
           "[goals.effort]\ntype = \"control-effort\"\nweights = { \"/forceset/tau2\" = 3 }\n")};
-  for (int i = 0; i < 3; ++i) {
-    const std::string sol = dir.file("s" + std::to_string(i) + ".sto");
-    const MuscoRun run =
-        runMusco("solve " + dir.write("p" + std::to_string(i) + ".toml", problems[i]) +
-                 " --output " + sol + " --quiet");
-    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
-    const Table t = readTable(sol);
-    objective[i] = headerNumber(t, "objective");
-    if (i > 0) {
-      EXPECT_TRUE(t.findColumn("/forceset/tau2"));
-      EXPECT_EQ(t.metadataValue("num_controls").value_or(""), "2");
-    }
+  const std::vector<Table> solutions = solveAll(dir, {problems, problems + 3});
+  ASSERT_EQ(solutions.size(), 3u);
+  for (int i = 0; i < 3; ++i) objective[i] = headerNumber(solutions[i], "objective");
+  for (int i = 1; i < 3; ++i) {
+    EXPECT_TRUE(solutions[i].findColumn("/forceset/tau2"));
+    EXPECT_EQ(solutions[i].metadataValue("num_controls").value_or(""), "2");
   }
   std::printf(
       "effort split: one actuator %.10f, two %.10f (ratio %.8f), weights 1 and 3 %.10f "
