@@ -143,6 +143,35 @@ TEST(SolveCommand, FreeFinalTimeStretchesTheGridAndAgreesWithTheFixedTimeProblem
   EXPECT_NEAR(effortFree, effortFixed, 1e-6 * effortFixed);
   EXPECT_LT(dz, 1e-4);
   EXPECT_NEAR(tf, 1.0862, 1e-4);  // measured 1.086178067 s
+
+  // That solution as the guess of the free problem: its duration is the guess of t_f.
+  const std::string warm = swingUpProblem("final = [0.5, 4]\nfinal-guess = 2", goals) +
+                           "\n[initial-guess]\nfile = \"" + dir.file("free.sto") + "\"\n";
+  const std::vector<Table> again2 = solveAll(dir, {warm});
+  ASSERT_EQ(again2.size(), 1u);
+  EXPECT_NEAR(again2[0].time.back(), tf, 1e-6);
+  EXPECT_LT(headerNumber(again2[0], "num_iterations"), headerNumber(free, "num_iterations"));
+}
+
+// The pendulum without its actuator, given a reserve of the same optimal force and bound
+// (model.reserves, model.reserve-bound): the same problem, so the same optimum.
+TEST(SolveCommand, AReserveActuatorReplacesTheModelsOwn) {
+  TempDir dir;
+  std::string osim = test::slurp(test::pendulumModel());
+  const size_t begin = osim.find("<ForceSet"), end = osim.find("</ForceSet>") + 11;
+  osim.replace(begin, end - begin, "");
+  const std::string model = dir.write("bare_pendulum.osim", osim);
+  std::string text = swingUpProblem();
+  text.replace(text.find(test::pendulumModel()), test::pendulumModel().size(), model);
+  text.replace(text.find("\n\n[transcription]"), 2, "\nreserves = 10\nreserve-bound = 1\n\n");
+  text.replace(text.find("\"/forceset/tau\" = { bounds = [-1, 1] }"), 38, "");
+  const std::vector<Table> solutions = solveAll(dir, {swingUpProblem(), text});
+  ASSERT_EQ(solutions.size(), 2u);
+  EXPECT_TRUE(solutions[1].findColumn("/forceset/reserve_jointset_pin_theta"));
+  const double a = headerNumber(solutions[0], "objective"),
+               b = headerNumber(solutions[1], "objective");
+  std::printf("reserve instead of the model's actuator: objective %.12f vs %.12f\n", b, a);
+  EXPECT_NEAR(b, a, 1e-12 * a);
 }
 
 TEST(SolveCommand, FinalTimeAsAnEndpointConstraintFixesIt) {
