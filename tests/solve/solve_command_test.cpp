@@ -317,6 +317,20 @@ TEST(SolveCommand, ActuatorsFileAndPerControlWeightsSplitTheEffortAsTheyMust) {
   EXPECT_NEAR(objective[2] / objective[0], 0.75, 1e-6);
 }
 
+TEST(SolveCommand, AFailedSolveWritesItsLastIterateAndExitsOne) {
+  TempDir dir;
+  std::string text = swingUpProblem();
+  text += "max-iterations = 2\n";  // appended to [solver], the last table
+  const std::string sol = dir.file("sol.sto");
+  const MuscoRun run =
+      runMusco("solve " + dir.write("p.toml", text) + " --output " + sol + " --quiet");
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_NE(run.err.find("Maximum_Iterations_Exceeded"), std::string::npos) << run.err;
+  const Table t = readTable(sol);
+  EXPECT_EQ(t.metadataValue("success").value_or(""), "false");
+  EXPECT_EQ(t.metadataValue("status").value_or(""), "Maximum_Iterations_Exceeded");
+}
+
 TEST(SolveCommand, TheBundledExampleSolves) {
   TempDir dir;
   const MuscoRun run =
