@@ -1,5 +1,6 @@
 #include "solve/toml_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -127,10 +128,18 @@ bool TomlTable::isTable(const std::string& key) const {
 }
 
 std::vector<std::string> TomlTable::keys() {
+  // toml++ keeps a table's keys sorted; the file's order (by line, then column) is what users
+  // wrote, and goals keep it in the solution's objective terms.
+  std::vector<std::pair<std::pair<int, int>, std::string>> ordered;
+  for (const auto& [key, node] : *table_)
+    ordered.push_back(
+        {{static_cast<int>(key.source().begin.line), static_cast<int>(key.source().begin.column)},
+         std::string(key.str())});
+  std::sort(ordered.begin(), ordered.end());
   std::vector<std::string> keys;
-  for (const auto& [key, node] : *table_) {
-    keys.emplace_back(key.str());
-    read_.insert(keys.back());
+  for (const auto& [where, key] : ordered) {
+    keys.push_back(key);
+    read_.insert(key);
   }
   return keys;
 }

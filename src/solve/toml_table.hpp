@@ -32,7 +32,7 @@ class TomlTable {
   std::optional<Bounds> getBounds(const std::string& key);
   std::optional<TomlTable> getTable(const std::string& key);
   bool isTable(const std::string& key) const;
-  /// The keys of this table, in file order (each marked read).
+  /// The keys of this table, in the order of the file (each marked read).
   std::vector<std::string> keys();
 
   /// Throws for the first key no getter asked for, naming the keys this table accepts.

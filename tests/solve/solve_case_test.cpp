@@ -45,8 +45,10 @@ TEST(SolveCase, MocosDefaultBoundsWhereTheFileIsSilent) {
 
 TEST(SolveCase, FileBoundsReplaceTheDefaultsAndShapeTheGuess) {
   TempDir dir;
-  const auto c = prepare(
-      dir, test::swingUpProblem("final = 2") + "\n[goals.t]\ntype = \"final-time\"\nweight = 3\n");
+  // Goals keep the file's order (toml++ itself sorts keys): "t" before "effort" here.
+  const auto c = prepare(dir, test::swingUpProblem("final = 2",
+                                                   "[goals.t]\ntype = \"final-time\"\nweight = 3\n"
+                                                   "[goals.effort]\ntype = \"control-effort\"\n"));
   const auto& theta = c->ocp->getVariables(VariableKind::State)[0];
   ASSERT_TRUE(theta.initial && theta.final);
   EXPECT_EQ(theta.initial->lower, 0);
@@ -55,8 +57,8 @@ TEST(SolveCase, FileBoundsReplaceTheDefaultsAndShapeTheGuess) {
   const std::vector<double>& t = c->transcription->gridTimes();
   for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(c->guess(k, 0), M_PI * t[k] / 2.0, 1e-15);
   EXPECT_EQ(c->guess.col(1).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ(c->costNames, (std::vector<std::string>{"effort", "t"}));
-  EXPECT_EQ(c->ocp->getCosts()[1].weight, 3.0);
+  EXPECT_EQ(c->costNames, (std::vector<std::string>{"t", "effort"}));
+  EXPECT_EQ(c->ocp->getCosts()[0].weight, 3.0);
 }
 
 }  // namespace
