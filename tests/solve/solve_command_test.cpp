@@ -331,6 +331,63 @@ TEST(SolveCommand, AFailedSolveWritesItsLastIterateAndExitsOne) {
   EXPECT_EQ(t.metadataValue("status").value_or(""), "Maximum_Iterations_Exceeded");
 }
 
+/// The pendulum with a second point mass on an elbow pin below the bob; `locked`: the elbow's
+/// <locked> flag.
+std::string doublePendulum(bool locked) {
+  std::string osim = test::slurp(test::pendulumModel());
+  const std::string bob = "\t\t\t\t</Body>\n";
+  osim.insert(osim.find(bob) + bob.size(),
+              "<Body name=\"link2\"><mass>0.5</mass><mass_center>0 -0.3 0</mass_center>"
+              "<inertia>0 0 0 0 0 0</inertia></Body>\n");
+  const std::string joints = "\t\t\t\t</PinJoint>\n";
+  osim.insert(
+      osim.find(joints) + joints.size(),
+      std::string("<PinJoint name=\"elbow\"><socket_parent_frame>bob_elbow</socket_parent_frame>"
+                  "<socket_child_frame>link2_offset</socket_child_frame><coordinates>"
+                  "<Coordinate name=\"phi\"><default_value>0</default_value><range>-3 3"
+                  "</range><locked>") +
+          (locked ? "true" : "false") +
+          "</locked></Coordinate></coordinates><frames><PhysicalOffsetFrame "
+          "name=\"bob_elbow\"><socket_parent>/bodyset/bob</socket_parent><translation>0 "
+          "-0.5 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>"
+          "<PhysicalOffsetFrame name=\"link2_offset\"><socket_parent>/bodyset/link2"
+          "</socket_parent><translation>0 0 0</translation><orientation>0 0 0</orientation>"
+          "</PhysicalOffsetFrame></frames></PinJoint>\n");
+  return osim;
+}
+
+// A locked elbow and a welded elbow give the same one-coordinate problem (the locked one at its
+// default 0, the weld at the default pose): the same optimum; a bound on the locked coordinate
+// is refused as no state.
+TEST(SolveCommand, ALockedCoordinateAndAWeldedJointGiveTheSameProblem) {
+  TempDir dir;
+  const std::string locked = dir.write("locked.osim", doublePendulum(true));
+  const std::string free = dir.write("free.osim", doublePendulum(false));
+  auto onModel = [&](const std::string& model, const std::string& modelKeys) {
+    std::string text = swingUpProblem();
+    text.replace(text.find(test::pendulumModel()), test::pendulumModel().size(), model);
+    text.replace(text.find("\n\n[transcription]"), 2, "\n" + modelKeys + "\n\n");
+    return text;
+  };
+  const std::vector<Table> solutions =
+      solveAll(dir, {onModel(locked, ""), onModel(free, "weld = [\"elbow\"]")});
+  ASSERT_EQ(solutions.size(), 2u);
+  EXPECT_EQ(solutions[0].labels, solutions[1].labels);
+  const double a = headerNumber(solutions[0], "objective"),
+               b = headerNumber(solutions[1], "objective");
+  std::printf("locked elbow %.12f, welded elbow %.12f (single pendulum %.6f)\n", a, b, 0.066475);
+  EXPECT_NEAR(a, b, 1e-10 * a);
+  EXPECT_GT(a, 0.07);  // the heavier pendulum needs more effort
+
+  std::string bad = onModel(locked, "");
+  bad.insert(bad.find("\"/forceset/tau\""), "\"/jointset/elbow/phi/value\" = [0, 1]\n");
+  const MuscoRun run = runMusco("solve " + dir.write("bad.toml", bad) + " --output " +
+                                dir.file("bad.sto") + " --quiet");
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("is a locked or coupled coordinate's, not a state"), std::string::npos)
+      << run.err;
+}
+
 TEST(SolveCommand, TheBundledExampleSolves) {
   TempDir dir;
   const MuscoRun run =
