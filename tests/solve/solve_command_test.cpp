@@ -104,6 +104,7 @@ TEST(SolveCommand, PendulumSwingUpEqualsTheProblemBuiltByHand) {
   // The same NLP from the same guess: the same iterates (the file prints 17 digits).
   EXPECT_NEAR(objective, byHand.objective, 1e-12 * byHand.objective);
   EXPECT_EQ(static_cast<int>(headerNumber(sol, "num_iterations")), byHand.iterations);
+  EXPECT_NEAR(objective, 0.06647526352, 1e-10);  // the README's figure
 }
 
 TEST(SolveCommand, FreeFinalTimeStretchesTheGridAndAgreesWithTheFixedTimeProblem) {
