@@ -1,5 +1,6 @@
 #include "solve/problem_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "common/error.hpp"

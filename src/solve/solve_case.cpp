@@ -130,6 +130,29 @@ std::vector<std::string> addGoals(const ProblemFile& p, const SolveModel& m,
   return names;
 }
 
+/// q̇ = u, u̇ = M_r⁻¹(…) of the independent coordinates, states interleaved (q_i at 2i, u_i at
+/// 2i + 1), controls after them; locked coordinates at their default values.
+std::shared_ptr<const OcpFunction> makeDynamics(const SolveModel& m, const OcpProblem& ocp) {
+  const int nz = ocp.numPointVariables();
+  MultibodyColumns columns;
+  std::vector<CoordinateActuation> actuation;
+  for (size_t i = 0; i < m.coordinates.size(); ++i) {
+    columns.q.push_back(static_cast<int>(2 * i));
+    columns.u.push_back(static_cast<int>(2 * i + 1));
+  }
+  for (size_t a = 0; a < m.actuators.size(); ++a) {
+    const ActuatorSpec& act = m.spec.actuators[m.actuators[a]];
+    actuation.push_back({act.coordinate, act.optimalForce,
+                         ocp.offsetOf(VariableKind::Control) + static_cast<int>(a)});
+  }
+  Eigen::VectorXd locked =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.spec.coordinates.size()));
+  for (size_t j = 0; j < m.spec.coordinates.size(); ++j)
+    locked[static_cast<Eigen::Index>(j)] = m.spec.coordinates[j].defaultValue;
+  return std::make_shared<MultibodyExplicitDynamics>(*m.model, m.coordinates, locked, nz, columns,
+                                                     actuation);
+}
+
 }  // namespace
 
 std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
@@ -153,24 +176,7 @@ std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
   for (size_t i = 0; i < vars.size(); ++i) i < ns ? ocp.addState(vars[i]) : ocp.addControl(vars[i]);
   if (p.finalTimeBounds) ocp.setFreeFinalTime(*p.finalTimeBounds);
 
-  const int nz = ocp.numPointVariables();
-  MultibodyColumns columns;
-  std::vector<CoordinateActuation> actuation;
-  for (size_t i = 0; i < m.coordinates.size(); ++i) {
-    columns.q.push_back(static_cast<int>(2 * i));
-    columns.u.push_back(static_cast<int>(2 * i + 1));
-  }
-  for (size_t a = 0; a < m.actuators.size(); ++a) {
-    const ActuatorSpec& act = m.spec.actuators[m.actuators[a]];
-    actuation.push_back({act.coordinate, act.optimalForce,
-                         ocp.offsetOf(VariableKind::Control) + static_cast<int>(a)});
-  }
-  Eigen::VectorXd locked =
-      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.spec.coordinates.size()));
-  for (size_t j = 0; j < m.spec.coordinates.size(); ++j)
-    locked[static_cast<Eigen::Index>(j)] = m.spec.coordinates[j].defaultValue;
-  ocp.setDynamics(std::make_shared<MultibodyExplicitDynamics>(*m.model, m.coordinates, locked, nz,
-                                                              columns, actuation));
+  ocp.setDynamics(makeDynamics(m, ocp));
 
   const std::vector<double> times =
       gridTimes(p.transcription, ocp.getInitialTime(), ocp.getFinalTime());
