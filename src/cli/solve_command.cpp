@@ -9,6 +9,7 @@
 #include "cli/command_registry.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
+#include "io/atomic_file.hpp"
 #include "io/table_writer.hpp"
 #include "solve/problem_file.hpp"
 #include "solve/solve_case.hpp"
@@ -28,6 +29,7 @@ int runSolve(const SolveCommandOptions& o) {
   if (!o.output.empty()) file.output = o.output;
   if (file.output.empty())
     throw InputError(o.problem, 0, "no output: give output.solution in the file or --output");
+  checkOutputPath(file.output);
   const auto prepared = prepareSolve(file);
   const SolveCase& c = *prepared;
   for (const std::string& note : c.notes) progress("{}", note);

@@ -14,7 +14,7 @@ namespace musco {
 
 namespace fs = std::filesystem;
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
+void checkOutputPath(const std::string& path) {
   const fs::path target(path);
   fs::path folder = target.parent_path();
   if (folder.empty()) folder = ".";
@@ -23,6 +23,14 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     throw InputError(path, 0, "cannot write: the folder '" + folder.string() + "' does not exist");
   if (fs::is_directory(target, ec))
     throw InputError(path, 0, "cannot write: expected a file name, found a folder");
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  checkOutputPath(path);
+  const fs::path target(path);
+  fs::path folder = target.parent_path();
+  if (folder.empty()) folder = ".";
+  std::error_code ec;
 
   std::string temp = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = mkstemp(temp.data());

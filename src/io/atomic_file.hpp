@@ -8,5 +8,8 @@
 namespace musco {
 
 void writeFileAtomically(const std::string& path, const std::string& text);
+/// The InputErrors writeFileAtomically would throw for `path`, checked before a long
+/// computation so that a wrong output path fails at once.
+void checkOutputPath(const std::string& path);
 
 }  // namespace musco

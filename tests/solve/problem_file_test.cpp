@@ -90,6 +90,15 @@ TEST(SolveProblemFile, AModelWithNothingToSolveForIsRefused) {
                 {"single_pendulum.osim", "no unlocked, independent coordinate"});
 }
 
+TEST(SolveProblemFile, AnOutputInAMissingFolderFailsBeforeSolving) {
+  TempDir dir;
+  const MuscoRun run = runMusco("solve " + dir.write("p.toml", swingUpProblem()) + " --output " +
+                                dir.file("missing/sol.sto") + " --quiet");
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("does not exist"), std::string::npos) << run.err;
+  EXPECT_EQ(run.out.find("ipopt"), std::string::npos) << run.out;  // no solve ran
+}
+
 TEST(SolveProblemFile, MusclesAreRefusedUnlessRemoved) {
   const std::string model = test::sourcePath("models/gait10dof18musc/gait10dof18musc.osim");
   const std::string text = "[model]\nfile = \"" + model +
