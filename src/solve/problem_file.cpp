@@ -143,6 +143,7 @@ struct Reader {
       const std::optional<std::string> reference = t.getString("reference");
       if (!reference) t.fail("reference", "required: the reference table (.sto or .mot)");
       g.reference = resolve(*reference);
+      g.allowUnusedColumns = t.getBoolean("allow-unused-columns").value_or(false);
       readWeights(t, g);
     } else {
       t.fail("type", "expected control-effort, final-time or state-tracking, got '" + *type + "'");
@@ -159,7 +160,7 @@ struct Reader {
     t.checkNoUnknownKeys(g.type == GoalType::FinalTime ? "type, mode, weight, bounds"
                          : g.type == GoalType::ControlEffort
                              ? "type, mode, weight, weights"
-                             : "type, mode, weight, weights, reference");
+                             : "type, mode, weight, weights, reference, allow-unused-columns");
     p.goals.push_back(std::move(g));
   }
 

@@ -39,7 +39,8 @@ struct GoalEntry {
   /// Per control (effort) or per reference column (tracking); others default to 1.
   std::vector<std::pair<std::string, double>> weights;
   KeyLocation weightsWhere;
-  std::string reference;  ///< state tracking: the table file
+  std::string reference;            ///< state tracking: the table file
+  bool allowUnusedColumns = false;  ///< state tracking: ignore columns that are no state
   /// Endpoint-constraint form of final-time: t_f − t_0 ∈ bounds.
   std::optional<Bounds> bounds;
 };

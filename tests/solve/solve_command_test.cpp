@@ -240,18 +240,26 @@ TEST(SolveCommand, StateTrackingReproducesItsReferenceAndAPreviousSolutionIsAGue
   ASSERT_EQ(reference.exitCode, 0) << reference.out << reference.err;
   const Table ref = readTable(dir.file("ref.sto"));
 
-  // Track θ only (its bare name as the column label, in degrees) with free end values.
+  // Track θ only (its bare name as the column label, in degrees) with free end values; the
+  // table's other column is no state: refused, unless allow-unused-columns.
   Table degrees;
   degrees.time = ref.time;
-  degrees.labels = {"theta"};
+  degrees.labels = {"other", "theta"};
   degrees.inDegrees = true;
-  degrees.data = ref.data.col(0) * (180.0 / M_PI);
+  degrees.data.resize(ref.numRows(), 2);
+  degrees.data.col(0).setConstant(7.0);
+  degrees.data.col(1) = ref.data.col(0) * (180.0 / M_PI);
   writeTable(dir.file("theta_deg.sto"), degrees);
   const std::string tracking =
       "[goals.effort]\ntype = \"control-effort\"\nweight = 0.001\n\n[goals.track]\n"
       "type = \"state-tracking\"\nreference = \"" +
       dir.file("theta_deg.sto") + "\"\nweight = 100\nweights = { theta = 2 }\n";
-  std::string problem = swingUpProblem("final = 2", tracking);
+  const MuscoRun refused =
+      runMusco("solve " + dir.write("refused.toml", swingUpProblem("final = 2", tracking)) +
+               " --output " + dir.file("refused.sto") + " --quiet");
+  EXPECT_EQ(refused.exitCode, 2) << refused.out << refused.err;
+  EXPECT_NE(refused.err.find("column 'other'"), std::string::npos) << refused.err;
+  std::string problem = swingUpProblem("final = 2", tracking + "allow-unused-columns = true\n");
   const MuscoRun run = runMusco("solve " + dir.write("track.toml", problem) + " --output " +
                                 dir.file("track.sto") + " --quiet");
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
