@@ -64,6 +64,10 @@ std::unique_ptr<SolveModel> loadSolveModel(const ProblemFile& p) {
   for (size_t c = 0; c < spec.coordinates.size(); ++c) {
     const CoordinateSpec& coord = spec.coordinates[c];
     if (coord.locked || dependent[c]) continue;
+    if (coord.prescribed && coord.prescribedFunction)
+      throw InputError(p.model, "coordinate '" + coord.name + "'",
+                       "prescribed coordinates are not supported by musco solve yet: unset "
+                       "<prescribed> or lock the coordinate");
     const JointSpec::Type type = spec.joints[coord.joint].type;
     if (type == JointSpec::Type::Ball || type == JointSpec::Type::Free)
       throw InputError(p.model, "joint '" + spec.joints[coord.joint].name + "'",

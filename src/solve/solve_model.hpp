@@ -6,8 +6,8 @@
 //            coordinate (unlocked, not a coupler dependent), interleaved as Moco orders them;
 //   controls /forceset/<actuator>, per enabled CoordinateActuator (reserves included).
 // Refused with an InputError naming the model and the component: enabled muscles (unless
-// model.remove-muscles), Point/Torque actuators, CoordinateLimitForces and Ball/Free joints on
-// an independent coordinate (the dynamics cannot apply them yet).
+// model.remove-muscles), Point/Torque actuators, CoordinateLimitForces, prescribed coordinates
+// and Ball/Free joints on an independent coordinate (the dynamics cannot apply them yet).
 #include <memory>
 #include <string>
 #include <vector>

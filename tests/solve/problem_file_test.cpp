@@ -99,6 +99,18 @@ TEST(SolveProblemFile, AnOutputInAMissingFolderFailsBeforeSolving) {
   EXPECT_EQ(run.out.find("ipopt"), std::string::npos) << run.out;  // no solve ran
 }
 
+TEST(SolveProblemFile, APrescribedCoordinateIsRefused) {
+  TempDir dir;
+  std::string osim = test::slurp(test::pendulumModel());
+  osim.replace(osim.find("<prescribed>false</prescribed>"), 30,
+               "<prescribed_function><Constant><value>0</value></Constant></prescribed_function>"
+               "<prescribed>true</prescribed>");
+  const std::string model = dir.write("prescribed.osim", osim);
+  std::string text = swingUpProblem();
+  text.replace(text.find(test::pendulumModel()), test::pendulumModel().size(), model);
+  expectRefused(text, {"prescribed.osim", "coordinate 'theta'", "prescribed coordinates"});
+}
+
 TEST(SolveProblemFile, MusclesAreRefusedUnlessRemoved) {
   const std::string model = test::sourcePath("models/gait10dof18musc/gait10dof18musc.osim");
   const std::string text = "[model]\nfile = \"" + model +
