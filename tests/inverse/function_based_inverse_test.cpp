@@ -107,13 +107,14 @@ TEST(FunctionBasedInverse, MocoExampleWithBothPathKinds) {
   std::printf("\n");
   EXPECT_EQ(nActivations, 80);
   EXPECT_EQ(nExcitations, 80);
-  // Pinned to the figures measured here (README), within ±2 %.
-  EXPECT_NEAR(activations, 0.1062, 0.02 * 0.1062);
-  EXPECT_NEAR(excitations, 0.1073, 0.02 * 0.1073);
-  EXPECT_EQ(g.result.iterations, 17);
-  EXPECT_EQ(p.result.iterations, 16);
-  EXPECT_NEAR(g.result.objective, 418.0011, 0.02 * 418.0011);
-  EXPECT_NEAR(p.result.objective, 427.2484, 0.02 * 427.2484);
+  // Pinned to the figures measured here (README), within ±2 % (re-measured with the automatic
+  // objective scaling of nlp/ipopt_solver.hpp, which stops closer to the optimum).
+  EXPECT_NEAR(activations, 0.1078, 0.02 * 0.1078);
+  EXPECT_NEAR(excitations, 0.1090, 0.02 * 0.1090);
+  EXPECT_EQ(g.result.iterations, 19);
+  EXPECT_EQ(p.result.iterations, 18);
+  EXPECT_NEAR(g.result.objective, 418.2392, 0.02 * 418.2392);
+  EXPECT_NEAR(p.result.objective, 427.4117, 0.02 * 427.4117);
 
   // Moco's polynomials for every muscle but gaslat_r and gaslat_l, which keep their
   // GeometryPaths: the solution is then within 0.0035 of the GeometryPath one. Those two paths
@@ -140,7 +141,7 @@ TEST(FunctionBasedInverse, MocoExampleWithBothPathKinds) {
       "polynomials except gaslat_r/l: objective %.6f; activations %.4f RMS from the "
       "GeometryPath solution\n",
       x.result.objective, mixedActivations);
-  EXPECT_NEAR(mixedActivations, 0.0035, 0.05 * 0.0035);  // pinned (README)
+  EXPECT_NEAR(mixedActivations, 0.0038, 0.05 * 0.0038);  // pinned (README)
 }
 
 }  // namespace
@@ -188,7 +189,7 @@ TEST(FunctionBasedInverse, OwnFitLeavesTheDifference) {
       "musco's own fit: %d iterations, objective %.6f; activations %.4f RMS from the "
       "GeometryPath solution (%d columns)\n",
       o.result.iterations, o.result.objective, activations, n);
-  EXPECT_NEAR(activations, 0.1059, 0.02 * 0.1059);  // pinned (README); Moco's fit: 0.1062
+  EXPECT_NEAR(activations, 0.1075, 0.02 * 0.1075);  // pinned (README); Moco's fit: 0.1078
 }
 
 }  // namespace

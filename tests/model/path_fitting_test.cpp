@@ -51,7 +51,7 @@ TEST(PathFitting, Rajagopal80WithTheCommandDefaults) {
   EXPECT_EQ(r.heldOutSamples, 485);
   ASSERT_EQ(r.paths.size(), 80u);
   PathFitErrors heldOut, motion;
-  std::string worstHeldOut, worstMotion;
+  std::string worstHeldOut, worstMotion, worstLengthRms, worstMomentArmRms;
   for (const FittedPath& p : r.paths) {
     const std::string& name = f.spec.muscles[p.muscle].name;
     if (p.heldOut.lengthMax > heldOut.lengthMax) worstHeldOut = name;
@@ -60,7 +60,20 @@ TEST(PathFitting, Rajagopal80WithTheCommandDefaults) {
     heldOut.momentArmMax = std::max(heldOut.momentArmMax, p.heldOut.momentArmMax);
     motion.lengthMax = std::max(motion.lengthMax, p.motion.lengthMax);
     motion.momentArmMax = std::max(motion.momentArmMax, p.motion.momentArmMax);
+    if (p.heldOut.lengthRms > heldOut.lengthRms) worstLengthRms = name;
+    if (p.heldOut.momentArmRms > heldOut.momentArmRms) worstMomentArmRms = name;
+    heldOut.lengthRms = std::max(heldOut.lengthRms, p.heldOut.lengthRms);
+    heldOut.momentArmRms = std::max(heldOut.momentArmRms, p.heldOut.momentArmRms);
   }
+  // Issue #18's criterion: held-out RMS < 1 mm (lengths), < 2 mm (moment arms), per muscle.
+  std::printf("fit-paths defaults: worst held-out RMS per muscle: length %.3f mm (%s), moment arm "
+              "%.3f mm (%s)\n",
+              1e3 * heldOut.lengthRms, worstLengthRms.c_str(), 1e3 * heldOut.momentArmRms,
+              worstMomentArmRms.c_str());
+  // Measured 2026-12-20: 2.006 mm (gaslat_r: the issue's 1 mm is not met, by the two-wrap
+  // gastrocnemius), 1.553 mm (glmax1_r: met). Pinned, ±2 %.
+  EXPECT_NEAR(1e3 * heldOut.lengthRms, 2.006, 0.02 * 2.006);
+  EXPECT_NEAR(1e3 * heldOut.momentArmRms, 1.553, 0.02 * 1.553);
   std::printf(
       "fit-paths defaults: held-out worst length %.3f mm (%s), moment arm %.3f mm; on the "
       "motion worst length %.3f mm (%s), moment arm %.3f mm\n",

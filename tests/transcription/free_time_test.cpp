@@ -94,8 +94,9 @@ TEST(FreeFinalTime, BrachistochroneMatchesTheCycloid) {
         EXPECT_LT(error, 6e-4 * r * r);
         EXPECT_LT(worstTheta, 0.8 / n);
       }
-      if (previous > 0)
+      if (previous > 0) {
         EXPECT_GT(std::log2(previous / error), scheme == Scheme::HermiteSimpson ? 3.8 : 1.8);
+      }
       previous = error;
     }
   }
