@@ -39,11 +39,8 @@ struct Reader {
 
   void readDynamics(TomlTable t, ProblemFile& p) const {
     p.dynamicsMode = t.getString("mode").value_or("explicit");
-    if (p.dynamicsMode == "implicit")
-      t.fail("mode",
-             "implicit multibody dynamics is not available yet in musco solve: use 'explicit'");
-    if (p.dynamicsMode != "explicit")
-      t.fail("mode", "expected 'explicit', got '" + p.dynamicsMode + "'");
+    if (p.dynamicsMode != "explicit" && p.dynamicsMode != "implicit")
+      t.fail("mode", "expected 'explicit' or 'implicit', got '" + p.dynamicsMode + "'");
     t.checkNoUnknownKeys("mode");
   }
 

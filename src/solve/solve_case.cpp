@@ -9,6 +9,7 @@
 
 #include "common/error.hpp"
 #include "dynamics/multibody_explicit_dynamics.hpp"
+#include "dynamics/multibody_implicit_residual.hpp"
 #include "io/table_reader.hpp"
 #include "model/simbody_model.hpp"
 #include "nlp/ipopt_solver.hpp"
@@ -130,9 +131,11 @@ std::vector<std::string> addGoals(const ProblemFile& p, const SolveModel& m,
   return names;
 }
 
-/// q̇ = u, u̇ = M_r⁻¹(…) of the independent coordinates, states interleaved (q_i at 2i, u_i at
-/// 2i + 1), controls after them; locked coordinates at their default values.
-std::shared_ptr<const OcpFunction> makeDynamics(const SolveModel& m, const OcpProblem& ocp) {
+/// The multibody dynamics of the independent coordinates, states interleaved (q_i at 2i, u_i at
+/// 2i + 1), controls after them, accelerations υ (implicit mode) after the controls; locked
+/// coordinates at their default values. Explicit: q̇ = u, u̇ = M_r⁻¹(…). Implicit: q̇ = u, u̇ = υ
+/// and the residual M_r υ + … − Q = 0 at every grid point (midpoints included).
+void addDynamics(const SolveModel& m, bool implicit, OcpProblem& ocp) {
   const int nz = ocp.numPointVariables();
   MultibodyColumns columns;
   std::vector<CoordinateActuation> actuation;
@@ -149,8 +152,24 @@ std::shared_ptr<const OcpFunction> makeDynamics(const SolveModel& m, const OcpPr
       Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.spec.coordinates.size()));
   for (size_t j = 0; j < m.spec.coordinates.size(); ++j)
     locked[static_cast<Eigen::Index>(j)] = m.spec.coordinates[j].defaultValue;
-  return std::make_shared<MultibodyExplicitDynamics>(*m.model, m.coordinates, locked, nz, columns,
-                                                     actuation);
+  if (!implicit) {
+    ocp.setDynamics(std::make_shared<MultibodyExplicitDynamics>(*m.model, m.coordinates, locked, nz,
+                                                                columns, actuation));
+    return;
+  }
+  std::vector<int> accelerations;
+  std::vector<LinearTerm> rates;
+  for (size_t i = 0; i < m.coordinates.size(); ++i) {
+    const int a = ocp.offsetOf(VariableKind::Algebraic) + static_cast<int>(i);
+    accelerations.push_back(a);
+    rates.push_back({static_cast<int>(2 * i), columns.u[i], 1.0});
+    rates.push_back({static_cast<int>(2 * i + 1), a, 1.0});
+  }
+  ocp.setDynamics(
+      std::make_shared<LinearFunction>("q' = u, u' = udot", nz, ocp.numStates(), std::move(rates)));
+  ocp.addPathConstraint(std::make_shared<MultibodyImplicitResidual>(
+                            *m.model, m.coordinates, locked, nz, columns, accelerations, actuation),
+                        /*atMidpoints=*/true);
 }
 
 }  // namespace
@@ -174,9 +193,14 @@ std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
   const std::vector<VariableInfo> vars = makeVariables(p, m);
   const size_t ns = m.stateNames.size();
   for (size_t i = 0; i < vars.size(); ++i) i < ns ? ocp.addState(vars[i]) : ocp.addControl(vars[i]);
+  const bool implicit = p.dynamicsMode == "implicit";
+  if (implicit)  // υ per coordinate, bounded as Moco bounds implicit accelerations
+    for (const std::string& state : m.stateNames)
+      if (state.size() > 6 && state.compare(state.size() - 6, 6, "/value") == 0)
+        ocp.addAlgebraic({state.substr(0, state.size() - 6) + "/accel", {-1000, 1000}, {}, {}, 0});
   if (p.finalTimeBounds) ocp.setFreeFinalTime(*p.finalTimeBounds);
 
-  ocp.setDynamics(makeDynamics(m, ocp));
+  addDynamics(m, implicit, ocp);
 
   const std::vector<double> times =
       gridTimes(p.transcription, ocp.getInitialTime(), ocp.getFinalTime());

@@ -64,6 +64,10 @@ Eigen::MatrixXd calcTableGuess(const OcpProblem& problem, const std::vector<doub
   std::string name;
   Eigen::VectorXd y;
   return makeGuess(problem, times, [&](const VariableInfo& v, double s) {
+    // A solution of the other dynamics mode has no accelerations: those start at 0.
+    if (!table.findColumn(v.name) && v.name.size() > 6 &&
+        v.name.compare(v.name.size() - 6, 6, "/accel") == 0)
+      return 0.0;
     if (v.name != name) {
       y = table.column(v.name);  // throws naming the file and the column
       name = v.name;

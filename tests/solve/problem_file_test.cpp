@@ -56,9 +56,9 @@ TEST(SolveProblemFile, BadBoundsAreRefused) {
   expectRefused(swingUpProblem("final = -1"), {"key 'time.final'", "must exceed"});
 }
 
-TEST(SolveProblemFile, ImplicitModeIsNotAvailableYet) {
-  expectRefused(swingUpProblem() + "\n[dynamics]\nmode = \"implicit\"\n",
-                {"key 'dynamics.mode'", "implicit multibody dynamics is not available yet"});
+TEST(SolveProblemFile, UnknownDynamicsModeIsRefused) {
+  expectRefused(swingUpProblem() + "\n[dynamics]\nmode = \"semi-implicit\"\n",
+                {"key 'dynamics.mode'", "expected 'explicit' or 'implicit'"});
 }
 
 TEST(SolveProblemFile, OtherMistakesNameTheirKey) {

@@ -154,6 +154,27 @@ TEST(SolveCommand, FreeFinalTimeStretchesTheGridAndAgreesWithTheFixedTimeProblem
   EXPECT_LT(headerNumber(again2[0], "num_iterations"), headerNumber(free, "num_iterations"));
 }
 
+// [dynamics] mode = "implicit": accelerations as variables (written as derivative columns) and
+// the multibody residual at every grid point; the same optimum as explicit mode.
+TEST(SolveCommand, ImplicitModeAgreesWithExplicit) {
+  TempDir dir;
+  const std::vector<Table> solutions =
+      solveAll(dir, {swingUpProblem(), swingUpProblem() + "\n[dynamics]\nmode = \"implicit\"\n"});
+  ASSERT_EQ(solutions.size(), 2u);
+  const Table &e = solutions[0], &i = solutions[1];
+  ASSERT_TRUE(i.findColumn("/jointset/pin/theta/accel"));
+  EXPECT_EQ(headerNumber(i, "num_derivatives"), 1.0);
+  double worst = 0;
+  for (const std::string label : {"/jointset/pin/theta/value", "/jointset/pin/theta/speed"})
+    worst = std::max(worst, (e.column(label) - i.column(label)).cwiseAbs().maxCoeff());
+  const double a = headerNumber(e, "objective"), b = headerNumber(i, "objective");
+  std::printf("swing-up explicit vs implicit: objective %.12f vs %.12f, max |Δ state| %.2e\n", a, b,
+              worst);
+  // Measured: objectives 1.4e-9 apart (relative), states 2.9e-8.
+  EXPECT_NEAR(b, a, 1e-8 * a);
+  EXPECT_LT(worst, 1e-7);
+}
+
 // The pendulum without its actuator, given a reserve of the same optimal force and bound
 // (model.reserves, model.reserve-bound): the same problem, so the same optimum.
 TEST(SolveCommand, AReserveActuatorReplacesTheModelsOwn) {
