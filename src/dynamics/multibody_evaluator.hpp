@@ -25,6 +25,9 @@ struct CoordinateActuation {
 
 struct MultibodyColumns {
   std::vector<int> q, u;  ///< per independent coordinate, its value's and speed's column in z
+  /// Explicit dynamics only: the output rows of q̇_i and u̇_i (= the states' order in the
+  /// problem). Empty: q̇ in rows 0..n−1, u̇ in rows n..2n−1.
+  std::vector<int> qdotRows, udotRows;
 };
 
 class MultibodyEvaluator {

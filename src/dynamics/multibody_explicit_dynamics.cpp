@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/error.hpp"
 #include "dynamics/finite_differences.hpp"
 #include "ocp/sparsity.hpp"
 
@@ -19,6 +20,19 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
       evaluator_(model, std::move(independent), lockedValues, numInputs, std::move(columns),
                  std::move(actuators), loads) {
   const MultibodyColumns& c = evaluator_.columns();
+  qdotRow_ = c.qdotRows;
+  udotRow_ = c.udotRows;
+  if (qdotRow_.empty() && udotRow_.empty())
+    for (int i = 0; i < n_; ++i) {
+      qdotRow_.push_back(i);
+      udotRow_.push_back(n_ + i);
+    }
+  std::vector<int> all = qdotRow_;
+  all.insert(all.end(), udotRow_.begin(), udotRow_.end());
+  std::sort(all.begin(), all.end());
+  for (int i = 0; i < 2 * n_; ++i)
+    if (static_cast<int>(all.size()) != 2 * n_ || all[i] != i)
+      throw Error("multibody dynamics: qdotRows and udotRows must hold every row 0..2n−1 once");
   differenced_ = c.q;
   differenced_.insert(differenced_.end(), c.u.begin(), c.u.end());
   std::vector<int> dense = differenced_, controls;
@@ -26,9 +40,9 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
   dense.insert(dense.end(), controls.begin(), controls.end());
 
   SparsityPattern jacobian;
-  for (int i = 0; i < n_; ++i) jacobian.push_back({i, c.u[i]});
+  for (int i = 0; i < n_; ++i) jacobian.push_back({qdotRow_[i], c.u[i]});
   for (int r = 0; r < n_; ++r)
-    for (int col : dense) jacobian.push_back({n_ + r, col});
+    for (int col : dense) jacobian.push_back({udotRow_[r], col});
   auto isControl = [&](int col) {
     return std::find(controls.begin(), controls.end(), col) != controls.end();
   };
@@ -40,6 +54,7 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
   }
   setSparsity(std::move(jacobian), std::move(hessian));
   udot_.resize(n_);
+  weights_.resize(n_);
   plus_.resize(n_);
   minus_.resize(n_);
   block_.resize(n_, 2 * n_);
@@ -47,7 +62,11 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
 }
 
 std::string MultibodyExplicitDynamics::getOutputName(int i) const {
-  return (i < n_ ? "qdot " : "udot ") + evaluator_.coordinateName(i % n_);
+  for (int j = 0; j < n_; ++j) {
+    if (qdotRow_[j] == i) return "qdot " + evaluator_.coordinateName(j);
+    if (udotRow_[j] == i) return "udot " + evaluator_.coordinateName(j);
+  }
+  return OcpFunction::getOutputName(i);
 }
 
 void MultibodyExplicitDynamics::calcAccelerations(double t, const double* z,
@@ -59,9 +78,9 @@ void MultibodyExplicitDynamics::calcAccelerations(double t, const double* z,
 void MultibodyExplicitDynamics::calc(const PointContext& ctx, const double* z,
                                      double* values) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (int i = 0; i < n_; ++i) values[i] = z[evaluator_.columns().u[i]];
+  for (int i = 0; i < n_; ++i) values[qdotRow_[i]] = z[evaluator_.columns().u[i]];
   calcAccelerations(ctx.time, z, udot_);
-  for (int i = 0; i < n_; ++i) values[n_ + i] = udot_[i];
+  for (int i = 0; i < n_; ++i) values[udotRow_[i]] = udot_[i];
 }
 
 void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const double* z,
@@ -90,7 +109,8 @@ void MultibodyExplicitDynamics::calcHessian(const PointContext& ctx, const doubl
                                             const double* weights, double* hessian) const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::copy(z, z + numInputs(), z_.begin());
-  const Eigen::Map<const Eigen::VectorXd> w(weights + n_, n_);  // q̇ = u is linear
+  for (int i = 0; i < n_; ++i) weights_[i] = weights[udotRow_[i]];  // q̇ = u is linear
+  const Eigen::VectorXd& w = weights_;
   internal::secondDifferences(
       z, z_, hessianPairs_,
       [&](const double* zz) {

@@ -4,6 +4,8 @@
 // independent coordinates I (couplers and locked coordinates eliminated exactly, as
 // model/forward_dynamics.hpp does):
 //   y = [ q̇_I ; u̇_I ] = [ u_I ; M_r(q)⁻¹ (Q(q, x) − C_Iᵀ τ_ID(q, u, ċ)) ]          (2n rows)
+// (rows in that order, or wherever MultibodyColumns::qdotRows/udotRows put them: Moco's state
+// order interleaves value and speed per coordinate)
 // with Q the CoordinateActuator forces (dynamics/multibody_evaluator.hpp) and τ_ID the inverse
 // dynamics at u̇_I = 0 (gravity, velocity products, external loads if given). Inputs: the n_z
 // point variables.
@@ -40,11 +42,12 @@ class MultibodyExplicitDynamics : public OcpFunction {
 
   bool dependsOnTime_;
   int n_;
-  std::vector<int> differenced_;  ///< q then u columns
+  std::vector<int> qdotRow_, udotRow_;  ///< output row of q̇_i, u̇_i
+  std::vector<int> differenced_;        ///< q then u columns
   std::vector<std::pair<int, int>> hessianPairs_;
   mutable std::mutex mutex_;
   mutable MultibodyEvaluator evaluator_;
-  mutable Eigen::VectorXd udot_, plus_, minus_;
+  mutable Eigen::VectorXd udot_, plus_, minus_, weights_;
   mutable Eigen::MatrixXd block_;
   mutable std::vector<double> z_;
 };

@@ -142,6 +142,8 @@ void addDynamics(const SolveModel& m, bool implicit, OcpProblem& ocp) {
   for (size_t i = 0; i < m.coordinates.size(); ++i) {
     columns.q.push_back(static_cast<int>(2 * i));
     columns.u.push_back(static_cast<int>(2 * i + 1));
+    columns.qdotRows.push_back(static_cast<int>(2 * i));  // the states are interleaved
+    columns.udotRows.push_back(static_cast<int>(2 * i + 1));
   }
   for (size_t a = 0; a < m.actuators.size(); ++a) {
     const ActuatorSpec& act = m.spec.actuators[m.actuators[a]];

@@ -12,6 +12,7 @@
 #include "../model/simbody_test_models.hpp"
 #include "dynamics/multibody_explicit_dynamics.hpp"
 #include "dynamics/multibody_implicit_residual.hpp"
+#include "io/osim_reader.hpp"
 #include "model/simbody_model.hpp"
 #include "nlp/ipopt_solver.hpp"
 #include "ocp/function_check.hpp"
@@ -73,6 +74,30 @@ TEST(MultibodyDynamics, TwoLinkAccelerationsMatchTheClosedForm) {
   EXPECT_LT(worst, 1e-11);
   EXPECT_LT(worstJacobian, 2e-7);
   EXPECT_LT(worstHessian, 3e-4);
+}
+
+// The bundled models/pendulum/double_pendulum.osim is this two-link arm.
+TEST(MultibodyDynamics, BundledDoublePendulumModelIsTheTwoLinkArm) {
+  const test::TwoLink arm;
+  const SimbodyModel model(
+      readOsim(std::string(MUSCO_SOURCE_DIR) + "/models/pendulum/double_pendulum.osim"));
+  const auto f = twoLinkDynamics(model);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> d(-1.5, 1.5);
+  double worst = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> z(6), y(4);
+    for (double& v : z) v = d(rng);
+    f->calc({0, 0.0, false}, z.data(), y.data());
+    const Eigen::Vector2d q(z[0], z[1]), u(z[2], z[3]), tau(kForce * z[4], kForce * z[5]);
+    const Eigen::Vector2d b = arm.inverseDynamics(q, u, Eigen::Vector2d::Zero());
+    Eigen::Matrix2d M;
+    for (int j = 0; j < 2; ++j) M.col(j) = arm.inverseDynamics(q, u, Eigen::Vector2d::Unit(j)) - b;
+    const Eigen::Vector2d a = M.lu().solve(tau - b);
+    worst = std::max({worst, std::abs(y[2] - a[0]), std::abs(y[3] - a[1])});
+  }
+  std::printf("double_pendulum.osim vs the closed-form two-link arm: worst |Δ udot| %.2e\n", worst);
+  EXPECT_LT(worst, 1e-10);
 }
 
 // ---- Pendulum swing-up: Simbody dynamics vs the closed form --------------------------------

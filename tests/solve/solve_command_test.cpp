@@ -429,5 +429,23 @@ TEST(SolveCommand, TheBundledExampleSolves) {
   EXPECT_NE(run.out.find("output: " + dir.file("sol.sto")), std::string::npos);
 }
 
+// Two coordinates: the states are interleaved (value, speed per coordinate, Moco's order), so the
+// explicit dynamics must put q̇_i and u̇_i in those rows. The example is the double pendulum of
+// tests/dynamics (MultibodyDynamics.DoublePendulumReaches…), whose Hermite–Simpson objective at 20
+// intervals is 1.92178061 there; before the rows followed the states this example gave 2.3477.
+TEST(SolveCommand, DoublePendulumExampleEqualsTheLibraryProblem) {
+  TempDir dir;
+  const MuscoRun run =
+      runMusco("solve " + test::sourcePath("examples/double_pendulum_reach_solve.toml") +
+               " --output " + dir.file("sol.sto") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table sol = readTable(dir.file("sol.sto"));
+  const double objective = headerNumber(sol, "objective");
+  std::printf("double pendulum example: objective %.10f (library problem 1.92178061)\n", objective);
+  EXPECT_NEAR(objective, 1.92178061, 2e-8);
+  EXPECT_NEAR(sol.column("/jointset/shoulder/q0/value")[sol.numRows() - 1], M_PI / 2, 1e-12);
+  EXPECT_NEAR(sol.column("/jointset/elbow/q1/value")[sol.numRows() - 1], -M_PI / 4, 1e-12);
+}
+
 }  // namespace
 }  // namespace musco

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Benchmark of `musco solve` (the full-dynamics path, issue 12) on the bundled problem files.
+
+For each problem and each variant (dynamics mode explicit/implicit, transcription, Hessian
+exact — finite differences through Simbody — or limited-memory, Moco's default), runs N times
+(default 5) and prints medians of the wall time end to end, Ipopt's iterations, the solve time
+and the time per iteration, and the objective (so a variant that stops elsewhere shows). Not a
+test: timings depend on the machine and its load, which the script reports alongside.
+
+Usage: tools/bench/solve_bench.py [--runs N] [--exe build/musco]
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PROBLEMS = {"pendulum-swing-up": "examples/pendulum_swing_up_solve.toml",
+            "double-pendulum-reach": "examples/double_pendulum_reach_solve.toml"}
+VARIANTS = [(mode, scheme, hessian) for mode in ("explicit", "implicit")
+            for scheme in ("hermite-simpson", "trapezoidal")
+            for hessian in ("exact", "limited-memory")]
+
+
+def variant_file(path, mode, scheme, hessian, tmp):
+    """The problem file with its [dynamics], [transcription] and [solver] keys replaced."""
+    text = open(path).read()
+    text = re.sub(r'mode = "\w+"', f'mode = "{mode}"', text)
+    text = re.sub(r'scheme = "[\w-]+"', f'scheme = "{scheme}"', text)
+    text = re.sub(r'hessian = "[\w-]+"', f'hessian = "{hessian}"', text)
+    # Relative paths in the file are relative to it: make the model path absolute.
+    text = re.sub(r'file = "(\.\./[^"]+)"',
+                  lambda m: f'file = "{os.path.join(os.path.dirname(path), m.group(1))}"', text)
+    out = os.path.join(tmp, f"{mode}_{scheme}_{hessian}.toml")
+    open(out, "w").write(text)
+    return out
+
+
+def run_once(exe, problem, tmp):
+    start = time.perf_counter()
+    p = subprocess.run([exe, "solve", problem, "--output", os.path.join(tmp, "sol.sto"),
+                        "--quiet"], capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    if p.returncode not in (0, 1):
+        sys.exit(f"musco failed on {problem}:\n{p.stdout}\n{p.stderr}")
+    it = re.search(r"ipopt: (\S+) \(\w+\), (\d+) iterations, objective (\S+)", p.stdout)
+    solve = re.search(r"time: solve ([\d.]+) s \(([\d.]+) ms/iteration\)", p.stdout)
+    return dict(wall=wall, status=it.group(1), iterations=int(it.group(2)),
+                objective=float(it.group(3)), solve=float(solve.group(1)),
+                per_iteration_ms=float(solve.group(2)))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    args = ap.parse_args()
+    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
+                if l.startswith("model name")), "unknown CPU")
+    print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print(f"medians of {args.runs} runs; times in seconds")
+    print(f"{'problem':<20}{'mode':<10}{'scheme':<17}{'hessian':<16}{'wall':>7}{'solve':>7}"
+          f"{'iter':>6}{'ms/it':>8}  objective")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, path in PROBLEMS.items():
+            for mode, scheme, hessian in VARIANTS:
+                problem = variant_file(os.path.join(ROOT, path), mode, scheme, hessian, tmp)
+                runs = [run_once(args.exe, problem, tmp) for _ in range(args.runs)]
+                med = {k: statistics.median(r[k] for r in runs)
+                       for k in ("wall", "solve", "iterations", "per_iteration_ms")}
+                print(f"{name:<20}{mode:<10}{scheme:<17}{hessian:<16}{med['wall']:7.3f}"
+                      f"{med['solve']:7.3f}{med['iterations']:6.0f}{med['per_iteration_ms']:8.2f}"
+                      f"  {runs[0]['objective']:.10g} ({runs[0]['status']})")
+    print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+
+
+if __name__ == "__main__":
+    main()
