@@ -64,7 +64,7 @@ def main():
     print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print(f"medians of {args.runs} runs; times in seconds")
-    print(f"{'problem':<20}{'mode':<10}{'scheme':<17}{'hessian':<16}{'wall':>7}{'solve':>7}"
+    print(f"{'problem':<23}{'mode':<10}{'scheme':<17}{'hessian':<16}{'wall':>7}{'solve':>7}"
           f"{'iter':>6}{'ms/it':>8}  objective")
     with tempfile.TemporaryDirectory() as tmp:
         for name, path in PROBLEMS.items():
@@ -73,7 +73,7 @@ def main():
                 runs = [run_once(args.exe, problem, tmp) for _ in range(args.runs)]
                 med = {k: statistics.median(r[k] for r in runs)
                        for k in ("wall", "solve", "iterations", "per_iteration_ms")}
-                print(f"{name:<20}{mode:<10}{scheme:<17}{hessian:<16}{med['wall']:7.3f}"
+                print(f"{name:<23}{mode:<10}{scheme:<17}{hessian:<16}{med['wall']:7.3f}"
                       f"{med['solve']:7.3f}{med['iterations']:6.0f}{med['per_iteration_ms']:8.2f}"
                       f"  {runs[0]['objective']:.10g} ({runs[0]['status']})")
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
