@@ -10,6 +10,7 @@
 #include <random>
 
 #include "../model/simbody_test_models.hpp"
+#include "../transcription/solved_problem.hpp"
 #include "dynamics/multibody_explicit_dynamics.hpp"
 #include "dynamics/multibody_implicit_residual.hpp"
 #include "io/osim_reader.hpp"
@@ -46,13 +47,8 @@ TEST(MultibodyDynamics, TwoLinkAccelerationsMatchTheClosedForm) {
     for (double& v : w) v = d(rng);
     std::vector<double> y(4);
     f->calc({0, 0.0, false}, z.data(), y.data());
-    // u̇ = M⁻¹(τ − C − G): solve τ = M a + C + G for a with the closed form's M (columns by
-    // differencing the affine inverse dynamics in a).
-    const Eigen::Vector2d q(z[0], z[1]), u(z[2], z[3]), tau(kForce * z[4], kForce * z[5]);
-    const Eigen::Vector2d b = arm.inverseDynamics(q, u, Eigen::Vector2d::Zero());
-    Eigen::Matrix2d M;
-    for (int j = 0; j < 2; ++j) M.col(j) = arm.inverseDynamics(q, u, Eigen::Vector2d::Unit(j)) - b;
-    const Eigen::Vector2d a = M.lu().solve(tau - b);
+    const Eigen::Vector2d a =
+        arm.forwardDynamics({z[0], z[1]}, {z[2], z[3]}, kForce * Eigen::Vector2d(z[4], z[5]));
     worst = std::max({worst, std::abs(y[2] - a[0]), std::abs(y[3] - a[1]), std::abs(y[0] - z[2]),
                       std::abs(y[1] - z[3])});
     // Jacobian against central differences of calc (step 1e-5); the Hessian against central
@@ -89,11 +85,8 @@ TEST(MultibodyDynamics, BundledDoublePendulumModelIsTheTwoLinkArm) {
     std::vector<double> z(6), y(4);
     for (double& v : z) v = d(rng);
     f->calc({0, 0.0, false}, z.data(), y.data());
-    const Eigen::Vector2d q(z[0], z[1]), u(z[2], z[3]), tau(kForce * z[4], kForce * z[5]);
-    const Eigen::Vector2d b = arm.inverseDynamics(q, u, Eigen::Vector2d::Zero());
-    Eigen::Matrix2d M;
-    for (int j = 0; j < 2; ++j) M.col(j) = arm.inverseDynamics(q, u, Eigen::Vector2d::Unit(j)) - b;
-    const Eigen::Vector2d a = M.lu().solve(tau - b);
+    const Eigen::Vector2d a =
+        arm.forwardDynamics({z[0], z[1]}, {z[2], z[3]}, kForce * Eigen::Vector2d(z[4], z[5]));
     worst = std::max({worst, std::abs(y[2] - a[0]), std::abs(y[3] - a[1])});
   }
   std::printf("double_pendulum.osim vs the closed-form two-link arm: worst |Δ udot| %.2e\n", worst);
@@ -137,32 +130,21 @@ OcpProblem swingUp(std::shared_ptr<const OcpFunction> dynamics) {
   return p;
 }
 
-struct Solved {
-  std::unique_ptr<Transcription> transcription;
-  SolveResult result;
-  Eigen::MatrixXd Z;
-};
+using testing::Solved;
 
 Solved solve(const OcpProblem& p, Scheme scheme, int n, const std::string& hessian,
              const Eigen::MatrixXd* guess = nullptr) {
   TranscriptionOptions options;
   options.scheme = scheme;
   options.numIntervals = n;
-  Solved s;
-  s.transcription = createTranscription(p, options);
   IpoptOptions ipopt;
   // Ipopt's limited-memory Hessian cannot reach 1e-8 on these problems (restoration failures):
   // it stops at 1e-6.
   ipopt.tolerance = hessian == "exact" ? 1e-9 : 1e-6;
   ipopt.constraintTolerance = 1e-10;
-  ipopt.progress = false;
   ipopt.hessianApproximation = hessian;
   ipopt.maxIterations = 1000;
-  const Eigen::VectorXd x0 =
-      guess ? s.transcription->packTrajectory(*guess) : s.transcription->initialGuess();
-  s.result = solveWithIpopt(*s.transcription, x0, ipopt);
-  s.Z = s.transcription->unpackTrajectory(s.result.x.data());
-  return s;
+  return testing::solveProblem(p, options, ipopt, guess);
 }
 
 Eigen::MatrixXd linearGuess(const Transcription& t, const std::vector<double>& q0,
@@ -246,13 +228,9 @@ Eigen::Vector4d integrate(const test::TwoLink& arm, Scheme scheme, const std::ve
                            l2 * Z.row(k + 2).segment<2>(4));
   };
   auto rhs = [&](double t, const Eigen::Vector4d& y) {
-    const Eigen::Vector2d q = y.head<2>(), u = y.tail<2>();
-    const Eigen::Vector2d b = arm.inverseDynamics(q, u, Eigen::Vector2d::Zero());
-    Eigen::Matrix2d M;
-    for (int j = 0; j < 2; ++j) M.col(j) = arm.inverseDynamics(q, u, Eigen::Vector2d::Unit(j)) - b;
     Eigen::Vector4d dy;
-    dy.head<2>() = u;
-    dy.tail<2>() = M.lu().solve(kForce * control(t) - b);
+    dy.head<2>() = y.tail<2>();
+    dy.tail<2>() = arm.forwardDynamics(y.head<2>(), y.tail<2>(), kForce * control(t));
     return dy;
   };
   Eigen::Vector4d y = Z.row(0).head<4>().transpose();

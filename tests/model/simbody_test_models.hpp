@@ -112,6 +112,16 @@ struct TwoLink {
         m2 * g * l2 * std::sin(q[0] + q[1]));
     return M * a + C + G;
   }
+
+  /// q̈ = M⁻¹(τ − C − G): inverseDynamics solved for the accelerations (it is affine in a, so M's
+  /// columns are differences of it).
+  Eigen::Vector2d forwardDynamics(const Eigen::Vector2d& q, const Eigen::Vector2d& u,
+                                  const Eigen::Vector2d& tau) const {
+    const Eigen::Vector2d b = inverseDynamics(q, u, Eigen::Vector2d::Zero());
+    Eigen::Matrix2d M;
+    for (int j = 0; j < 2; ++j) M.col(j) = inverseDynamics(q, u, Eigen::Vector2d::Unit(j)) - b;
+    return M.lu().solve(tau - b);
+  }
 };
 
 }  // namespace musco::test

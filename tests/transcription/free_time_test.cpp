@@ -8,30 +8,22 @@
 
 #include "../ocp/test_problems.hpp"
 #include "nlp/ipopt_solver.hpp"
+#include "solved_problem.hpp"
 #include "transcription/transcription.hpp"
 
 namespace musco::testing {
 namespace {
 
-struct Solved {
-  std::unique_ptr<Transcription> transcription;
-  SolveResult result;
-  Eigen::MatrixXd Z;
+struct FreeSolved : Solved {
   double finalTime = 0;
 };
 
-Solved solve(const OcpProblem& problem, Scheme scheme, int intervals) {
+FreeSolved solve(const OcpProblem& problem, Scheme scheme, int intervals) {
   TranscriptionOptions options;
   options.scheme = scheme;
   options.numIntervals = intervals;
-  Solved s;
-  s.transcription = createTranscription(problem, options);
-  IpoptOptions ipopt;
-  ipopt.tolerance = 1e-10;
-  ipopt.constraintTolerance = 1e-10;
-  ipopt.progress = false;
-  s.result = solveWithIpopt(*s.transcription, s.transcription->initialGuess(), ipopt);
-  s.Z = s.transcription->unpackTrajectory(s.result.x.data());
+  FreeSolved s;
+  static_cast<Solved&>(s) = solveProblem(problem, options);
   s.finalTime = s.transcription->calcGridTimes(s.result.x.data()).back();
   return s;
 }
@@ -39,7 +31,7 @@ Solved solve(const OcpProblem& problem, Scheme scheme, int intervals) {
 TEST(FreeFinalTime, SlidingMassMinimumTimeIsBangBang) {
   const OcpProblem problem = slidingMassMinimumTime(1.0);
   for (Scheme scheme : {Scheme::Trapezoidal, Scheme::HermiteSimpson}) {
-    const Solved s = solve(problem, scheme, 40);
+    const FreeSolved s = solve(problem, scheme, 40);
     ASSERT_TRUE(s.result.success) << s.result.statusText;
     const double error = std::abs(s.finalTime - 2.0);
     // The final-time parameter is the same at every grid point, and the objective is t_f.
@@ -69,7 +61,7 @@ TEST(FreeFinalTime, BrachistochroneMatchesTheCycloid) {
   for (Scheme scheme : {Scheme::Trapezoidal, Scheme::HermiteSimpson}) {
     double previous = 0;
     for (int n : {10, 20, 40}) {
-      const Solved s = solve(problem, scheme, n);
+      const FreeSolved s = solve(problem, scheme, n);
       ASSERT_TRUE(s.result.success) << s.result.statusText;
       const double error = std::abs(s.finalTime - exact);
       const std::vector<double> t = s.transcription->calcGridTimes(s.result.x.data());

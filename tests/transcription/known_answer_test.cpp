@@ -8,31 +8,18 @@
 
 #include "../ocp/test_problems.hpp"
 #include "nlp/ipopt_solver.hpp"
+#include "solved_problem.hpp"
 #include "transcription/transcription.hpp"
 
 namespace musco::testing {
 namespace {
-
-struct Solved {
-  std::unique_ptr<Transcription> transcription;
-  SolveResult result;
-  Eigen::MatrixXd Z;  // G × n_z
-};
 
 Solved solve(const OcpProblem& problem, Scheme scheme, int intervals, bool interpolate = false) {
   TranscriptionOptions options;
   options.scheme = scheme;
   options.numIntervals = intervals;
   options.interpolateMidpointControls = interpolate;
-  Solved s;
-  s.transcription = createTranscription(problem, options);
-  IpoptOptions ipopt;
-  ipopt.tolerance = 1e-10;
-  ipopt.constraintTolerance = 1e-10;
-  ipopt.progress = false;
-  s.result = solveWithIpopt(*s.transcription, s.transcription->initialGuess(), ipopt);
-  s.Z = s.transcription->unpackTrajectory(s.result.x.data());
-  return s;
+  return solveProblem(problem, options);
 }
 
 const char* name(Scheme s) { return toString(s); }
