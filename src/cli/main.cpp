@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "cli/argument_checks.hpp"
 #include "cli/command_registry.hpp"
 #include "cli/setup_file.hpp"
 #include "common/error.hpp"
@@ -40,17 +41,32 @@ int main(int argc, char** argv) {
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [order, factory] : factories) factory(app);
 
+  std::string setupFile;
+  std::vector<std::string> fromSetupFile;  // the `--key=value` arguments the file gave
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.size() >= 2) {
-      std::vector<std::string> rest(args.begin() + 1, args.end());
-      rest = expandSetupFile(rest);
+      const std::vector<std::string> given(args.begin() + 1, args.end());
+      const std::vector<std::string> rest = expandSetupFile(given);
+      if (rest != given) {  // the file's arguments come first, the explicit ones after
+        setupFile = given[0];
+        fromSetupFile.assign(rest.begin(),
+                             rest.end() - static_cast<std::ptrdiff_t>(given.size() - 1));
+      }
       args.resize(1);
       args.insert(args.end(), rest.begin(), rest.end());
     }
+    rejectNaNValues(args);
     std::reverse(args.begin(), args.end());  // CLI11 takes a reversed argument vector
     app.parse(args);
   } catch (const CLI::ParseError& e) {
+    // CLI11 names the argument, not where it came from: name the setup file's key.
+    for (const std::string& a : fromSetupFile)
+      if (e.get_exit_code() != 0 && std::string(e.what()).find(a) != std::string::npos) {
+        std::cerr << "error: " << setupFile << ": key '" << a.substr(2, a.find('=') - 2)
+                  << "': " << e.what() << "\n";
+        return kBadInput;
+      }
     const int code = app.exit(e);
     return code == 0 ? kSuccess : kBadInput;
   } catch (const musco::InputError& e) {

@@ -77,6 +77,39 @@ std::string describeFiberLengthRange(const std::vector<DeGrooteFregly2016Muscle>
       outside.size(), kShortest, kLongest, list);
 }
 
+/// A tendon as long as the muscle-tendon path leaves the fiber no length (lM cos α = lMT − lT
+/// ≤ 0): no force is defined there, rigid or compliant.
+void checkTendonFitsPath(const std::string& file, const DeGrooteFregly2016Muscle& muscle,
+                         const MuscleRedundancyData& data, int m) {
+  const double slack = muscle.getParameters().tendonSlackLength;
+  for (int k = 0; k < data.numGridPoints(); ++k)
+    if (!(data.muscleLengths(k, m) > slack))
+      throw InputError(
+          file, "muscle '" + muscle.getName() + "'",
+          fmt::format("tendon_slack_length {} m is not shorter than the muscle-tendon path ({} m "
+                      "at {} s): expected a path longer than the tendon over the window",
+                      slack, data.muscleLengths(k, m), data.times[k]));
+}
+
+/// The grid has at least one mesh interval and at most kMaxMeshIntervals (about 10^7 NLP
+/// variables for a model of 100 muscles; a typo like 1e-300 would overflow the count).
+constexpr double kMaxMeshIntervals = 100000;
+
+void checkMeshInterval(double meshInterval, double t0, double t1) {
+  const double window = t1 - t0;
+  if (meshInterval > window)
+    throw InputError(fmt::format(
+        "--mesh-interval {} s is longer than the window [{}, {}] s ({:.6g} s): expected at most "
+        "the "
+        "window, so that the grid has a mesh interval",
+        meshInterval, t0, t1, window));
+  if (window / meshInterval > kMaxMeshIntervals)
+    throw InputError(fmt::format(
+        "--mesh-interval {} s makes {:.3g} mesh intervals over the window [{}, {}] s: expected at "
+        "most {:g}",
+        meshInterval, window / meshInterval, t0, t1, kMaxMeshIntervals));
+}
+
 }  // namespace
 
 InverseCase::InverseCase() = default;
@@ -124,6 +157,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
     throw InputError(
         fmt::format("the time window [{}, {}] s is empty: --t1 must exceed --t0", c->t0, c->t1));
   c->kinematics->selectFrames(c->t0, c->t1);  // throws, naming the file, outside the data
+  checkMeshInterval(o.meshInterval, c->t0, c->t1);
   if (c->loads && (c->t0 < c->loads->startTime() - 1e-9 || c->t1 > c->loads->endTime() + 1e-9))
     throw InputError(o.externalLoads, 0,
                      fmt::format("the ground reaction forces cover [{}, {}] s but the window is "
@@ -175,6 +209,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
       throw InputError(o.model, "muscle '" + muscles[m].getName() + "'",
                        "spans no prescribed coordinate (its moment arms are zero about every "
                        "unlocked coordinate over the window): remove it or unlock a coordinate");
+    checkTendonFitsPath(o.model, muscles[m], data, m);
   }
   if (std::string note = describeFiberLengthRange(muscles, data); !note.empty())
     c->notes.push_back(std::move(note));

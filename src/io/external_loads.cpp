@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <pugixml.hpp>
 #include <set>
@@ -66,6 +67,15 @@ void resolveColumns(const ExternalLoads& loads, ExternalForceSpec& force, const 
                     listLabels(loads.data)));
   }
   std::copy(found.begin(), found.end(), columns.begin());
+  // The reader keeps NaN cells; the columns a force reads must be finite.
+  for (Eigen::Index j : columns)
+    for (Eigen::Index i = 0; i < loads.data.numRows(); ++i)
+      if (!std::isfinite(loads.data.data(i, j)))
+        throw InputError(
+            loads.dataFile, "column '" + loads.data.labels[static_cast<size_t>(j)] + "'",
+            fmt::format("value {} at time {:g}: expected a finite number (read by "
+                        "ExternalForce '{}', {} '{}')",
+                        loads.data.data(i, j), loads.data.time[i], force.name, what, identifier));
 }
 
 ExternalForceSpec readForce(const XmlContext& xml, const pugi::xml_node& node) {

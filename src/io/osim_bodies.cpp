@@ -4,6 +4,10 @@
 // elements inertia_xx … inertia_yz. WrapObjectSet/objects holds WrapCylinder (radius, length),
 // WrapSphere (radius), WrapEllipsoid (dimensions), WrapTorus (inner_radius, outer_radius),
 // each with xyz_body_rotation, translation, quadrant, active.
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
 #include <string>
 
 #include "common/log.hpp"
@@ -29,6 +33,23 @@ void readInertia(const XmlFile& xml, pugi::xml_node b, BodySpec& body) {
   // OpenSim 4 carries these into the 4.x `inertia` at 6 significant digits (see the header).
   for (int i = 0; i < 6; ++i)
     body.inertia[i] = roundAsOpenSimUpgrade(xml.getDouble(b, names[i], 0.0));
+}
+
+/// Bounds musco puts on a body's mass (kg), mass center (m) and inertia (kg m^2). Beyond them
+/// Simbody's spatial-inertia arithmetic overflows (a 1e290 inertia ends in a Simbody exception),
+/// and no body of a musculoskeletal model comes near them: such values are a units mistake.
+constexpr double kMaxBodyMagnitude = 1e6;
+
+template <std::size_t N>
+void checkMagnitudes(const XmlFile& xml, pugi::xml_node b, const char* property, const char* units,
+                     const std::array<double, N>& values) {
+  for (double v : values)
+    if (!(std::abs(v) <= kMaxBodyMagnitude)) {
+      std::string list;
+      for (double w : values) list += (list.empty() ? "" : " ") + fmt::format("{:g}", w);
+      xml.fail(b, fmt::format("{} {}: expected finite values of magnitude at most {:g} {}",
+                              property, list, kMaxBodyMagnitude, units));
+    }
 }
 
 /// OpenSim's replacement of massless and invalid inertias (io/osim_inertia.hpp), with a
@@ -121,6 +142,9 @@ void readBodies(OsimContext& ctx, pugi::xml_node model) {
     if (body.mass < 0) xml.fail(b.child("mass"), "mass must not be negative");
     body.massCenter = xml.getVec3(b, "mass_center", body.massCenter);
     readInertia(xml, b, body);
+    checkMagnitudes<1>(xml, b, "mass", "kg", {body.mass});
+    checkMagnitudes(xml, b, "mass_center", "m", body.massCenter);
+    checkMagnitudes(xml, b, "inertia", "kg m^2", body.inertia);
     applyOpenSimInertiaRule(xml, b, body);
     const int index = static_cast<int>(spec.bodies.size());
     ctx.bodies[name] = index;

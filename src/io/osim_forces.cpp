@@ -6,6 +6,7 @@
 // lower stiffness 1, limits 0, damping 0.001, transition 0.1.
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "io/osim_context.hpp"
@@ -96,8 +97,15 @@ bool readActuator(const OsimContext& ctx, pugi::xml_node a, ActuatorSpec& out) {
 
 void readForces(OsimContext& ctx, pugi::xml_node model) {
   ModelSpec& spec = ctx.spec;
+  std::map<std::string, int> names;  // name → line: output columns and reserves key on names
   for (pugi::xml_node f : objectsOf(model.child("ForceSet"))) {
     const std::string tag = f.name();
+    if (const std::string name = f.attribute("name").value(); !name.empty()) {
+      const auto [it, inserted] = names.emplace(name, ctx.xml.lineOf(f));
+      if (!inserted)
+        ctx.xml.fail(f, "duplicate force name '" + name + "' (first at line " +
+                            std::to_string(it->second) + ")");
+    }
     MuscleSpec muscle;
     ActuatorSpec actuator;
     if (readMuscle(ctx, f, muscle)) {

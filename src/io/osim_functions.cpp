@@ -31,8 +31,22 @@ void readKnots(const XmlFile& xml, pugi::xml_node fn, FunctionSpec& f, std::size
   if (f.x.size() < minKnots)
     xml.fail(fn, "expected at least " + std::to_string(minKnots) + " knots, found " +
                      std::to_string(f.x.size()));
+  // A repeated knot divides by a zero knot interval (NaN in OpenSim's splines, and in ours).
   for (std::size_t i = 1; i < f.x.size(); ++i)
-    if (!(f.x[i] >= f.x[i - 1])) xml.fail(fn, "knots <x> must be non-decreasing");
+    if (!(f.x[i] > f.x[i - 1]))
+      xml.fail(fn, "knots <x> must be strictly increasing, found " + std::to_string(f.x[i - 1]) +
+                       " then " + std::to_string(f.x[i]));
+}
+
+/// MultiplierFunctions nest by recursion; a hostile file nesting them 10^5 deep would
+/// overflow the stack. No model nests them more than twice.
+constexpr int kMaxFunctionNesting = 32;
+
+int multiplierDepth(pugi::xml_node fn) {
+  int depth = 0;
+  for (pugi::xml_node n = fn; n && depth <= kMaxFunctionNesting; n = n.parent())
+    if (std::string(n.name()) == "MultiplierFunction") ++depth;
+  return depth;
 }
 
 }  // namespace
@@ -80,6 +94,9 @@ FunctionSpec readFunctionElement(const XmlFile& xml, pugi::xml_node fn) {
     if (f.coefficients.empty()) f.coefficients = {0.0};
   } else if (tag == "MultiplierFunction") {
     f.type = FunctionSpec::Type::Multiplier;
+    if (multiplierDepth(fn) > kMaxFunctionNesting)
+      xml.fail(fn, "MultiplierFunctions nested more than " + std::to_string(kMaxFunctionNesting) +
+                       " deep");
     f.scale = xml.getDouble(fn, "scale", 1.0);
     std::optional<FunctionSpec> inner = readFunctionProperty(xml, fn, "function");
     if (!inner) xml.fail(fn, "expected an inner <function>");

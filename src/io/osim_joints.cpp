@@ -207,6 +207,8 @@ RawJoint readJoint(OsimContext& ctx, pugi::xml_node j, int owningBody) {
     if (raw.axisCoordinates[k].size() > 1)
       xml.fail(ta, "functions of more than one coordinate are not supported");
     axis.axis = xml.getVec3(ta, "axis", axis.axis);
+    if (axis.axis[0] == 0 && axis.axis[1] == 0 && axis.axis[2] == 0)
+      xml.fail(ta.child("axis"), "a zero axis has no direction: expected a nonzero vector");
     std::optional<FunctionSpec> f = readFunctionProperty(xml, ta, "function");
     if (f) {
       axis.function = std::move(*f);

@@ -131,7 +131,7 @@ bool readMuscle(const OsimContext& ctx, pugi::xml_node m, MuscleSpec& out) {
   s.deactivationTimeConstant =
       xml.getDouble(m, "deactivation_time_constant", s.deactivationTimeConstant);
   s.fiberDamping = xml.getDouble(m, "fiber_damping", s.fiberDamping);
-  if (s.maxIsometricForce < 0 || s.optimalFiberLength <= 0 || s.tendonSlackLength < 0)
+  if (s.maxIsometricForce <= 0 || s.optimalFiberLength <= 0 || s.tendonSlackLength < 0)
     xml.fail(m,
              "max_isometric_force, optimal_fiber_length and tendon_slack_length must be "
              "positive");

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -35,6 +37,9 @@ std::vector<std::string> split(const std::string& s) {
 }  // namespace
 
 XmlFile XmlFile::load(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, "expected an XML file, found a folder");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the file for reading");
   std::ostringstream buffer;
@@ -103,6 +108,11 @@ double XmlFile::parseDouble(pugi::xml_node node, const std::string& text) const 
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
   if (end != t.c_str() + t.size()) fail(node, "expected a number, found '" + t + "'");
+  // NaN is never a valid property; a literal beyond ±1.8e308 is a typo, not infinity (which
+  // OpenSim writes as "Inf", for unbounded controls).
+  if (std::isnan(v)) fail(node, "expected a number, found '" + t + "'");
+  if (errno == ERANGE && std::isinf(v))
+    fail(node, "'" + t + "' is out of the range of double precision numbers");
   return v;
 }
 

@@ -1,5 +1,9 @@
 #include "model/kinematics_columns.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+
 #include "common/error.hpp"
 #include "io/labels.hpp"
 #include "model/coupled_coordinates.hpp"
@@ -8,11 +12,35 @@
 namespace musco {
 
 namespace {
+/// At most 20 names, then a count: a table of 10^6 columns must not make a 10 MB message.
 std::string joinQuoted(const std::vector<std::string>& names) {
+  constexpr std::size_t kShown = 20;
   std::string out;
-  for (const auto& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+  for (std::size_t i = 0; i < names.size() && i < kShown; ++i)
+    out += (out.empty() ? "'" : ", '") + names[i] + "'";
+  if (names.size() > kShown) out += " and " + std::to_string(names.size() - kShown) + " more";
   return out;
 }
+/// No coordinate of a musculoskeletal motion comes near 10^4 (rad, degrees or m); values like
+/// 1e290 are corrupt data, and their spline derivatives overflow to inf inside Simbody.
+constexpr double kMaxCoordinateMagnitude = 1e4;
+
+/// The table reader keeps NaN cells (a column nobody reads may hold them); a coordinate column
+/// that is read must be finite.
+void checkCoordinateMagnitudes(const Table& table, int column) {
+  for (Eigen::Index i = 0; i < table.numRows(); ++i) {
+    const double v = table.data(i, column);
+    if (std::abs(v) <= kMaxCoordinateMagnitude) continue;
+    throw InputError(
+        table.sourceFile, "column '" + table.labels[column] + "'",
+        std::isfinite(v)
+            ? fmt::format("value {:g} at time {:g}: expected a coordinate of "
+                          "magnitude at most {:g} (rad, degrees or m)",
+                          v, table.time[i], kMaxCoordinateMagnitude)
+            : fmt::format("value {} at time {:g}: expected a finite number", v, table.time[i]));
+  }
+}
+
 }  // namespace
 
 CoordinateColumns matchCoordinateColumns(const Table& table, const ModelSpec& spec,
@@ -70,6 +98,7 @@ Table extractCoordinateTable(const Table& coordinates, const ModelSpec& spec,
   table.time = coordinates.time;
   table.data.resize(coordinates.numRows(), static_cast<Eigen::Index>(read.size()));
   for (std::size_t j = 0; j < read.size(); ++j) {
+    checkCoordinateMagnitudes(coordinates, columns.column[read[j]]);
     table.labels.push_back(spec.coordinates[read[j]].name);
     table.data.col(static_cast<Eigen::Index>(j)) = coordinates.data.col(columns.column[read[j]]);
   }

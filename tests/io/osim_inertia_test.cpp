@@ -66,12 +66,20 @@ TEST(OpenSimInertia, ReaderAppliesTheRuleAndRejectsNonFiniteNumbers) {
   EXPECT_EQ(b.inertia[0], b.inertia[2]);
   EXPECT_FALSE(b.inertiaNote.empty());
 
+  // NaN stops at the number parser, infinity at the body's magnitude bound (osim_bodies.cpp).
   std::string nan = text;
   nan.replace(at, valid.size(), "<mass>2</mass>\n        <inertia>1 nan 1 0 0 0</inertia>");
   const std::string message = test::messageOf([&] { readOsimString(nan, "tiny.osim"); });
-  EXPECT_NE(message.find("tiny.osim:"), std::string::npos) << message;
-  EXPECT_NE(message.find("<Body name='b'>: inertia must be finite numbers"), std::string::npos)
+  EXPECT_NE(message.find("tiny.osim:23: <inertia>: expected a number, found 'nan'"),
+            std::string::npos)
       << message;
+  std::string inf = text;
+  inf.replace(at, valid.size(), "<mass>2</mass>\n        <inertia>1 inf 1 0 0 0</inertia>");
+  const std::string infMessage = test::messageOf([&] { readOsimString(inf, "tiny.osim"); });
+  EXPECT_NE(infMessage.find("tiny.osim:21: <Body name='b'>: inertia 1 inf 1 0 0 0: expected "
+                            "finite values of magnitude at most 1e+06 kg m^2"),
+            std::string::npos)
+      << infMessage;
 }
 
 }  // namespace
