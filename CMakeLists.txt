@@ -59,6 +59,13 @@ foreach(layer ${MUSCO_LAYERS})
 endforeach()
 add_subdirectory(src/cli)
 
+# libFuzzer targets (tools/fuzz.sh configures a separate clang build with this on; never part
+# of the normal build or its tests).
+option(MUSCO_FUZZ "Build the libFuzzer targets of tools/fuzz (clang only)" OFF)
+if(MUSCO_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

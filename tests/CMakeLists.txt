@@ -25,6 +25,14 @@ musco_add_test_area(nlp musco_nlp)
 musco_add_test_area(inverse musco_inverse)
 musco_add_test_area(verify musco_verify SimTKsimbody)
 
+# Fuzz regressions: every input a fuzz target once failed on, through the same target bodies
+# (tests/fuzz/fuzz_targets.cpp, which also reads setup files with the command line's code).
+musco_add_test_area(fuzz musco_model musco_io PkgConfig::TOMLPP)
+if(TARGET test_fuzz)
+  target_sources(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/setup_file.cpp
+                                   ${PROJECT_SOURCE_DIR}/src/cli/argument_checks.cpp)
+endif()
+
 # Command-line tests drive the built executable (tests/cli/*.cmake scripts or a gtest that
 # spawns it): they check exit codes, messages and that no partial output is left behind.
 musco_add_test_area(cli musco_io)

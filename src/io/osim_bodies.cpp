@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/log.hpp"
 #include "io/osim_context.hpp"
@@ -35,7 +37,8 @@ void readInertia(const XmlFile& xml, pugi::xml_node b, BodySpec& body) {
     body.inertia[i] = roundAsOpenSimUpgrade(xml.getDouble(b, names[i], 0.0));
 }
 
-/// Bounds musco puts on a body's mass (kg), mass center (m) and inertia (kg m^2). Beyond them
+/// Bounds musco puts on a body's mass (kg) and inertia (kg m^2), as XmlFile::getVec3 does on its
+/// mass center and every other vector, and on wrap object sizes (m). Beyond them
 /// Simbody's spatial-inertia arithmetic overflows (a 1e290 inertia ends in a Simbody exception),
 /// and no body of a musculoskeletal model comes near them: such values are a units mistake.
 constexpr double kMaxBodyMagnitude = 1e6;
@@ -67,6 +70,25 @@ void applyOpenSimInertiaRule(const XmlFile& xml, pugi::xml_node b, BodySpec& bod
   warning("{}:{}: Body '{}': {}", xml.file(), xml.lineOf(b), body.name, used.replacement);
 }
 
+/// Radii, lengths and semi-axes are positive (a zero one divides by zero in the wrap
+/// algorithms) and at most kMaxBodyMagnitude m.
+void checkWrapDimensions(const XmlFile& xml, pugi::xml_node w, const WrapObjectSpec& wrap) {
+  using Type = WrapObjectSpec::Type;
+  std::vector<std::pair<const char*, double>> sizes;
+  if (wrap.type == Type::Cylinder) sizes = {{"radius", wrap.radius}, {"length", wrap.length}};
+  if (wrap.type == Type::Sphere) sizes = {{"radius", wrap.radius}};
+  if (wrap.type == Type::Ellipsoid)
+    sizes = {{"dimensions", wrap.dimensions[0]},
+             {"dimensions", wrap.dimensions[1]},
+             {"dimensions", wrap.dimensions[2]}};
+  if (wrap.type == Type::Torus)
+    sizes = {{"inner_radius", wrap.innerRadius}, {"outer_radius", wrap.outerRadius}};
+  for (const auto& [property, value] : sizes)
+    if (!(value > 0 && value <= kMaxBodyMagnitude))
+      xml.fail(w, fmt::format("{} {:g}: expected a positive length of at most {:g} m", property,
+                              value, kMaxBodyMagnitude));
+}
+
 void readWrapObjects(OsimContext& ctx, pugi::xml_node frame, int bodyIndex) {
   const XmlFile& xml = ctx.xml;
   for (pugi::xml_node w : objectsOf(frame.child("WrapObjectSet"))) {
@@ -93,6 +115,7 @@ void readWrapObjects(OsimContext& ctx, pugi::xml_node frame, int bodyIndex) {
       ctx.skip(w, "WrapObjectSet of " + ctx.spec.bodies[bodyIndex].name);
       continue;
     }
+    checkWrapDimensions(xml, w, wrap);
     if (wrap.name.empty()) xml.fail(w, "a wrap object needs a name");
     if (ctx.wraps.count(wrap.name)) xml.fail(w, "duplicate wrap object name '" + wrap.name + "'");
     wrap.xyzBodyRotation = xml.getVec3(w, "xyz_body_rotation", wrap.xyzBodyRotation);
@@ -143,7 +166,6 @@ void readBodies(OsimContext& ctx, pugi::xml_node model) {
     body.massCenter = xml.getVec3(b, "mass_center", body.massCenter);
     readInertia(xml, b, body);
     checkMagnitudes<1>(xml, b, "mass", "kg", {body.mass});
-    checkMagnitudes(xml, b, "mass_center", "m", body.massCenter);
     checkMagnitudes(xml, b, "inertia", "kg m^2", body.inertia);
     applyOpenSimInertiaRule(xml, b, body);
     const int index = static_cast<int>(spec.bodies.size());

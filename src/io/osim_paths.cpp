@@ -4,6 +4,7 @@
 // socket_coordinate, x_coordinate / socket_x_coordinate; x_location etc. are functions in
 // the 3.x wrapper form in both versions. A MovingPathPoint's <location> is ignored, as OpenSim
 // ignores it.
+#include <cmath>
 #include <string>
 
 #include "io/osim_context.hpp"
@@ -93,6 +94,10 @@ void readGeometryPath(const OsimContext& ctx, pugi::xml_node path, GeometryPathS
     if (const pugi::xml_node r = w.child("range")) {
       const std::vector<double> v = xml.parseDoubles(r, textOf(r));
       if (v.size() != 2) xml.fail(r, "expected 2 integers, found " + std::to_string(v.size()));
+      for (double index : v)  // path point indices; a cast of 1e300 to int is undefined
+        if (!(std::abs(index) <= 1000000) || index != std::floor(index))
+          xml.fail(
+              r, "expected 2 integers (path point indices, -1 for all), found '" + textOf(r) + "'");
       wrap.range = {static_cast<int>(v[0]), static_cast<int>(v[1])};
     }
     out.wraps.push_back(wrap);

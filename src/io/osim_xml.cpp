@@ -15,6 +15,8 @@ namespace musco::internal {
 
 namespace {
 
+constexpr double kMaxVec3Magnitude = 1e6;
+
 bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
@@ -145,8 +147,12 @@ int XmlFile::getInt(pugi::xml_node parent, const char* name, int def) const {
   if (!c) return def;
   const std::string t = textOf(c);
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(t.c_str(), &end, 10);
   if (t.empty() || end != t.c_str() + t.size()) fail(c, "expected an integer, found '" + t + "'");
+  // Properties that are integers are small counts; beyond ±10^6 arithmetic on them may overflow.
+  if (errno == ERANGE || v < -1000000 || v > 1000000)
+    fail(c, "expected an integer of magnitude at most 1000000, found '" + t + "'");
   return static_cast<int>(v);
 }
 
@@ -175,6 +181,12 @@ Vec3d XmlFile::getVec3(pugi::xml_node parent, const char* name, const Vec3d& def
   if (!c) return def;
   const std::vector<double> v = parseDoubles(c, textOf(c));
   if (v.size() != 3) fail(c, "expected 3 numbers, found " + std::to_string(v.size()));
+  // Locations, translations, orientations, axes and dimensions: no model comes near 10^6 (m or
+  // rad), and beyond it the path and wrap algorithms overflow (a cast of 1e300 to int is
+  // undefined behaviour there).
+  for (double x : v)
+    if (!(std::abs(x) <= kMaxVec3Magnitude))
+      fail(c, "expected 3 finite numbers of magnitude at most 1e6, found '" + textOf(c) + "'");
   return {v[0], v[1], v[2]};
 }
 

@@ -196,7 +196,7 @@ SimTK::MobilizedBody SimbodyModel::Impl::addJoint(const JointSpec& joint) {
   }
   const int nc = static_cast<int>(joint.coordinates.size());
   const std::array<int, 6> mobility = customAxisMobilities(spec, joint);
-  const std::array<Eigen::Vector3d, 6> unitAxes = calcCustomJointAxes(spec, joint);
+  const std::array<::Eigen::Vector3d, 6> unitAxes = calcCustomJointAxes(spec, joint);
   std::vector<const SimTK::Function*> functions;
   std::vector<std::vector<int>> coordIndices(6);
   std::vector<Vec3> axes(6);
