@@ -1,5 +1,7 @@
 #include "model/kinematics_prescription.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -54,7 +56,12 @@ void PrescribedKinematics::calc(double t, Eigen::VectorXd& q, Eigen::VectorXd& u
 
 std::vector<int> PrescribedKinematics::selectFrames(double t0, double t1) const {
   const double tol = 1e-9;
-  if (!(t0 <= t1) || t0 < fileStart_ - tol || t1 > fileEnd_ + tol)
+  if (!(t0 <= t1))
+    throw InputError(sourceFile_, 0,
+                     fmt::format("the time window [{:g}, {:g}] s is reversed: its end precedes its "
+                                 "start (--t1 before --t0)",
+                                 t0, t1));
+  if (t0 < fileStart_ - tol || t1 > fileEnd_ + tol)
     throw InputError(sourceFile_, 0,
                      "the time window [" + std::to_string(t0) + ", " + std::to_string(t1) +
                          "] s must lie inside the data [" + std::to_string(fileStart_) + ", " +

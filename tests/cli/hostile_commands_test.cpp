@@ -160,7 +160,7 @@ std::vector<HostileCase> commandCases() {
       optionCase("StepIntervalZero", kSo + " --step-interval 0", {"--step-interval"}),
       optionCase("IdStartTimeAfterEnd",
                  "id" + kInputs + " --t0 0.15 --t1 0.1 --output {dir}/out.sto",
-                 {"time window [0.15"}),
+                 {"time window [0.15, 0.1] s is reversed"}),
   };
 }
 

@@ -121,11 +121,14 @@ TEST(Kinematics, ExtraColumnsAreNamedUnlessAllowed) {
 
 TEST(Kinematics, WindowMustLieInsideTheData) {
   const PrescribedKinematics kin(twoLinkTable(false), test::TwoLink().spec(false));
-  for (auto [t0, t1] : {std::pair{-0.1, 0.5}, std::pair{0.2, 1.2}, std::pair{0.6, 0.5}}) {
+  for (auto [t0, t1] : {std::pair{-0.1, 0.5}, std::pair{0.2, 1.2}}) {
     const std::string what = messageOf([&, t0 = t0, t1 = t1] { kin.selectFrames(t0, t1); });
     EXPECT_NE(what.find("must lie inside the data [0.000000, 1.000000] s"), std::string::npos)
         << what;
   }
+  const std::string reversed = messageOf([&] { kin.selectFrames(0.6, 0.5); });
+  EXPECT_NE(reversed.find("the time window [0.6, 0.5] s is reversed"), std::string::npos)
+      << reversed;
 }
 
 TEST(Kinematics, FramesAreTheLastRowsAtOrBeforeTheWindowEnds) {
