@@ -173,7 +173,12 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   for (size_t m = 0; m < c->spec.muscles.size(); ++m) {
     if (!c->spec.muscles[m].appliesForce) continue;
     c->muscleIndices.push_back(static_cast<int>(m));
-    muscles.emplace_back(convertToDeGrooteFregly2016(c->spec.muscles[m], overrides));
+    try {
+      muscles.emplace_back(convertToDeGrooteFregly2016(c->spec.muscles[m], overrides));
+    } catch (const InputError& e) {  // the muscle model names the muscle; add the model file
+      if (!e.file().empty()) throw;
+      throw InputError(o.model, 0, e.what());
+    }
     if (!muscles.back().isTendonRigid()) ++compliant;
   }
   c->notes.push_back(fmt::format(

@@ -32,8 +32,12 @@ DeGrooteFregly2016Muscle::DeGrooteFregly2016Muscle(const DeGrooteFregly2016Param
       active_{p.activeForceWidthScale},
       passive_(p.passiveFiberStrainAtOneNormForce, p.ignorePassiveFiberForce),
       tendon_(p.tendonStrainAtOneNormForce) {
-  require(p.maxIsometricForce > 0, p, "max_isometric_force must be > 0", p.maxIsometricForce);
-  require(p.optimalFiberLength > 0, p, "optimal_fiber_length must be > 0", p.optimalFiberLength);
+  // Upper and lower bounds far outside any muscle: beyond them the normalized quantities
+  // overflow and Ipopt stops on Invalid_Number_Detected (Fmax 1e300, l_opt 1e-300).
+  require(p.maxIsometricForce > 0 && p.maxIsometricForce <= 1e6, p,
+          "max_isometric_force must lie in (0, 1e6] N", p.maxIsometricForce);
+  require(p.optimalFiberLength >= 1e-4 && p.optimalFiberLength <= 10, p,
+          "optimal_fiber_length must lie in [1e-4, 10] m", p.optimalFiberLength);
   require(p.tendonSlackLength > 0, p, "tendon_slack_length must be > 0", p.tendonSlackLength);
   require(p.pennationAngleAtOptimal >= 0 && p.pennationAngleAtOptimal < 0.5 * M_PI, p,
           "pennation_angle_at_optimal must lie in [0, pi/2)", p.pennationAngleAtOptimal);

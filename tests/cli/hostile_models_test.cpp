@@ -186,6 +186,18 @@ std::vector<HostileCase> modelCases() {
       modelCase("PathPointFarAway",
                 replaced(model, "<location>0 0.2 0</location>", "<location>0 1e300 0</location>"),
                 kId, true, {"<location>", "1e6"}),
+      modelCase(
+          "PennationAtRightAngle",
+          replaced(model, muscleEnd,
+                   muscleEnd + "<pennation_angle_at_optimal>1.6</pennation_angle_at_optimal>"),
+          kInverse, false, {"muscle 'm'", "pennation_angle_at_optimal"}),
+      modelCase("OptimalFiberLengthTiny",
+                replaced(model, muscleEnd,
+                         muscleEnd + "<optimal_fiber_length>1e-300</optimal_fiber_length>"),
+                kInverse, false, {"muscle 'm'", "optimal_fiber_length"}),
+      modelCase("MaxIsometricForceHuge",
+                replaced(model, muscleEnd, "<max_isometric_force>1e300</max_isometric_force>"),
+                kInverse, false, {"muscle 'm'", "max_isometric_force"}),
       modelCase("ReversedRange", replaced(model, "<range>-1 1</range>", "<range>1 -1</range>"), kId,
                 true, {"<range>"}),
   };
