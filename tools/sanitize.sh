@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# tools/sanitize.sh [ctest arguments…]
+# Builds the whole suite with AddressSanitizer and UBSan (CMake preset `asan`: -O1 -g, in
+# build-asan/, one job: the machine is shared) and runs it with ctest. Any ASan report, UBSan
+# report (-fno-sanitize-recover: the test aborts) or leak fails the test that caused it.
+# Suppressions, each justified in its file: tools/sanitize/lsan.supp, tools/sanitize/ubsan.supp.
+# Example: tools/sanitize.sh -L io   (only the io tests)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -f build-asan/CMakeCache.txt ] || cmake --preset asan > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
+cmake --build --preset asan 2>&1 | tail -n 2
+export ASAN_OPTIONS="check_initialization_order=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$PWD/tools/sanitize/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="suppressions=$PWD/tools/sanitize/ubsan.supp:print_stacktrace=1:halt_on_error=1"
+ctest --test-dir build-asan -j2 --output-on-failure --timeout 1200 "$@"
