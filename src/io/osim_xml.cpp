@@ -42,6 +42,8 @@ XmlFile XmlFile::load(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path, 0, "expected an XML file, found a folder");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, 0, "expected an XML file, found a device, pipe or socket");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the file for reading");
   std::ostringstream buffer;

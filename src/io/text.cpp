@@ -68,6 +68,10 @@ std::string readFile(const std::string& path, const char* whatFile) {
   if (!fs::exists(path, ec)) throw InputError(path, 0, std::string(whatFile) + " not found");
   if (fs::is_directory(path, ec))
     throw InputError(path, 0, std::string("expected a ") + whatFile + ", found a folder");
+  // A device or pipe (/dev/zero) would be read forever.
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(path, 0,
+                     std::string("expected a ") + whatFile + ", found a device, pipe or socket");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, std::string("cannot open the ") + whatFile);
   std::ostringstream buffer;
