@@ -12,4 +12,7 @@ cmake --build --preset asan 2>&1 | tail -n 2
 export ASAN_OPTIONS="check_initialization_order=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export LSAN_OPTIONS="suppressions=$PWD/tools/sanitize/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="suppressions=$PWD/tools/sanitize/ubsan.supp:print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan -j2 --output-on-failure --timeout 1200 "$@"
+# Excluded, not suppressed: the SolverHeap tests measure glibc malloc's behaviour under mallopt
+# (freed blocks reused without page faults, huge-page advice on the arena), and ASan replaces
+# glibc's allocator with its own, so they cannot hold here (20481 faults on reuse, no advice).
+ctest --test-dir build-asan -j2 --output-on-failure --timeout 1200 -E '^SolverHeap\.' "$@"
