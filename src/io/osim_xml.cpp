@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -12,6 +14,8 @@
 namespace musco::internal {
 
 namespace {
+
+constexpr double kMaxVec3Magnitude = 1e6;
 
 bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
@@ -35,6 +39,11 @@ std::vector<std::string> split(const std::string& s) {
 }  // namespace
 
 XmlFile XmlFile::load(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, "expected an XML file, found a folder");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, 0, "expected an XML file, found a device, pipe or socket");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open the file for reading");
   std::ostringstream buffer;
@@ -103,6 +112,11 @@ double XmlFile::parseDouble(pugi::xml_node node, const std::string& text) const 
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
   if (end != t.c_str() + t.size()) fail(node, "expected a number, found '" + t + "'");
+  // NaN is never a valid property; a literal beyond ±1.8e308 is a typo, not infinity (which
+  // OpenSim writes as "Inf", for unbounded controls).
+  if (std::isnan(v)) fail(node, "expected a number, found '" + t + "'");
+  if (errno == ERANGE && std::isinf(v))
+    fail(node, "'" + t + "' is out of the range of double precision numbers");
   return v;
 }
 
@@ -135,8 +149,12 @@ int XmlFile::getInt(pugi::xml_node parent, const char* name, int def) const {
   if (!c) return def;
   const std::string t = textOf(c);
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(t.c_str(), &end, 10);
   if (t.empty() || end != t.c_str() + t.size()) fail(c, "expected an integer, found '" + t + "'");
+  // Properties that are integers are small counts; beyond ±10^6 arithmetic on them may overflow.
+  if (errno == ERANGE || v < -1000000 || v > 1000000)
+    fail(c, "expected an integer of magnitude at most 1000000, found '" + t + "'");
   return static_cast<int>(v);
 }
 
@@ -165,6 +183,12 @@ Vec3d XmlFile::getVec3(pugi::xml_node parent, const char* name, const Vec3d& def
   if (!c) return def;
   const std::vector<double> v = parseDoubles(c, textOf(c));
   if (v.size() != 3) fail(c, "expected 3 numbers, found " + std::to_string(v.size()));
+  // Locations, translations, orientations, axes and dimensions: no model comes near 10^6 (m or
+  // rad), and beyond it the path and wrap algorithms overflow (a cast of 1e300 to int is
+  // undefined behaviour there).
+  for (double x : v)
+    if (!(std::abs(x) <= kMaxVec3Magnitude))
+      fail(c, "expected 3 finite numbers of magnitude at most 1e6, found '" + textOf(c) + "'");
   return {v[0], v[1], v[2]};
 }
 
