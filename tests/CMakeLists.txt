@@ -28,7 +28,8 @@ musco_add_test_area(verify musco_verify SimTKsimbody)
 
 # Fuzz regressions: every input a fuzz target once failed on, through the same target bodies
 # (tests/fuzz/fuzz_targets.cpp, which also reads setup files with the command line's code).
-musco_add_test_area(fuzz musco_model musco_io PkgConfig::TOMLPP)
+# setup_file.cpp reads TOML through solve/toml_table (musco_solve).
+musco_add_test_area(fuzz musco_solve musco_model musco_io PkgConfig::TOMLPP)
 if(TARGET test_fuzz)
   target_sources(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/setup_file.cpp
                                    ${PROJECT_SOURCE_DIR}/src/cli/argument_checks.cpp)

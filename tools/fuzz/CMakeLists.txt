@@ -7,7 +7,8 @@ foreach(target ${MUSCO_FUZZ_TARGETS})
                                 ${PROJECT_SOURCE_DIR}/src/cli/setup_file.cpp
                                 ${PROJECT_SOURCE_DIR}/src/cli/argument_checks.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE MUSCO_FUZZ_TARGET="${target}")
-  target_link_libraries(fuzz_${target} PRIVATE musco_model musco_io PkgConfig::TOMLPP)
+  # setup_file.cpp reads TOML through solve/toml_table (musco_solve).
+  target_link_libraries(fuzz_${target} PRIVATE musco_solve musco_model musco_io PkgConfig::TOMLPP)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endforeach()
