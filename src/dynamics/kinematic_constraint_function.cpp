@@ -68,11 +68,12 @@ void KinematicConstraintFunction::evaluate(double t, const double* z, Eigen::Vec
       return;
     case ConstraintLevel::Velocity:
       for (int i = 0; i < v_.size(); ++i) v_[i] = z[e.columns().u[i]];
-      y = e.calcConstraintJacobian() * v_;
+      y.noalias() = e.calcConstraintJacobian() * v_;
       return;
     case ConstraintLevel::Acceleration:
       for (int i = 0; i < v_.size(); ++i) v_[i] = z[accelerations_[i]];
-      y = e.calcConstraintJacobian() * v_ + e.calcConstraintBias();
+      y = e.calcConstraintBias();
+      y.noalias() += e.calcConstraintJacobian() * v_;
       return;
   }
 }
@@ -106,7 +107,7 @@ VelocityCorrectionFunction::VelocityCorrectionFunction(MultibodyEvaluator&& eval
 void VelocityCorrectionFunction::evaluate(double t, const double* z, Eigen::VectorXd& y) const {
   evaluator().setState(t, z);
   for (size_t k = 0; k < corrections_.size(); ++k) gamma_[k] = z[corrections_[k]];
-  y = evaluator().calcConstraintJacobian().transpose() * gamma_;
+  y.noalias() = evaluator().calcConstraintJacobian().transpose() * gamma_;
 }
 
 void VelocityCorrectionFunction::evaluateLinearColumns(double t, const double* z,

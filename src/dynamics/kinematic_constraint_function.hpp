@@ -25,9 +25,6 @@ class KinematicConstraintFunction : public SimbodyFunction {
   void evaluateLinearColumns(double t, const double* z, Eigen::MatrixXd& out) const override;
 
  private:
-  struct Columns {
-    std::vector<int> differenced, linear;
-  };
   static Columns columnsOf(const MultibodyEvaluator& e, ConstraintLevel level,
                            const std::vector<int>& accelerations);
   KinematicConstraintFunction(MultibodyEvaluator&& evaluator, int numInputs, ConstraintLevel level,

@@ -30,7 +30,6 @@ MultibodyEvaluator::MultibodyEvaluator(const SimbodyModel& model, std::vector<in
   u_.resize(n_);
   Q_.resize(n_);
   direction_.resize(n_);
-  unit_ = Eigen::VectorXd::Zero(model.numCoordinates());
   hasLoads_ = loads != nullptr;
   constraints_ = std::move(constraints);
   for (const PointOnLine& c : constraints_)
@@ -48,7 +47,7 @@ const Eigen::VectorXd& MultibodyEvaluator::calcConstraintErrors() {
 }
 
 const Eigen::MatrixXd& MultibodyEvaluator::calcConstraintJacobian() {
-  musco::calcConstraintJacobian(constraints_, fd_->kinematics(), fd_->independentCoordinates(), G_);
+  musco::calcConstraintJacobian(constraints_, fd_->kinematics(), fd_->independentCoupling(), G_);
   return G_;
 }
 
@@ -78,9 +77,9 @@ const Eigen::VectorXd& MultibodyEvaluator::calcAppliedForces(const double* z) {
 }
 
 const Eigen::VectorXd& MultibodyEvaluator::calcActuatorDirection(int a) {
-  unit_.setZero();
-  unit_[actuators_[a].coordinate] = actuators_[a].optimalForce;
-  direction_ = fd_->projectToIndependent(unit_);
+  // C_Iᵀ e_c is row c of C_I: no unit vector, no temporary.
+  direction_.noalias() = actuators_[a].optimalForce *
+                         fd_->independentCoupling().row(actuators_[a].coordinate).transpose();
   return direction_;
 }
 

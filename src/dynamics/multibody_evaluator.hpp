@@ -66,7 +66,7 @@ class MultibodyEvaluator {
   std::vector<CoordinateActuation> actuators_;
   int n_;
   std::unique_ptr<ForwardDynamics> fd_;
-  Eigen::VectorXd q_, u_, Q_, unit_, direction_, phi_, bias_;
+  Eigen::VectorXd q_, u_, Q_, direction_, phi_, bias_;
   Eigen::MatrixXd G_;
   std::vector<PointOnLine> constraints_;
   int numConstraintRows_ = 0;

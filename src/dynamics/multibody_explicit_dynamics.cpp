@@ -99,8 +99,8 @@ void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const doub
   // Exact control columns: M_r⁻¹ F_a C_Iᵀ e_c, at the unperturbed state.
   calcAccelerations(ctx.time, z, udot_);
   for (size_t a = 0; a < evaluator_.actuators().size(); ++a) {
-    minus_ = evaluator_.forwardDynamics().solveMass(
-        evaluator_.calcActuatorDirection(static_cast<int>(a)));
+    evaluator_.forwardDynamics().solveMass(evaluator_.calcActuatorDirection(static_cast<int>(a)),
+                                           minus_);
     for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + static_cast<int>(a)] = minus_[r];
   }
 }

@@ -33,9 +33,6 @@ class MultibodyImplicitResidual : public SimbodyFunction {
   void evaluateLinearColumns(double t, const double* z, Eigen::MatrixXd& out) const override;
 
  private:
-  struct Columns {
-    std::vector<int> differenced, linear;
-  };
   static Columns columnsOf(const MultibodyEvaluator& e, const std::vector<int>& accelerations,
                            const std::vector<int>& multipliers);
   // `evaluator` is an rvalue reference so that `columns` can be computed from it before it is

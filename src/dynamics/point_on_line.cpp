@@ -33,15 +33,12 @@ void calcConstraintAccelerationBias(const std::vector<PointOnLine>& constraints,
 }
 
 void calcConstraintJacobian(const std::vector<PointOnLine>& constraints, const BodyKinematics& k,
-                            const std::vector<int>& independent, Eigen::Ref<Eigen::MatrixXd> G) {
-  const Eigen::MatrixXd C = k.coordinateCoupling();
+                            const Eigen::MatrixXd& couplingI, Eigen::Ref<Eigen::MatrixXd> G) {
   int row = 0;
   for (const PointOnLine& c : constraints) {
     const Eigen::Matrix3Xd J = k.stationJacobian(c.body, c.station);
     const int m = static_cast<int>(c.normals.cols());
-    for (size_t j = 0; j < independent.size(); ++j)
-      G.block(row, static_cast<Eigen::Index>(j), m, 1) =
-          c.normals.transpose() * (J * C.col(independent[j]));
+    G.middleRows(row, m).noalias() = c.normals.transpose() * J * couplingI;
     row += m;
   }
 }

@@ -35,8 +35,9 @@ void calcConstraintAccelerationBias(const std::vector<PointOnLine>& constraints,
                                     const BodyKinematics& k, const Eigen::VectorXd& dependentBias,
                                     Eigen::Ref<Eigen::VectorXd> bias);
 
-/// G (rows × n_I) at the kinematics' state; `independent`: ModelSpec indices of I.
+/// G (rows × n_I) at the kinematics' state; `couplingI`: C_I (n_coordinates × n_I) at that state
+/// (ForwardDynamics::independentCoupling).
 void calcConstraintJacobian(const std::vector<PointOnLine>& constraints, const BodyKinematics& k,
-                            const std::vector<int>& independent, Eigen::Ref<Eigen::MatrixXd> G);
+                            const Eigen::MatrixXd& couplingI, Eigen::Ref<Eigen::MatrixXd> G);
 
 }  // namespace musco

@@ -20,6 +20,11 @@ namespace musco {
 
 class SimbodyFunction : public OcpFunction {
  public:
+  /// The differenced and linear columns a derived class computes before constructing the base.
+  struct Columns {
+    std::vector<int> differenced, linear;
+  };
+
   bool dependsOnTime() const override { return dependsOnTime_; }
   void calc(const PointContext& ctx, const double* z, double* values) const override;
   void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;

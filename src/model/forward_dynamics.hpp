@@ -72,6 +72,11 @@ class ForwardDynamics {
   const Eigen::MatrixXd& reducedMass() const { return massReduced_; }
   /// M_r⁻¹ b at the q of the last calcAccelerations (∂u̇_I/∂Q_I applied to b).
   Eigen::VectorXd solveMass(const Eigen::VectorXd& b) const { return ldlt_.solve(b); }
+  /// The same into a preallocated x (size n_I): no allocation, for the OCP callbacks.
+  void solveMass(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    x = b;
+    ldlt_.solveInPlace(x);
+  }
 
  private:
   const SimbodyModel& model_;
