@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "example_options.hpp"
 #include "inverse/inverse_pipeline.hpp"
@@ -86,6 +87,45 @@ TEST(MocoReference, Rajagopal80StudyMatchesMocosObjective) {
       "iterations, %d reserves\n",
       s.result.objective, mocoObjective, relative, s.result.iterations, reserves);
   EXPECT_LT(std::abs(relative), 3e-6);  // issue: 0.1 %; measured −1.1e-6 (Moco prints 6 digits)
+}
+
+}  // namespace
+}  // namespace musco
+
+namespace musco {
+namespace {
+
+// The README's figures for what the automatic objective scaling (nlp/ipopt_solver.hpp) mends:
+// without it (--objective-scaling 1) Ipopt stops on a barrier problem whose objective exceeds
+// the optimum by 0.8 % on the rajagopal18 preset, 2.6 % on the gait cycle and 2e-4 on the
+// rajagopal80 study; with it by 6.3e-5, 5.8e-5 and 3e-6 (optimum: the same problem at 1e-8).
+TEST(MocoReference, ObjectiveScalingBoundsTheRelativeObjectiveError) {
+  struct Case {
+    const char* name;
+    InverseOptions options;
+    double unscaled, scaled;  // measured relative excess
+  };
+  const Case cases[] = {{"rajagopal18 preset", test::rajagopal18Preset(), 8.2e-3, 6.3e-5},
+                        {"gait10dof18musc cycle", test::gait10dof18muscCycle(), 2.6e-2, 5.8e-5},
+                        {"rajagopal80 study", test::rajagopal80Study(), 2.0e-4, 3.0e-6}};
+  for (const Case& c : cases) {
+    auto objective = [&](std::optional<double> scaling, double tolerance) {
+      InverseOptions o = c.options;
+      o.objectiveScaling = scaling;
+      if (tolerance > 0) o.tolerance = o.constraintTolerance = tolerance;
+      const std::unique_ptr<InverseCase> ic = prepareInverse(o);
+      const InverseSolution s = solveInverse(*ic);
+      EXPECT_TRUE(s.result.success) << c.name;
+      return s.result.objective;
+    };
+    const double optimum = objective(std::nullopt, 1e-8);
+    const double unscaled = (objective(1.0, 0) - optimum) / optimum;
+    const double scaled = (objective(std::nullopt, 0) - optimum) / optimum;
+    std::printf("%-22s relative excess over the 1e-8 optimum: unscaled %.2e, scaled %.2e\n", c.name,
+                unscaled, scaled);
+    EXPECT_NEAR(unscaled, c.unscaled, 0.1 * c.unscaled) << c.name;
+    EXPECT_NEAR(scaled, c.scaled, 0.2 * c.scaled) << c.name;
+  }
 }
 
 }  // namespace
