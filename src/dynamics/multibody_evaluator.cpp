@@ -15,6 +15,7 @@ MultibodyEvaluator::MultibodyEvaluator(const SimbodyModel& model, std::vector<in
     : model_(model),
       columns_(std::move(columns)),
       actuators_(std::move(actuators)),
+      numInputs_(numInputs),
       n_(static_cast<int>(independent.size())) {
   if (static_cast<int>(columns_.q.size()) != n_ || static_cast<int>(columns_.u.size()) != n_)
     throw Error(
@@ -25,6 +26,7 @@ MultibodyEvaluator::MultibodyEvaluator(const SimbodyModel& model, std::vector<in
     if (a.column < 0 || a.column >= numInputs || a.coordinate < 0 ||
         a.coordinate >= model.numCoordinates())
       throw Error("multibody dynamics: an actuator's column or coordinate is out of range");
+  for (const CoordinateActuation& a : actuators_) forceColumns_.push_back(a.column);
   fd_ = std::make_unique<ForwardDynamics>(model, loads, std::move(independent), lockedValues);
   q_.resize(n_);
   u_.resize(n_);
@@ -61,19 +63,36 @@ const std::string& MultibodyEvaluator::coordinateName(int j) const {
   return model_.spec().coordinates[fd_->independentCoordinates()[j]].name;
 }
 
+void MultibodyEvaluator::setMuscles(const MuscleGeometry& geometry,
+                                    std::vector<MuscleActuation> muscles) {
+  muscles_ = std::make_unique<MuscleForces>(geometry, std::move(muscles), numInputs_);
+  forceColumns_.resize(actuators_.size());
+  for (int m = 0; m < muscles_->numMuscles(); ++m)
+    forceColumns_.push_back(muscles_->linearColumn(m));
+}
+
 void MultibodyEvaluator::setState(double t, const double* z) {
   for (int i = 0; i < n_; ++i) {
     q_[i] = z[columns_.q[i]];
     u_[i] = z[columns_.u[i]];
   }
   fd_->setState(t, q_, u_);
+  if (muscles_) muscles_->setState(fd_->kinematics());
 }
 
 const Eigen::VectorXd& MultibodyEvaluator::calcAppliedForces(const double* z) {
   Q_.setZero();
   for (size_t a = 0; a < actuators_.size(); ++a)
     Q_ += z[actuators_[a].column] * calcActuatorDirection(static_cast<int>(a));
+  if (muscles_) muscles_->addGeneralizedForces(fd_->independentCoordinates(), z, Q_);
   return Q_;
+}
+
+const Eigen::VectorXd& MultibodyEvaluator::calcForceDirection(int k) {
+  const int na = static_cast<int>(actuators_.size());
+  if (k < na) return calcActuatorDirection(k);
+  muscles_->calcDirection(k - na, fd_->independentCoordinates(), direction_);
+  return direction_;
 }
 
 const Eigen::VectorXd& MultibodyEvaluator::calcActuatorDirection(int a) {

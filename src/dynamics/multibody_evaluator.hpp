@@ -3,13 +3,17 @@
 // functions (explicit dynamics, implicit residual): where q_I, u_I and the CoordinateActuator
 // controls sit in z, and the applied generalized forces they produce,
 //   Q(q, x) = Σ_a x_a F_a C_I(q)ᵀ e_{c(a)}                          (n_I)
-// with F_a the optimal force, C_I the coupling matrix (model/forward_dynamics.hpp), and the
-// model's holonomic constraints φ, G, Ġu (dynamics/point_on_line.hpp). Not thread safe: each
-// owner serialises its calls.
+// with F_a the optimal force, C_I the coupling matrix (model/forward_dynamics.hpp), plus, when
+// set, the DeGrooteFregly2016 muscles' Σ_m r_{I,m} F_T,m (dynamics/muscle_forces.hpp), and the
+// model's holonomic constraints φ, G, Ġu (dynamics/point_on_line.hpp). Q is affine in the
+// "force columns": the actuator controls x_a, then each muscle's linear variable (F̃T compliant,
+// a rigid), with exact directions ∂Q/∂z_c (calcForceDirection). Not thread safe: each owner
+// serialises its calls.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
 
+#include "dynamics/muscle_forces.hpp"
 #include "dynamics/point_on_line.hpp"
 #include "model/forward_dynamics.hpp"
 
@@ -47,7 +51,16 @@ class MultibodyEvaluator {
   const std::string& coordinateName(int j) const;
   ForwardDynamics& forwardDynamics() { return *fd_; }
 
-  /// Sets q_I, u_I from z.
+  /// Adds muscles to the applied forces (the geometry must outlive this). Throws Error as
+  /// MuscleForces does.
+  void setMuscles(const MuscleGeometry& geometry, std::vector<MuscleActuation> muscles);
+  const MuscleForces* muscles() const { return muscles_.get(); }
+  /// The columns Q is affine in: actuator controls, then the muscles' linear variables.
+  const std::vector<int>& forceColumns() const { return forceColumns_; }
+  /// ∂Q/∂z[forceColumns()[k]] at the state last set.
+  const Eigen::VectorXd& calcForceDirection(int k);
+
+  /// Sets q_I, u_I from z (and evaluates the muscle paths there).
   void setState(double t, const double* z);
   /// Q(q, x) at the state last set.
   const Eigen::VectorXd& calcAppliedForces(const double* z);
@@ -64,6 +77,9 @@ class MultibodyEvaluator {
   const SimbodyModel& model_;
   MultibodyColumns columns_;
   std::vector<CoordinateActuation> actuators_;
+  std::unique_ptr<MuscleForces> muscles_;
+  std::vector<int> forceColumns_;
+  int numInputs_;
   int n_;
   std::unique_ptr<ForwardDynamics> fd_;
   Eigen::VectorXd q_, u_, Q_, direction_, phi_, bias_;

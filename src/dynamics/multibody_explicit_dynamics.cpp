@@ -14,11 +14,16 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
                                                      int numInputs, MultibodyColumns columns,
                                                      std::vector<CoordinateActuation> actuators,
                                                      const AppliedLoads* loads)
-    : OcpFunction("multibody dynamics", numInputs, 2 * static_cast<int>(independent.size())),
-      dependsOnTime_(loads != nullptr),
-      n_(static_cast<int>(independent.size())),
-      evaluator_(model, std::move(independent), lockedValues, numInputs, std::move(columns),
-                 std::move(actuators), loads) {
+    : MultibodyExplicitDynamics(
+          MultibodyEvaluator(model, std::move(independent), lockedValues, numInputs,
+                             std::move(columns), std::move(actuators), loads),
+          numInputs) {}
+
+MultibodyExplicitDynamics::MultibodyExplicitDynamics(MultibodyEvaluator evaluator, int numInputs)
+    : OcpFunction("multibody dynamics", numInputs, 2 * evaluator.numIndependent()),
+      dependsOnTime_(evaluator.dependsOnTime()),
+      n_(evaluator.numIndependent()),
+      evaluator_(std::move(evaluator)) {
   const MultibodyColumns& c = evaluator_.columns();
   qdotRow_ = c.qdotRows;
   udotRow_ = c.udotRows;
@@ -35,8 +40,8 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
       throw Error("multibody dynamics: qdotRows and udotRows must hold every row 0..2n−1 once");
   differenced_ = c.q;
   differenced_.insert(differenced_.end(), c.u.begin(), c.u.end());
-  std::vector<int> dense = differenced_, controls;
-  for (const CoordinateActuation& a : evaluator_.actuators()) controls.push_back(a.column);
+  std::vector<int> dense = differenced_;
+  const std::vector<int>& controls = evaluator_.forceColumns();
   dense.insert(dense.end(), controls.begin(), controls.end());
 
   SparsityPattern jacobian;
@@ -48,7 +53,7 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
   };
   SparsityPattern hessian;
   for (const SparsityEntry& e : denseLowerTriangle(dense)) {
-    if (isControl(e.row) && isControl(e.col)) continue;  // u̇ is affine in the controls
+    if (isControl(e.row) && isControl(e.col)) continue;  // u̇ is affine in the force columns
     hessian.push_back(e);
     hessianPairs_.push_back({e.row, e.col});
   }
@@ -86,7 +91,8 @@ void MultibodyExplicitDynamics::calc(const PointContext& ctx, const double* z,
 void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const double* z,
                                              double* jacobian) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  const int nd = 2 * n_ + static_cast<int>(evaluator_.actuators().size());  // per u̇ row
+  const int nf = static_cast<int>(evaluator_.forceColumns().size());
+  const int nd = 2 * n_ + nf;  // per u̇ row
   for (int i = 0; i < n_; ++i) jacobian[i] = 1.0;
   double* rows = jacobian + n_;  // u̇ row r, dense column d at rows[r·nd + d]
   std::copy(z, z + numInputs(), z_.begin());
@@ -96,12 +102,11 @@ void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const doub
       block_);
   for (int r = 0; r < n_; ++r)
     for (int d = 0; d < 2 * n_; ++d) rows[r * nd + d] = block_(r, d);
-  // Exact control columns: M_r⁻¹ F_a C_Iᵀ e_c, at the unperturbed state.
+  // Exact force columns: M_r⁻¹ ∂Q/∂z_c, at the unperturbed state.
   calcAccelerations(ctx.time, z, udot_);
-  for (size_t a = 0; a < evaluator_.actuators().size(); ++a) {
-    evaluator_.forwardDynamics().solveMass(evaluator_.calcActuatorDirection(static_cast<int>(a)),
-                                           minus_);
-    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + static_cast<int>(a)] = minus_[r];
+  for (int k = 0; k < nf; ++k) {
+    evaluator_.forwardDynamics().solveMass(evaluator_.calcForceDirection(k), minus_);
+    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + k] = minus_[r];
   }
 }
 

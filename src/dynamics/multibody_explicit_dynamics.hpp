@@ -10,7 +10,8 @@
 // dynamics at u̇_I = 0 (gravity, velocity products, external loads if given). Inputs: the n_z
 // point variables.
 // Derivatives (problem.md §2: Simbody terms by finite differences with known structure):
-//   ∂q̇/∂u = I;  ∂u̇/∂x_a = M_r⁻¹ F_a C_Iᵀ e_c  (exact: u̇ is affine in the controls);
+//   ∂q̇/∂u = I;  ∂u̇/∂x_a = M_r⁻¹ F_a C_Iᵀ e_c, and for a muscle's linear variable (F̃T or a)
+//   ∂u̇/∂z_m = M_r⁻¹ r_{I,m} ∂F_T,m/∂z_m  (exact: u̇ is affine in these force columns);
 //   ∂u̇/∂q, ∂u̇/∂u by central differences through Simbody (dynamics/finite_differences.hpp);
 //   the Hessian (dense over q, u, x; x–x blocks are exactly 0) by second-order central
 //   differences of u̇, for the exact-Hessian option. Evaluation is serialised by a mutex.
@@ -29,6 +30,8 @@ class MultibodyExplicitDynamics : public OcpFunction {
                             const Eigen::VectorXd& lockedValues, int numInputs,
                             MultibodyColumns columns, std::vector<CoordinateActuation> actuators,
                             const AppliedLoads* loads = nullptr);
+  /// From a prepared evaluator (muscles, constraints set).
+  MultibodyExplicitDynamics(MultibodyEvaluator evaluator, int numInputs);
 
   bool dependsOnTime() const override { return dependsOnTime_; }
   std::string getOutputName(int i) const override;

@@ -15,19 +15,13 @@ std::vector<int> concatenate(std::vector<int> a, const std::vector<int>& b) {
   return a;
 }
 
-std::vector<int> controlColumns(const MultibodyEvaluator& e) {
-  std::vector<int> c;
-  for (const CoordinateActuation& a : e.actuators()) c.push_back(a.column);
-  return c;
-}
-
 }  // namespace
 
 MultibodyImplicitResidual::Columns MultibodyImplicitResidual::columnsOf(
     const MultibodyEvaluator& e, const std::vector<int>& accelerations,
     const std::vector<int>& multipliers) {
   return {concatenate(e.columns().q, e.columns().u),
-          concatenate(concatenate(accelerations, multipliers), controlColumns(e))};
+          concatenate(concatenate(accelerations, multipliers), e.forceColumns())};
 }
 
 MultibodyImplicitResidual::MultibodyImplicitResidual(MultibodyEvaluator evaluator, int numInputs,
@@ -59,9 +53,14 @@ MultibodyImplicitResidual::MultibodyImplicitResidual(MultibodyEvaluator&& evalua
   auto in = [](const std::vector<int>& set, int c) {
     return std::find(set.begin(), set.end(), c) != set.end();
   };
-  // M_r, G and C_I depend on q only: u–linear pairs vanish.
-  declareSparsity(
-      [&](int a, int b) { return (in(u, a) && in(linear, b)) || (in(u, b) && in(linear, a)); });
+  // M_r, G, C_I and the moment arms depend on q only: u–linear pairs vanish, except a rigid
+  // tendon's activation column, whose gain s_m(lMT, vMT) depends on u through vMT.
+  std::vector<int> speedDependent;
+  if (const MuscleForces* m = this->evaluator().muscles())
+    for (int k = 0; k < m->numMuscles(); ++k)
+      if (m->muscles()[k].normTendonForce < 0) speedDependent.push_back(m->linearColumn(k));
+  auto qOnly = [&](int c) { return in(linear, c) && !in(speedDependent, c); };
+  declareSparsity([&](int a, int b) { return (in(u, a) && qOnly(b)) || (in(u, b) && qOnly(a)); });
   upsilon_.resize(n_);
   base_.resize(n_);
   column_.resize(n_);
@@ -107,8 +106,8 @@ void MultibodyImplicitResidual::evaluateLinearColumns(double t, const double* z,
     const Eigen::MatrixXd& G = e.calcConstraintJacobian();
     for (size_t k = 0; k < multipliers_.size(); ++k) out.col(col++) = G.row(k).transpose();
   }
-  for (size_t a = 0; a < e.actuators().size(); ++a)
-    out.col(col++) = -e.calcActuatorDirection(static_cast<int>(a));
+  for (size_t k = 0; k < e.forceColumns().size(); ++k)
+    out.col(col++) = -e.calcForceDirection(static_cast<int>(k));
 }
 
 }  // namespace musco

@@ -6,9 +6,11 @@
 //                    = M_r(q) υ + C_Iᵀ τ_ID(q, u, ċ) + G(q)ᵀ λ − Q(q, x)     (n rows, N·m or N)
 // enforced = 0 at every grid point (midpoints included), with the dynamics rows q̇ = u, u̇ = υ
 // linear (ocp/linear_function). Inputs: the n_z point variables.
-// Derivatives (dynamics/simbody_function.hpp): r is affine in (υ, λ, x): ∂r/∂υ = M_r (columns by
-// differencing the affine inverse dynamics, exact), ∂r/∂λ = Gᵀ, ∂r/∂x_a = −F_a C_Iᵀ e_c; ∂r/∂q
-// and ∂r/∂u by central differences through Simbody; u–(υ, λ, x) second derivatives vanish.
+// Derivatives (dynamics/simbody_function.hpp): r is affine in (υ, λ, x, muscles' F̃T or a):
+// ∂r/∂υ = M_r (columns by differencing the affine inverse dynamics, exact), ∂r/∂λ = Gᵀ,
+// ∂r/∂x_a = −F_a C_Iᵀ e_c, ∂r/∂z_m = −r_{I,m} ∂F_T,m/∂z_m (dynamics/muscle_forces.hpp); ∂r/∂q
+// and ∂r/∂u by central differences through Simbody; u–(υ, λ, x, F̃T) second derivatives vanish
+// (a rigid tendon's activation column keeps its u pairs: its gain depends on vMT).
 #include "dynamics/simbody_function.hpp"
 
 namespace musco {

@@ -10,7 +10,7 @@
 // an actuator only if its gain is (the union over the grid, so the pattern is fixed).
 #include <vector>
 
-#include "inverse/muscle_layout.hpp"
+#include "dynamics/muscle_layout.hpp"
 #include "inverse/muscle_redundancy_data.hpp"
 #include "muscle/degroote_fregly_muscle.hpp"
 #include "ocp/ocp_function.hpp"

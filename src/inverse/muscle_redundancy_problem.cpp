@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "inverse/force_balance_function.hpp"
-#include "inverse/muscle_dynamics_function.hpp"
+#include "dynamics/muscle_dynamics_function.hpp"
 #include "inverse/tendon_equilibrium_function.hpp"
 #include "ocp/linear_function.hpp"
 #include "ocp/sum_of_squares.hpp"

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "inverse/muscle_layout.hpp"
+#include "dynamics/muscle_layout.hpp"
 #include "inverse/muscle_redundancy_data.hpp"
 #include "muscle/degroote_fregly_muscle.hpp"
 #include "ocp/ocp_problem.hpp"

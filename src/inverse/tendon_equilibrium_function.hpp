@@ -10,7 +10,7 @@
 // (muscle/degroote_fregly_muscle.hpp, forward-mode duals).
 #include <vector>
 
-#include "inverse/muscle_layout.hpp"
+#include "dynamics/muscle_layout.hpp"
 #include "inverse/muscle_redundancy_data.hpp"
 #include "muscle/degroote_fregly_muscle.hpp"
 #include "ocp/ocp_function.hpp"

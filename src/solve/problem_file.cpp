@@ -34,7 +34,12 @@ struct Reader {
     if (p.reserveBound && !(*p.reserveBound > 0))
       t.fail("reserve-bound", "expected a positive bound on the reserve controls");
     p.removeMuscles = t.getBoolean("remove-muscles").value_or(false);
-    t.checkNoUnknownKeys("file, weld, actuators, reserves, reserve-bound, remove-muscles");
+    p.tendon = t.getString("tendon").value_or("model");
+    if (p.tendon != "model" && p.tendon != "rigid" && p.tendon != "compliant")
+      t.fail("tendon", "expected 'model', 'rigid' or 'compliant', got '" + p.tendon + "'");
+    p.ignorePassive = t.getBoolean("ignore-passive").value_or(false);
+    t.checkNoUnknownKeys(
+        "file, weld, actuators, reserves, reserve-bound, remove-muscles, tendon, ignore-passive");
   }
 
   void readDynamics(TomlTable t, ProblemFile& p) const {

@@ -53,6 +53,10 @@ struct ProblemFile {
   std::string actuators;
   std::optional<double> reserves, reserveBound;
   bool removeMuscles = false;
+  /// Muscles (as DeGrooteFregly2016): "model" (each muscle's ignore_tendon_compliance),
+  /// "rigid" or "compliant" (implicit tendon dynamics); passive fiber force off if set.
+  std::string tendon = "model";
+  bool ignorePassive = false;
   // [dynamics]
   std::string dynamicsMode = "explicit";
   // [transcription]

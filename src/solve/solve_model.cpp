@@ -6,8 +6,10 @@
 #include "common/log.hpp"
 #include "io/model_edits.hpp"
 #include "io/osim_reader.hpp"
+#include "model/geometry_batch.hpp"
 #include "model/joint_welds.hpp"
 #include "model/simbody_model.hpp"
+#include "muscle/muscle_conversion.hpp"
 
 namespace musco {
 
@@ -22,11 +24,6 @@ std::string coordinatePath(const ModelSpec& spec, int c) {
 namespace {
 
 void checkSupported(const ModelSpec& spec, const std::string& file) {
-  for (const MuscleSpec& m : spec.muscles)
-    if (m.appliesForce)
-      throw InputError(file, "muscle '" + m.name + "'",
-                       "musco solve's dynamics do not model muscles yet: set "
-                       "model.remove-muscles = true to solve without them");
   for (const ActuatorSpec& a : spec.actuators)
     if (a.appliesForce && a.type != ActuatorSpec::Type::Coordinate)
       throw InputError(file, "actuator '" + a.name + "'",
@@ -35,6 +32,45 @@ void checkSupported(const ModelSpec& spec, const std::string& file) {
     if (f.appliesForce)
       throw InputError(file, "CoordinateLimitForce '" + f.name + "'",
                        "not applied by musco solve's dynamics yet: remove it from the model");
+}
+
+/// The enabled muscles as DeGrooteFregly2016 (tendon as model.tendon says), their geometry and
+/// variable names.
+void addMuscles(const ProblemFile& p, SolveModel& m) {
+  DeGrooteFregly2016Overrides overrides;
+  if (p.tendon != "model") overrides.ignoreTendonCompliance = p.tendon == "rigid";
+  overrides.tendonDynamicsMode = TendonDynamicsMode::Implicit;
+  if (p.ignorePassive) overrides.ignorePassiveFiberForce = true;
+  for (size_t i = 0; i < m.spec.muscles.size(); ++i) {
+    const MuscleSpec& spec = m.spec.muscles[i];
+    if (!spec.appliesForce) continue;
+    m.muscleIndices.push_back(static_cast<int>(i));
+    try {
+      m.muscles.emplace_back(convertToDeGrooteFregly2016(spec, overrides));
+    } catch (const InputError& e) {  // the muscle model names the muscle; add the model file
+      if (!e.file().empty()) throw;
+      throw InputError(p.model, 0, e.what());
+    }
+  }
+  if (m.muscles.empty()) return;
+  m.geometry = std::make_unique<MuscleGeometry>(m.spec);
+  int compliant = 0;
+  for (const DeGrooteFregly2016Muscle& muscle : m.muscles)
+    if (!muscle.ignoresActivationDynamics())
+      m.stateNames.push_back("/forceset/" + muscle.getName() + "/activation");
+  for (const DeGrooteFregly2016Muscle& muscle : m.muscles)
+    if (!muscle.isTendonRigid()) {
+      m.stateNames.push_back("/forceset/" + muscle.getName() + "/normalized_tendon_force");
+      m.algebraicNames.push_back("/forceset/" + muscle.getName() +
+                                 "/implicitderiv_normalized_tendon_force");
+      ++compliant;
+    }
+  for (const DeGrooteFregly2016Muscle& muscle : m.muscles)
+    m.controlNames.push_back("/forceset/" + muscle.getName());
+  m.notes.push_back(fmt::format(
+      "{} muscles as DeGrooteFregly2016 ({} compliant tendons in implicit mode, {} rigid){}",
+      m.muscles.size(), compliant, m.muscles.size() - compliant,
+      p.ignorePassive ? ", passive fiber force ignored" : ""));
 }
 
 }  // namespace
@@ -84,6 +120,7 @@ std::unique_ptr<SolveModel> loadSolveModel(const ProblemFile& p) {
     m->actuators.push_back(static_cast<int>(a));
     m->controlNames.push_back("/forceset/" + spec.actuators[a].name);
   }
+  addMuscles(p, *m);
   m->model = std::make_unique<SimbodyModel>(spec);
   return m;
 }

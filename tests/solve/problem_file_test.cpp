@@ -44,7 +44,7 @@ TEST(SolveProblemFile, UnknownKeyIsNamedWithItsLine) {
 TEST(SolveProblemFile, UnknownCoordinatePathIsNamed) {
   expectRefused(replaced(swingUpProblem(), "/jointset/pin/theta/speed", "/jointset/pin/phi/speed"),
                 {"bad.toml:", "key 'bounds.\"/jointset/pin/phi/speed\"'",
-                 "names no state or control of the model", "/jointset/pin/theta/value"});
+                 "names no variable of the problem", "/jointset/pin/theta/value"});
 }
 
 TEST(SolveProblemFile, BadBoundsAreRefused) {
@@ -111,11 +111,12 @@ TEST(SolveProblemFile, APrescribedCoordinateIsRefused) {
   expectRefused(text, {"prescribed.osim", "coordinate 'theta'", "prescribed coordinates"});
 }
 
-TEST(SolveProblemFile, MusclesAreRefusedUnlessRemoved) {
-  const std::string model = test::sourcePath("models/gait10dof18musc/gait10dof18musc.osim");
+TEST(SolveProblemFile, AnUnknownTendonChoiceIsRefused) {
+  const std::string model = test::sourcePath("models/hanging_mass/hanging_mass.osim");
   const std::string text = "[model]\nfile = \"" + model +
-                           "\"\n[time]\nfinal = 1\n[goals.effort]\ntype = \"control-effort\"\n";
-  expectRefused(text, {"gait10dof18musc.osim", "muscle '", "model.remove-muscles = true"});
+                           "\"\ntendon = \"elastic\"\n[time]\nfinal = 1\n[goals.effort]\n"
+                           "type = \"control-effort\"\n";
+  expectRefused(text, {"tendon", "'model', 'rigid' or 'compliant'", "elastic"});
 }
 
 }  // namespace

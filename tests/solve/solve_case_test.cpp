@@ -61,5 +61,39 @@ TEST(SolveCase, FileBoundsReplaceTheDefaultsAndShapeTheGuess) {
   EXPECT_EQ(c->ocp->getCosts()[0].weight, 3.0);
 }
 
+TEST(SolveCase, MusclesAreStatesAndControlsWithMocosNamesAndBounds) {
+  TempDir dir;
+  // gait10dof18musc: 18 Thelen muscles with compliant tendons, as DeGrooteFregly2016 muscles
+  // (tendon = "model"): activation and normalized tendon force states, an excitation control
+  // and the implicit tendon-force derivative per muscle; `tendon = "rigid"` drops the last two.
+  const std::string model = test::sourcePath("models/gait10dof18musc/gait10dof18musc.osim");
+  for (const char* tendon : {"model", "rigid"}) {
+    const auto c = prepare(dir, "[model]\nfile = \"" + model + "\"\ntendon = \"" + tendon +
+                                    "\"\n[time]\nfinal = 0.1\n[goals.e]\ntype = "
+                                    "\"control-effort\"\n");
+    const bool compliant = std::string(tendon) == "model";
+    const auto& states = c->ocp->getVariables(VariableKind::State);
+    const auto& controls = c->ocp->getVariables(VariableKind::Control);
+    const auto& algebraic = c->ocp->getVariables(VariableKind::Algebraic);
+    const size_t n = c->model->coordinates.size();
+    ASSERT_EQ(c->model->muscles.size(), 18u);
+    ASSERT_EQ(states.size(), 2 * n + 18 * (compliant ? 2 : 1));
+    EXPECT_EQ(states[2 * n].name, "/forceset/" + c->model->muscles[0].getName() + "/activation");
+    EXPECT_EQ(states[2 * n].bounds.lower, c->model->muscles[0].getMinControl());
+    if (compliant) {
+      EXPECT_EQ(states[2 * n + 18].name,
+                "/forceset/" + c->model->muscles[0].getName() + "/normalized_tendon_force");
+      EXPECT_EQ(states[2 * n + 18].bounds.upper, 5.0);
+    }
+    EXPECT_EQ(controls.back().name, "/forceset/" + c->model->muscles[17].getName());
+    ASSERT_EQ(algebraic.size(), compliant ? 18u : 0u);
+    if (compliant) EXPECT_EQ(algebraic[0].bounds.lower, -1000.0);
+    // Dynamics: q̇, u̇ and the muscles' rows; the equilibrium constraint per compliant tendon.
+    EXPECT_EQ(c->ocp->getDynamics()->numOutputs(), static_cast<int>(states.size()));
+    ASSERT_EQ(c->ocp->getPathConstraints().size(), compliant ? 1u : 0u);
+    if (compliant) EXPECT_EQ(c->ocp->getPathConstraints()[0].function->numOutputs(), 18);
+  }
+}
+
 }  // namespace
 }  // namespace musco

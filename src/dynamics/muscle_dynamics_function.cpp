@@ -1,4 +1,4 @@
-#include "inverse/muscle_dynamics_function.hpp"
+#include "dynamics/muscle_dynamics_function.hpp"
 
 namespace musco {
 

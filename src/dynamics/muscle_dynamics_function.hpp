@@ -6,7 +6,7 @@
 // Hessian: the 2×2 block of each ȧ_m in (e_m, a_m); nothing for the linear rows.
 #include <vector>
 
-#include "inverse/muscle_layout.hpp"
+#include "dynamics/muscle_layout.hpp"
 #include "muscle/degroote_fregly_muscle.hpp"
 #include "ocp/ocp_function.hpp"
 
@@ -17,6 +17,7 @@ class MuscleDynamicsFunction : public OcpFunction {
   MuscleDynamicsFunction(const std::vector<DeGrooteFregly2016Muscle>& muscles,
                          const MuscleLayout& layout);
 
+  bool dependsOnTime() const override { return false; }
   void calc(const PointContext& ctx, const double* z, double* values) const override;
   void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;
   void calcHessian(const PointContext& ctx, const double* z, const double* weights,

@@ -1,0 +1,54 @@
+#pragma once
+// The implicit tendon-compliance path constraint of the full-dynamics path (issue 12 item 1):
+// one row per compliant-tendon muscle m of the evaluator, in newtons,
+//   c_m(q, u, a_m, F̃T_m, ζ_m) = Fmax,m R_m(lMT_m(q), vMT_m(q, u), a_m, F̃T_m, ζ_m)
+// with R the DeGrooteFregly2016 equilibrium residual (muscle/degroote_fregly_muscle.hpp;
+// newtons for the reason inverse/tendon_equilibrium_function.hpp gives) and lMT, vMT from the
+// muscle's path at the state (dynamics/muscle_forces.hpp), ζ_m = dF̃T_m/dt an algebraic
+// variable. The prescribed-kinematics version is the same R with lMT, vMT constants.
+// Derivatives: ∂c/∂(a, F̃T, ζ) exact (Fmax times R's gradient, forward-mode duals); ∂c/∂q and
+// ∂c/∂u by central differences through Simbody and the path (dynamics/finite_differences.hpp).
+// Hessian (the exact-Hessian option): the 3×3 (a, F̃T, ζ) block of each row exact; every pair
+// with q or u by second differences of wᵀc; pairs of two muscles' variables vanish.
+// Evaluation is serialised by a mutex (one Simbody workspace).
+#include <mutex>
+
+#include "dynamics/multibody_evaluator.hpp"
+#include "ocp/ocp_function.hpp"
+
+namespace musco {
+
+class MuscleEquilibriumFunction : public OcpFunction {
+ public:
+  /// `evaluator` with muscles set; `tendonForceDerivatives`: the column of ζ_m per compliant
+  /// muscle, in the order of the evaluator's muscles. Throws Error on a count mismatch.
+  MuscleEquilibriumFunction(MultibodyEvaluator evaluator, int numInputs,
+                            std::vector<int> tendonForceDerivatives);
+
+  bool dependsOnTime() const override { return false; }
+  std::string getOutputName(int i) const override;
+  void calc(const PointContext& ctx, const double* z, double* values) const override;
+  void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;
+  void calcHessian(const PointContext& ctx, const double* z, const double* weights,
+                   double* hessian) const override;
+
+ private:
+  struct Row {
+    int muscle;   ///< in the evaluator's muscles
+    int cols[3];  ///< a, F̃T, ζ
+  };
+  void evaluate(const double* z, Eigen::VectorXd& c) const;
+
+  std::vector<Row> rows_;
+  std::vector<int> differenced_;  ///< q then u
+  /// Hessian entries: differenced pairs (in order), then per row its exact 3×3 lower block.
+  std::vector<std::pair<int, int>> differencedPairs_;
+  std::vector<std::array<int, 6>> exactEntries_;  ///< per row: entry of (i, j), i ≥ j, or −1
+  mutable std::mutex mutex_;
+  mutable MultibodyEvaluator evaluator_;
+  mutable Eigen::VectorXd c_, plus_, minus_;
+  mutable Eigen::MatrixXd block_;
+  mutable std::vector<double> z_;
+};
+
+}  // namespace musco
