@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/musculoskeletal_problem.hpp"
 #include "nlp/solve_result.hpp"
 #include "ocp/ocp_problem.hpp"
 #include "solve/problem_file.hpp"
@@ -27,6 +28,7 @@ namespace musco {
 struct SolveCase {
   ProblemFile problem;
   std::unique_ptr<SolveModel> model;
+  std::unique_ptr<MusculoskeletalProblem> dynamics;  ///< the model's variables and dynamics
   std::unique_ptr<OcpProblem> ocp;
   std::unique_ptr<Transcription> transcription;
   Eigen::MatrixXd guess;               ///< G × n_z at the transcription's grid times
