@@ -53,7 +53,7 @@ add_link_options("$<${musco_is_executable}:LINKER:--push-state,--no-as-needed>"
                  "$<${musco_is_executable}:LINKER:--pop-state>")
 
 # Every library folder is one CMake target (musco_<folder>); lower layers never link higher ones.
-set(MUSCO_LAYERS common io signal model muscle ocp dynamics transcription nlp solve inverse verify)
+set(MUSCO_LAYERS common io signal model muscle ocp dynamics transcription nlp solve inverse track verify)
 foreach(layer ${MUSCO_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()

@@ -71,13 +71,13 @@ void MultibodyEvaluator::setMuscles(const MuscleGeometry& geometry,
     forceColumns_.push_back(muscles_->linearColumn(m));
 }
 
-void MultibodyEvaluator::setState(double t, const double* z) {
+void MultibodyEvaluator::setState(double t, const double* z, bool withMomentArms) {
   for (int i = 0; i < n_; ++i) {
     q_[i] = z[columns_.q[i]];
     u_[i] = z[columns_.u[i]];
   }
   fd_->setState(t, q_, u_);
-  if (muscles_) muscles_->setState(fd_->kinematics());
+  if (muscles_) muscles_->setState(fd_->kinematics(), fd_->fullQ(), withMomentArms);
 }
 
 const Eigen::VectorXd& MultibodyEvaluator::calcAppliedForces(const double* z) {

@@ -60,8 +60,9 @@ class MultibodyEvaluator {
   /// ∂Q/∂z[forceColumns()[k]] at the state last set.
   const Eigen::VectorXd& calcForceDirection(int k);
 
-  /// Sets q_I, u_I from z (and evaluates the muscle paths there).
-  void setState(double t, const double* z);
+  /// Sets q_I, u_I from z (and evaluates the muscle paths there; their moment arms only if
+  /// `withMomentArms`: see MuscleForces::setState).
+  void setState(double t, const double* z, bool withMomentArms = true);
   /// Q(q, x) at the state last set.
   const Eigen::VectorXd& calcAppliedForces(const double* z);
   /// F_a C_Iᵀ e_{c(a)} at the state last set (∂Q/∂x_a).

@@ -92,7 +92,7 @@ std::string MuscleEquilibriumFunction::getOutputName(int i) const {
 }
 
 void MuscleEquilibriumFunction::evaluate(const double* z, Eigen::VectorXd& c) const {
-  evaluator_.setState(0.0, z);
+  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
   const MuscleForces& muscles = *evaluator_.muscles();
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
@@ -117,7 +117,7 @@ void MuscleEquilibriumFunction::calcJacobian(const PointContext&, const double* 
   internal::centralDifferences(
       z, z_, differenced_, plus_, minus_,
       [&](const double* zz, Eigen::VectorXd& out) { evaluate(zz, out); }, block_);
-  evaluator_.setState(0.0, z);
+  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
   const MuscleForces& muscles = *evaluator_.muscles();
   const size_t nd = differenced_.size();
   double residual;
@@ -148,7 +148,7 @@ void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z
         return w.dot(plus_);
       },
       hessian);
-  evaluator_.setState(0.0, z);
+  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
   const MuscleForces& muscles = *evaluator_.muscles();
   double residual;
   Eigen::Vector3d gradient;

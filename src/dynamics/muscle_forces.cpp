@@ -32,8 +32,12 @@ int MuscleForces::linearColumn(int m) const {
   return a.normTendonForce >= 0 ? a.normTendonForce : a.activation;
 }
 
-void MuscleForces::setState(const BodyKinematics& kin) {
-  geometry_.calcFrame(kin, workspace_, lengths_, speeds_, &arms_);
+void MuscleForces::setState(const BodyKinematics& kin, const Eigen::VectorXd& q,
+                            bool withMomentArms) {
+  const bool current = armsQ_.size() == q.size() && armsQ_ == q;
+  const bool arms = withMomentArms && !current;
+  geometry_.calcFrame(kin, workspace_, lengths_, speeds_, arms ? &arms_ : nullptr);
+  if (arms) armsQ_ = q;
 }
 
 double MuscleForces::calcTendonForce(int m, const double* z) const {

@@ -43,8 +43,12 @@ class MuscleForces {
   /// The column muscle m's force is affine in (F̃T compliant, a rigid).
   int linearColumn(int m) const;
 
-  /// Evaluates the paths at the state of `kin` (call once per state, before the others).
-  void setState(const BodyKinematics& kin);
+  /// Evaluates the paths at the state of `kin` with full coordinates `q` (call once per state,
+  /// before the others). The moment arms depend on q only: they are recomputed only when q
+  /// differs from the last evaluation's, and not at all without `withMomentArms` (a caller that
+  /// needs lengths and speeds only; addGeneralizedForces and calcDirection then must not be
+  /// called until a state with moment arms is set).
+  void setState(const BodyKinematics& kin, const Eigen::VectorXd& q, bool withMomentArms = true);
   double length(int m) const { return lengths_[muscles_[m].geometry]; }
   double speed(int m) const { return speeds_[muscles_[m].geometry]; }
   /// F_T,m at z (N), at the state last set.
@@ -60,7 +64,8 @@ class MuscleForces {
   std::vector<MuscleActuation> muscles_;
   MuscleGeometry::Workspace workspace_;
   Eigen::VectorXd lengths_, speeds_;
-  Eigen::MatrixXd arms_;  ///< numCoordinates × geometry muscles
+  Eigen::MatrixXd arms_;   ///< numCoordinates × geometry muscles
+  Eigen::VectorXd armsQ_;  ///< the q of arms_ (empty: none)
 };
 
 }  // namespace musco

@@ -20,7 +20,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PROBLEMS = {"pendulum-swing-up": "examples/pendulum_swing_up_solve.toml",
-            "double-pendulum-reach": "examples/double_pendulum_reach_solve.toml"}
+            "double-pendulum-reach": "examples/double_pendulum_reach_solve.toml",
+            "hanging-mass-min-time": "examples/hanging_mass_solve.toml"}
 VARIANTS = [(mode, scheme, hessian) for mode in ("explicit", "implicit")
             for scheme in ("hermite-simpson", "trapezoidal")
             for hessian in ("exact", "limited-memory")]

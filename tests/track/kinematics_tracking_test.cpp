@@ -1,0 +1,79 @@
+// The inverse problem as a full-dynamics problem (issue 12 acceptance): the rajagopal18 preset
+// (examples/rajagopal18_inverse.toml) with q, u as states tracking the prescribed kinematics
+// tightly gives the prescribed-kinematics solution back (muscle-state RMS < 1e-2).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "../inverse/example_options.hpp"
+#include "inverse/inverse_pipeline.hpp"
+#include "inverse/muscle_redundancy_problem.hpp"
+#include "nlp/ipopt_solver.hpp"
+#include "track/kinematics_tracking_problem.hpp"
+#include "transcription/constraint_violations.hpp"
+
+namespace musco {
+namespace {
+
+TEST(KinematicsTracking, DISABLED_Rajagopal18FullDynamicsGivesThePrescribedKinematicsSolutionBack) {
+  InverseOptions o = test::rajagopal18Preset();
+  o.progress = false;
+  const std::unique_ptr<InverseCase> c = prepareInverse(o);
+  const InverseSolution inverse = solveInverse(*c);
+  ASSERT_TRUE(inverse.result.success);
+
+  const auto start = std::chrono::steady_clock::now();
+  const KinematicsTrackingProblem t = buildKinematicsTracking(*c, inverse.trajectory);
+  if (std::getenv("MUSCO_GUESS_VIOLATIONS"))
+    for (const ConstraintViolation& v : findConstraintViolations(
+             *t.transcription, t.transcription->packTrajectory(t.guess), 1e-4, 12))
+      std::printf("guess violates %s by %.3e (%d rows, %.3f-%.3f s)\n", v.what.c_str(), v.worst,
+                  v.rows, v.t0, v.t1);
+  IpoptOptions ipopt;
+  ipopt.tolerance = o.tolerance;
+  ipopt.constraintTolerance = o.constraintTolerance;
+  ipopt.progress = std::getenv("MUSCO_PROGRESS") != nullptr;
+  ipopt.hessianApproximation =
+      "limited-memory";  // Moco's default; the FD Hessian costs minutes here
+  const SolveResult r =
+      solveWithIpopt(*t.transcription, t.transcription->packTrajectory(t.guess), ipopt);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(r.success) << r.statusText;
+  const Eigen::MatrixXd Z = t.transcription->unpackTrajectory(r.x.data());
+
+  // Muscle states (activations, normalized tendon forces) against the inverse solution.
+  const MuscleLayout& il = c->problem->getLayout();
+  double sum = 0, worst = 0;
+  int count = 0;
+  for (size_t m = 0; m < il.muscles.size(); ++m) {
+    const MuscleColumns& to = t.dynamics->muscleColumns(static_cast<int>(m));
+    const MuscleColumns& from = il.muscles[m];
+    std::vector<std::pair<int, int>> pairs;
+    if (from.activationIsState) pairs.push_back({to.activation, from.activation});
+    if (from.normTendonForce >= 0) pairs.push_back({to.normTendonForce, from.normTendonForce});
+    for (const auto& [a, b] : pairs) {
+      const Eigen::VectorXd d = Z.col(a) - inverse.trajectory.col(b);
+      sum += d.squaredNorm();
+      count += static_cast<int>(d.size());
+      worst = std::max(worst, d.cwiseAbs().maxCoeff());
+    }
+  }
+  const double rms = std::sqrt(sum / count);
+  double tracking = 0;
+  for (int i = 0; i < t.dynamics->numCoordinates(); ++i)
+    tracking =
+        std::max(tracking, (Z.col(t.dynamics->qColumn(i)) - t.guess.col(t.dynamics->qColumn(i)))
+                               .cwiseAbs()
+                               .maxCoeff());
+  std::printf(
+      "rajagopal18 full dynamics, kinematics tracked: %d iterations, %.1f s; muscle-state RMS "
+      "vs the prescribed-kinematics solution %.3e (worst %.3e), worst |q - q_ref| %.3e; "
+      "objective %.6f (inverse %.6f)\n",
+      r.iterations, seconds, rms, worst, tracking, r.objective, inverse.result.objective);
+  EXPECT_LT(rms, 1e-2);
+}
+
+}  // namespace
+}  // namespace musco
