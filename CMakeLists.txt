@@ -41,10 +41,10 @@ find_package(Threads REQUIRED)
 # libSimTKmath and Debian's libipopt both export Ipopt's C names (CreateIpoptProblem, IpoptSolve,
 # …), and the library first in an executable's NEEDED list answers every call to them,
 # libSimTKmath's own included. SimTK::Optimizer (static optimization's OpenSim mode,
-# src/inverse/so_ipopt_solver) must reach its bundled Ipopt, so every executable names
+# src/static_optimization/opensim_ipopt_solver) must reach its bundled Ipopt, so every executable names
 # libSimTKmath ahead of its objects and libraries (CMake orders the libraries by their own
 # dependencies and puts libipopt first). We use Debian's Ipopt through its C++ API only
-# (platform.md trap 2). so_ipopt_solver checks the binding at run time.
+# (platform.md trap 2). static_optimization/opensim_ipopt_solver checks the binding at run time.
 # --no-as-needed keeps the early entry: Debian's gcc links --as-needed, which would record
 # the library only where its first user appears.
 set(musco_is_executable "$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>")
@@ -53,7 +53,8 @@ add_link_options("$<${musco_is_executable}:LINKER:--push-state,--no-as-needed>"
                  "$<${musco_is_executable}:LINKER:--pop-state>")
 
 # Every library folder is one CMake target (musco_<folder>); lower layers never link higher ones.
-set(MUSCO_LAYERS common io signal model muscle ocp dynamics transcription nlp solve inverse verify)
+set(MUSCO_LAYERS common io signal model muscle ocp dynamics transcription nlp static_optimization
+  solve inverse verify)
 foreach(layer ${MUSCO_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()

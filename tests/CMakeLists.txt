@@ -23,6 +23,7 @@ musco_add_test_area(ocp musco_ocp)
 musco_add_test_area(transcription musco_transcription musco_nlp musco_ocp)
 musco_add_test_area(nlp musco_nlp)
 musco_add_test_area(dynamics musco_dynamics musco_transcription musco_nlp musco_ocp musco_model)
+musco_add_test_area(static_optimization musco_static_optimization)
 musco_add_test_area(inverse musco_inverse)
 musco_add_test_area(verify musco_verify SimTKsimbody)
 

@@ -1,6 +1,6 @@
 // `musco static-optimization`: OpenSim's Static Optimization (opensim-algorithms.md §5; the
-// library call is inverse/static_optimization.hpp): per kinematics frame, min Σ|x|^p over the
-// muscle activations and actuator controls subject to the equations of motion of every
+// library call is static_optimization/static_optimization.hpp): per kinematics frame, min Σ|x|^p
+// over the muscle activations and actuator controls subject to the equations of motion of every
 // unconstrained coordinate. Writes PREFIX_activation.sto and PREFIX_force.sto with OpenSim's
 // column names and prints the worst moment-balance residual. --solver exact (default) solves
 // each frame exactly; --solver opensim-ipopt runs OpenSim's own early-stopped optimizer.
@@ -15,11 +15,9 @@
 #include "cli/coordinates_options.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
-#include "inverse/so_kinematics.hpp"
-#include "inverse/static_optimization.hpp"
 #include "io/external_loads.hpp"
-#include "io/model_edits.hpp"
 #include "io/function_based_paths.hpp"
+#include "io/model_edits.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "io/table_writer.hpp"
@@ -27,6 +25,8 @@
 #include "model/joint_welds.hpp"
 #include "model/simbody_model.hpp"
 #include "nlp/solver_heap.hpp"
+#include "static_optimization/frame_kinematics.hpp"
+#include "static_optimization/static_optimization.hpp"
 
 namespace musco::cli {
 namespace {

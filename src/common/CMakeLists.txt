@@ -1,5 +1,5 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(musco_common ${sources})
 target_include_directories(musco_common PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(musco_common PUBLIC fmt::fmt)
+target_link_libraries(musco_common PUBLIC fmt::fmt Threads::Threads)
 target_compile_definitions(musco_common PUBLIC MUSCO_VERSION="${PROJECT_VERSION}")

@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "common/error.hpp"
-#include "inverse/so_actuator_forces.hpp"
-#include "inverse/so_coordinate_limit_force.hpp"
+#include "model/actuator_unit_forces.hpp"
 #include "model/applied_loads.hpp"
+#include "model/coordinate_limit_force.hpp"
 #include "model/geometry_batch.hpp"
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"

@@ -9,8 +9,8 @@
 //   τ_net,e = (Cᵀ (τ_ID − τ_lim))_e,   g_ea = (Cᵀ ĝ_a)_e
 // where C is the coupling matrix (column e: 1 at e, s·f'(q_e) at a coordinate it drives) and
 // ĝ_a the generalized force of one unit of actuator a's control at the state (Coordinate,
-// Point and TorqueActuators: so_actuator_forces.hpp). Projecting by C eliminates the coupler
-// multipliers exactly.
+// Point and TorqueActuators: model/actuator_unit_forces.hpp). Projecting by C eliminates the
+// coupler multipliers exactly.
 #include <vector>
 
 #include "inverse/muscle_redundancy_data.hpp"

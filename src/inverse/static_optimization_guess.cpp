@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/parallel_for.hpp"
 #include "inverse/muscle_redundancy_problem.hpp"
-#include "inverse/so_effort_solver.hpp"
-#include "inverse/so_parallel.hpp"
+#include "static_optimization/effort_solver.hpp"
 
 namespace musco {
 

@@ -6,8 +6,8 @@
 //   minimise  Σ_m a_m² + Σ_a w_a x_a²
 //   subject to Σ_m r_em (F̂_m a_m + F⁰_m) + Σ_a g_ea x_a = τ_net,e   (every balanced coordinate)
 //              a_m ∈ [min_control, max_control],  x_a ∈ the actuator's control limits
-// (so_effort_solver.hpp with p = 2; the weights by the change of variable y_a = √w_a x_a;
-// w_a ≤ 0 counts as 1e-6). The compliant-tendon muscles use the rigid-tendon force as an
+// (static_optimization/effort_solver.hpp with p = 2; the weights by the change of variable y_a =
+// √w_a x_a; w_a ≤ 0 counts as 1e-6). The compliant-tendon muscles use the rigid-tendon force as an
 // approximation, then get F̃T at the tendon equilibrium of their activation (ζ = 0; 0 where
 // none exists in [0, 5]). Points whose equations cannot be met within the bounds keep the
 // solver's last iterate. Returns the G × n_z trajectory of MuscleRedundancyProblem's layout:

@@ -22,8 +22,8 @@
 // this header is cheap to include. A SimbodyModel is immutable; each thread uses its own
 // Workspace (a SimTK::State plus scratch), created by makeWorkspace(). Nothing here realizes the
 // Dynamics stage: Simbody's force subsystem is not safe for concurrent realizations of different
-// States (tests/inverse/static_optimization_threads_test.cpp). The only writes threads still
-// share are Simbody's statistics counters (realizations per stage, gravity evaluations).
+// States (tests/static_optimization/static_optimization_threads_test.cpp). The only writes threads
+// still share are Simbody's statistics counters (realizations per stage, gravity evaluations).
 #include <Eigen/Dense>
 #include <memory>
 #include <vector>

@@ -11,8 +11,8 @@
 
 #include "common/error.hpp"
 #include "inverse/inverse_pipeline.hpp"
-#include "inverse/so_actuator_forces.hpp"
-#include "inverse/so_coordinate_limit_force.hpp"
+#include "model/actuator_unit_forces.hpp"
+#include "model/coordinate_limit_force.hpp"
 #include "model/forward_dynamics.hpp"
 #include "model/geometry_batch.hpp"
 #include "model/kinematics_prescription.hpp"

@@ -11,12 +11,12 @@
 
 #include <iostream>
 
-#include "inverse/so_actuator_forces.hpp"
-#include "inverse/so_coordinate_limit_force.hpp"
 #include "io/external_loads.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
+#include "model/actuator_unit_forces.hpp"
 #include "model/applied_loads.hpp"
+#include "model/coordinate_limit_force.hpp"
 #include "model/geometry_batch.hpp"
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"

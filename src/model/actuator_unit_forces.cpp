@@ -1,4 +1,4 @@
-#include "inverse/so_actuator_forces.hpp"
+#include "model/actuator_unit_forces.hpp"
 
 namespace musco {
 namespace {

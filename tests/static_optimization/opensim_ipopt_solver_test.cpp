@@ -1,7 +1,7 @@
-// OpenSimIpoptSolver (so_ipopt_solver.hpp): OpenSim's optimizer (SimTK::Optimizer, InteriorPoint)
-// on min Σ|x|^p, A x = b.
-// Stopped at 1e-4 it lands near, not at, the exact optimum of so_effort_solver.hpp.
-#include "inverse/so_ipopt_solver.hpp"
+// OpenSimIpoptSolver (static_optimization/opensim_ipopt_solver.hpp): OpenSim's optimizer
+// (SimTK::Optimizer, InteriorPoint) on min Σ|x|^p, A x = b. Stopped at 1e-4 it lands near, not at,
+// the exact optimum of static_optimization/effort_solver.hpp.
+#include "static_optimization/opensim_ipopt_solver.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/error.hpp"
-#include "inverse/so_effort_solver.hpp"
+#include "static_optimization/effort_solver.hpp"
 
 namespace musco {
 namespace {

@@ -1,4 +1,4 @@
-#include "inverse/so_effort_solver.hpp"
+#include "static_optimization/effort_solver.hpp"
 
 #include <algorithm>
 #include <cmath>

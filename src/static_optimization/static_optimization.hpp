@@ -1,20 +1,23 @@
 #pragma once
 // OpenSim's Static Optimization (../shared/docs/opensim-algorithms.md §5), frame by frame:
-// at each selected kinematics row i (so_kinematics.hpp: q, u = S_q′, q̈ = S_u′),
+// at each selected kinematics row i (static_optimization/frame_kinematics.hpp: q, u = S_q′, q̈ =
+// S_u′),
 //   minimise Σ_j |x_j|^p  over the controls x of every muscle and actuator that applies force
 //   subject to, for each balanced coordinate e (not locked, not a coupler dependent),
 //     Σ_m r_em F̂_m x_m + Σ_a g_ea x_a = [Cᵀ (τ_ID(q, u, q̈) − τ_passive)]_e
 //   and x_j ∈ [min_control_j, max_control_j],
 // where τ_ID = M q̈ + C − Jᵀ(gravity + external loads) (SimbodyModel, constraints ignored),
-// τ_passive the CoordinateLimitForces (so_coordinate_limit_force.hpp), r the moment arms
+// τ_passive the CoordinateLimitForces (model/coordinate_limit_force.hpp), r the moment arms
 // (already Cᵀ-projected, MuscleGeometry), g = Cᵀ × the generalized force of a unit control
-// (so_actuator_forces.hpp), C the coupling matrix. The muscles' passive fiber force is not
+// (model/actuator_unit_forces.hpp), C the coupling matrix. The muscles' passive fiber force is not
 // included (OpenSim overrides the whole tension with x F̂). F̂_m = the rigid-tendon active fiber
 // force along the tendon at a = 1 and the row's L_MT, L̇_MT (rigid_tendon_force.hpp) with
 // physiology on, F_max with it off. Rows in parallel (one workspace per thread; results do not
 // depend on the thread count), each solved by
-//  - StaticOptimizationSolver::Exact (the default): so_effort_solver.hpp, the optimum to 1e-10;
-//  - StaticOptimizationSolver::OpenSimIpopt: so_ipopt_solver.hpp, OpenSim's SimTK::Optimizer
+//  - StaticOptimizationSolver::Exact (the default): static_optimization/effort_solver.hpp, the
+//  optimum to 1e-10;
+//  - StaticOptimizationSolver::OpenSimIpopt: static_optimization/opensim_ipopt_solver.hpp,
+//  OpenSim's SimTK::Optimizer
 //    (tolerance 1e-4, L-BFGS, start x = 0) on OpenSim's form of the constraints, accelerations:
 //    M_r⁻¹(A x − b) = 0 with M_r = C_bᵀ M C_b the mass matrix of the balanced coordinates (C_b
 //    their coupling vectors). Ipopt stops short of the optimum the way OpenSim's does (muscles
@@ -44,7 +47,8 @@ struct StaticOptimizationOptions {
   int maxIterations = 100;             ///< OpenSimIpopt: optimizer_max_iterations
   bool useMusclePhysiology = true;
   /// Worker threads; ≤ 0: one per hardware thread (defaultWorkerCount). The results are the
-  /// same bit for bit for any count (tests/inverse/static_optimization_threads_test.cpp).
+  /// same bit for bit for any count
+  /// (tests/static_optimization/static_optimization_threads_test.cpp).
   int threads = 0;
 };
 

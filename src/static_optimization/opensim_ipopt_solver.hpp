@@ -1,7 +1,7 @@
 #pragma once
 // OpenSim's per-frame optimizer for static optimization (../shared/docs/opensim-algorithms.md
 // §5.3 item 6), for results that match OpenSim's to its own tolerances rather than the exact
-// optimum (so_effort_solver.hpp):
+// optimum (static_optimization/effort_solver.hpp):
 //   minimise  Σ_j |x_j|^p      subject to  A x − b = 0,   l ≤ x ≤ u          (p > 1)
 // with OpenSim's optimizer itself: SimTK::Optimizer(InteriorPoint), i.e. the Ipopt bundled in
 // Debian's libSimTKmath 3.7 (dense LAPACK linear solver) — Debian's Ipopt 3.11.9 with MUMPS and
@@ -17,7 +17,7 @@
 // tests act on them): OpenSim's constraints are accelerations (rad/s² or m/s²).
 //
 // No multipliers: SimTK::Optimizer does not report them (λ comes back NaN; the exact solver,
-// so_effort_solver.hpp, gives them).
+// static_optimization/effort_solver.hpp, gives them).
 #include <Eigen/Core>
 #include <memory>
 #include <string>

@@ -1,4 +1,4 @@
-#include "inverse/so_coordinate_limit_force.hpp"
+#include "model/coordinate_limit_force.hpp"
 
 #include <cmath>
 

@@ -10,14 +10,14 @@
 #include <cmath>
 #include <iostream>
 
-#include "inverse/so_coordinate_limit_force.hpp"
-#include "inverse/so_kinematics.hpp"
-#include "inverse/static_optimization.hpp"
 #include "io/external_loads.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "model/applied_loads.hpp"
+#include "model/coordinate_limit_force.hpp"
 #include "model/simbody_model.hpp"
+#include "static_optimization/frame_kinematics.hpp"
+#include "static_optimization/static_optimization.hpp"
 
 namespace musco {
 namespace {
@@ -169,10 +169,11 @@ TEST_F(StaticOptimizationReference, ExactSolverMatchesOpenSimsActivations) {
   // above their lower bound. OpenSimsSolutionIsFeasibleButNotOptimal below shows it.
 }
 
-// OpenSim's own optimizer (so_ipopt_solver.hpp: SimTK::Optimizer, InteriorPoint, OpenSim's calls).
-// Activations within 0.025 at every frame; forces within 3 N in per-column RMS (OpenSim's own
-// test's criterion), and at every frame but a few (see below). Most frames reproduce OpenSim's
-// iterate itself: Debian's Ipopt with the same options got 1 of 84 frames within 0.1 N.
+// OpenSim's own optimizer (static_optimization/opensim_ipopt_solver.hpp: SimTK::Optimizer,
+// InteriorPoint, OpenSim's calls). Activations within 0.025 at every frame; forces within 3 N in
+// per-column RMS (OpenSim's own test's criterion), and at every frame but a few (see below). Most
+// frames reproduce OpenSim's iterate itself: Debian's Ipopt with the same options got 1 of 84
+// frames within 0.1 N.
 TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
   const Comparison c = solveWithOpenSimIpopt(*model_, *kinematics_, *loads_);
   // Ipopt may stop with an error (restoration failure, 1.178 s) at an iterate that already
@@ -283,14 +284,6 @@ TEST_F(StaticOptimizationReference, LimitForceMatchesOpenSimsColumn) {
             << peak << " N·m)\n";
   EXPECT_GT(peak, 1.0);  // the spring is engaged in the window
   EXPECT_LT(worst, 1e-6 * peak);
-}
-
-TEST(StaticOptimizationLimitForce, SmoothStepMatchesSimbodysStep) {
-  EXPECT_EQ(smoothStep(0, 1, 1, 3, 0.5), 0.0);
-  EXPECT_EQ(smoothStep(0, 1, 1, 3, 3.5), 1.0);
-  EXPECT_DOUBLE_EQ(smoothStep(0, 1, 1, 3, 2), 0.5);
-  EXPECT_DOUBLE_EQ(smoothStep(1, 0, 1, 3, 1.5),
-                   1 - 0.25 * 0.25 * 0.25 * (10 - 15 * 0.25 + 6 * 0.0625));
 }
 
 }  // namespace

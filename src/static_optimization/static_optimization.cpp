@@ -1,4 +1,4 @@
-#include "inverse/static_optimization.hpp"
+#include "static_optimization/static_optimization.hpp"
 
 #include <fmt/format.h>
 
@@ -6,17 +6,17 @@
 #include <memory>
 
 #include "common/error.hpp"
-#include "inverse/so_actuator_forces.hpp"
-#include "inverse/so_coordinate_limit_force.hpp"
-#include "inverse/so_effort_solver.hpp"
-#include "inverse/so_ipopt_solver.hpp"
-#include "inverse/so_kinematics.hpp"
-#include "inverse/so_parallel.hpp"
+#include "common/parallel_for.hpp"
+#include "model/actuator_unit_forces.hpp"
 #include "model/applied_loads.hpp"
+#include "model/coordinate_limit_force.hpp"
 #include "model/geometry_batch.hpp"
 #include "model/simbody_model.hpp"
 #include "muscle/rigid_tendon_force.hpp"
 #include "nlp/solver_heap.hpp"
+#include "static_optimization/effort_solver.hpp"
+#include "static_optimization/frame_kinematics.hpp"
+#include "static_optimization/opensim_ipopt_solver.hpp"
 
 namespace musco {
 namespace {

@@ -1,7 +1,7 @@
-// The static-optimization per-frame solver (so_effort_solver.hpp) against closed forms,
-// active bounds, a brute-force enumeration of active sets (p = 2) and feasible-direction
+// The static-optimization per-frame solver (static_optimization/effort_solver.hpp) against closed
+// forms, active bounds, a brute-force enumeration of active sets (p = 2) and feasible-direction
 // optimality checks (p ≠ 2) on random small problems.
-#include "inverse/so_effort_solver.hpp"
+#include "static_optimization/effort_solver.hpp"
 
 #include <gtest/gtest.h>
 
@@ -275,12 +275,13 @@ TEST(EffortSolver, RandomProblemsOtherExponentsAreOptimal) {
   }
 }
 
-// A real frame (tests/inverse/data/so_flat_dual_frame.txt, rajagopal80 at 1.235 s) on which the
-// Newton ascent stalled at ‖Ax − b‖ = 1.2e-4: with A W Aᵀ ~ 2.5e4 every remaining step changes
-// φ ≈ 4669 by less than its rounding, so Armijo on φ rejected them all. Solved to the
+// A real frame (tests/static_optimization/data/flat_dual_frame.txt, rajagopal80 at 1.235 s) on
+// which the Newton ascent stalled at ‖Ax − b‖ = 1.2e-4: with A W Aᵀ ~ 2.5e4 every remaining step
+// changes φ ≈ 4669 by less than its rounding, so Armijo on φ rejected them all. Solved to the
 // tolerance, KKT included.
 TEST(EffortSolver, FrameWhereTheDualIsFlatToRoundingConverges) {
-  std::ifstream in(std::string(MUSCO_SOURCE_DIR) + "/tests/inverse/data/so_flat_dual_frame.txt");
+  std::ifstream in(std::string(MUSCO_SOURCE_DIR) +
+                   "/tests/static_optimization/data/flat_dual_frame.txt");
   ASSERT_TRUE(in.good());
   std::string comment;
   std::getline(in, comment);

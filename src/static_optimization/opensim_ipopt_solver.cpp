@@ -1,4 +1,4 @@
-#include "inverse/so_ipopt_solver.hpp"
+#include "static_optimization/opensim_ipopt_solver.hpp"
 
 #include <SimTKmath.h>
 #include <dlfcn.h>
@@ -11,7 +11,7 @@
 #include <mutex>
 
 #include "common/error.hpp"
-#include "inverse/so_effort_solver.hpp"
+#include "static_optimization/effort_solver.hpp"
 
 namespace musco {
 namespace {

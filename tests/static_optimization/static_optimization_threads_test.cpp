@@ -11,13 +11,13 @@
 #include <cstring>
 #include <iostream>
 
-#include "inverse/so_kinematics.hpp"
-#include "inverse/static_optimization.hpp"
 #include "io/external_loads.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "model/applied_loads.hpp"
 #include "model/simbody_model.hpp"
+#include "static_optimization/frame_kinematics.hpp"
+#include "static_optimization/static_optimization.hpp"
 
 namespace musco {
 namespace {

@@ -1,4 +1,4 @@
-#include "inverse/so_kinematics.hpp"
+#include "static_optimization/frame_kinematics.hpp"
 
 #include <fmt/format.h>
 
