@@ -12,6 +12,7 @@
 #include "inverse/inverse_pipeline.hpp"
 #include "io/atomic_file.hpp"
 #include "verify/forward_simulation.hpp"
+#include "verify/inverse_forward_problem.hpp"
 #include "verify/verify_plots.hpp"
 #include "verify/verify_report.hpp"
 
@@ -32,6 +33,15 @@ bool parseGains(const std::string& text, double& kp, double& kd) {
 }
 
 }  // namespace
+
+ForwardOptions makeForwardOptions(const ForwardCliOptions& forward) {
+  ForwardOptions options;
+  if (!forward.trackGains.empty()) {
+    options.track = true;
+    parseGains(forward.trackGains, options.trackKp, options.trackKd);
+  }
+  return options;
+}
 
 void addForwardOptions(CLI::App* cmd, ForwardCliOptions& o, CLI::Option* needs) {
   CLI::Option* flag =
@@ -77,16 +87,12 @@ int runVerification(const InverseCase& c, const Eigen::MatrixXd& trajectory,
   std::string forwardFailure;
   std::optional<ForwardReport> forwardReport;
   if (forward.forward || !forward.trackGains.empty()) {
-    ForwardOptions options;
-    if (!forward.trackGains.empty()) {
-      options.track = true;
-      parseGains(forward.trackGains, options.trackKp, options.trackKd);
-    }
+    const ForwardOptions options = makeForwardOptions(forward);
     progress("verifying: forward simulation of the multibody system{}",
              options.track
                  ? fmt::format(" with tracking gains KP {} KD {}", options.trackKp, options.trackKd)
                  : std::string(" (open loop)"));
-    const ForwardReport fr = simulateForward(c, trajectory, options);
+    const ForwardReport fr = simulateForward(makeInverseForwardProblem(c, trajectory), options);
     json = addForwardJson(json, fr);
     forwardSummary = formatSummary(fr);
     forwardFailed = !fr.succeeded();

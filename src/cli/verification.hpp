@@ -15,7 +15,8 @@ class Option;
 
 namespace musco {
 struct InverseCase;
-}
+struct ForwardOptions;
+}  // namespace musco
 
 namespace musco::cli {
 
@@ -23,6 +24,9 @@ struct ForwardCliOptions {
   bool forward = false;
   std::string trackGains;  ///< "KP,KD" (implies forward)
 };
+
+/// The simulation options these ask for (tracking with the gains of --track-gains).
+ForwardOptions makeForwardOptions(const ForwardCliOptions& options);
 
 /// --forward and --track-gains KP,KD on `cmd`; with `needs`, both require that option.
 void addForwardOptions(CLI::App* cmd, ForwardCliOptions& options, CLI::Option* needs = nullptr);

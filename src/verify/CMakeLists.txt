@@ -14,9 +14,12 @@ endforeach()
 
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(musco_verify SHARED ${sources})
+# The forward simulation takes a plain ForwardProblem (forward_problem.hpp); inverse and solve
+# are linked for their two builders of it (inverse_forward_problem, solve_forward_problem) and
+# for the muscle replay of inverse solutions.
 target_link_libraries(musco_verify
   PUBLIC musco_inverse
-  PRIVATE SUNDIALS::cvodes_static SUNDIALS::idas_static SUNDIALS::nvecserial_static
+  PRIVATE musco_solve SUNDIALS::cvodes_static SUNDIALS::idas_static SUNDIALS::nvecserial_static
           SUNDIALS::sunmatrixdense_static SUNDIALS::sunlinsoldense_static
           nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(musco_verify PRIVATE MUSCO_BUILDING_VERIFY)

@@ -86,7 +86,7 @@ PlotFigure makeTendonForceFigure(const VerifyReport& r, size_t m) {
 
 PlotFigure makeDriftFigure(const ForwardReport& fr) {
   PlotFigure f;
-  f.title = "forward simulation: drift from the prescribed kinematics";
+  f.title = "forward simulation: drift from the reference kinematics";
   if (!fr.stopped.empty()) f.title += " (stopped: the model fell)";
   f.xLabel = "time (s)";
   f.yLabel = "q − q_ref (° rotational, cm translational)";
@@ -127,8 +127,15 @@ std::vector<std::string> writeVerifyPlots(const std::string& dir, const VerifyRe
     write("activation_" + stem + ".svg", makeActivationFigure(report, m));
     write("tendon_force_" + stem + ".svg", makeTendonForceFigure(report, m));
   }
-  if (forward != nullptr) write("drift.svg", makeDriftFigure(*forward));
+  if (forward != nullptr) written.push_back(writeDriftPlot(dir, *forward));
   return written;
+}
+
+std::string writeDriftPlot(const std::string& dir, const ForwardReport& forward) {
+  createPlotDirectory(dir);
+  const std::string path = (std::filesystem::path(dir) / "drift.svg").string();
+  writeFileAtomically(path, renderSvg(makeDriftFigure(forward)));
+  return path;
 }
 
 }  // namespace musco

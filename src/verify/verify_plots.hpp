@@ -32,6 +32,9 @@ MUSCO_VERIFY_API PlotFigure makeTendonForceFigure(const VerifyReport& report, si
 /// Series: one per coordinate (forward.coordinateNames order), then +1 and −1 thresholds.
 MUSCO_VERIFY_API PlotFigure makeDriftFigure(const ForwardReport& forward);
 
+/// Writes drift.svg (makeDriftFigure) into `dir` (created when missing); returns its path.
+MUSCO_VERIFY_API std::string writeDriftPlot(const std::string& dir, const ForwardReport& forward);
+
 /// `name` made safe for a file name (see above).
 MUSCO_VERIFY_API std::string toPlotFileStem(const std::string& name);
 

@@ -18,6 +18,7 @@
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"
 #include "verify/forward_simulation.hpp"
+#include "verify/inverse_forward_problem.hpp"
 
 namespace musco {
 namespace {
@@ -79,7 +80,7 @@ Case makeTwoLinkCase() {
 
 TEST(ForwardSimulation, TwoLinkReproducesItsInverseDynamicsTrajectory) {
   const Case c = makeTwoLinkCase();
-  const ForwardReport open = simulateForward(*c.inverse, c.trajectory);
+  const ForwardReport open = simulateForward(makeInverseForwardProblem(*c.inverse, c.trajectory));
   std::cout << formatSummary(open);
   ASSERT_TRUE(open.succeeded()) << open.failure;
   const double worst = open.driftMax.maxCoeff();
@@ -97,7 +98,8 @@ TEST(ForwardSimulation, TwoLinkReproducesItsInverseDynamicsTrajectory) {
   options.track = true;
   options.trackKp = 1000;
   options.trackKd = 100;
-  const ForwardReport tracked = simulateForward(*c.inverse, c.trajectory, options);
+  const ForwardReport tracked =
+      simulateForward(makeInverseForwardProblem(*c.inverse, c.trajectory), options);
   std::cout << formatSummary(tracked);
   ASSERT_TRUE(tracked.succeeded()) << tracked.failure;
   EXPECT_LE(tracked.driftMax.maxCoeff(), worst + 1e-9);
@@ -112,7 +114,7 @@ TEST(ForwardSimulation, TwoLinkReproducesItsInverseDynamicsTrajectory) {
 TEST(ForwardSimulation, TamperedTorqueDriftsAndIsTimed) {
   Case c = makeTwoLinkCase();
   c.trajectory.col(c.inverse->problem->getLayout().actuatorColumns[1]).array() += 0.05;  // +1 N·m
-  const ForwardReport r = simulateForward(*c.inverse, c.trajectory);
+  const ForwardReport r = simulateForward(makeInverseForwardProblem(*c.inverse, c.trajectory));
   std::cout << formatSummary(r);
   ASSERT_TRUE(r.succeeded()) << r.failure;
   EXPECT_GT(r.driftMax[1], 0.0175);

@@ -1,0 +1,54 @@
+#include "cli/solve_verification.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "cli/command_registry.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "io/atomic_file.hpp"
+#include "io/table_reader.hpp"
+#include "verify/drift_verdict.hpp"
+#include "verify/forward_simulation.hpp"
+#include "verify/solve_forward_problem.hpp"
+#include "verify/verify_plots.hpp"
+
+namespace musco::cli {
+
+int runSolveVerification(const std::string& problemFile, const std::string& solutionFile,
+                         const std::string& jsonPath, const ForwardCliOptions& forward,
+                         const std::string& plotsDir, double driftTolerance) {
+  if (!(driftTolerance > 0) || !std::isfinite(driftTolerance))
+    throw InputError(
+        fmt::format("--drift-tolerance must be a positive number, got {}", driftTolerance));
+  checkOutputPath(jsonPath);
+  const Table solution = readTable(solutionFile);
+  const auto c = makeSolveForwardCase(problemFile, solutionFile, solution);
+  if (!plotsDir.empty()) createPlotDirectory(plotsDir);
+  ForwardOptions options = makeForwardOptions(forward);
+  // The muscle replay's tolerances, not --forward's 1e-6: these models are small, and an
+  // open-loop swing-up ends on an unstable equilibrium that amplifies local errors ~10^4-fold.
+  options.tolerances = IntegratorTolerances{};
+  progress(
+      "verifying: forward simulation of {} coordinates and {} controls from the solution's "
+      "initial state{}",
+      c->problem.numCoordinates(), c->problem.actuators.size(),
+      options.track
+          ? fmt::format(" with tracking gains KP {} KD {}", options.trackKp, options.trackKd)
+          : std::string(" (open loop)"));
+  const ForwardReport report = simulateForward(c->problem, options);
+  const DriftVerdict verdict = judgeDrift(report, driftTolerance);
+  writeFileAtomically(jsonPath, toJson(verdict, report, problemFile, solutionFile) + "\n");
+  std::string plot;
+  if (!plotsDir.empty()) plot = writeDriftPlot(plotsDir, report);
+  fmt::print("{}", formatSummary(report));
+  fmt::print("verification: {} (drift tolerance {:g}; report: {})\n",
+             verdict.pass ? "pass" : "FAIL", driftTolerance, jsonPath);
+  if (!plot.empty()) fmt::print("plots: {}\n", plot);
+  if (verdict.pass) return kSuccess;
+  for (const std::string& failure : verdict.failures) fmt::print(stderr, "error: {}\n", failure);
+  return kFailed;
+}
+
+}  // namespace musco::cli

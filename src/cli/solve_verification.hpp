@@ -1,0 +1,27 @@
+#pragma once
+// `musco verify --problem PROBLEM.toml --solution SOL.sto`: a `musco solve` solution checked by
+// forward integration of the whole model from the solution's initial state with its controls
+// (verify/solve_forward_problem.hpp), each state's drift from the solution's trajectory
+// reported (summary on stdout, JSON written atomically) and judged against the drift tolerance
+// (verify/drift_verdict.hpp).
+#include <string>
+
+#include "cli/verification.hpp"
+
+namespace musco::cli {
+
+/// Default of --drift-tolerance (rad or m, rad/s or m/s), from what the bundled solve examples
+/// measure (tests/cli/verify_solve_command_test.cpp; README, `musco verify`): converged, they
+/// drift by their Hermite–Simpson error (fourth order: ×1/16 per halving of the mesh, measured),
+/// at most 9.7e-3 rad/s (double pendulum, elbow speed, 20 intervals; values 8.4e-4 rad); with
+/// the controls 1 % larger by at least 0.10 rad/s (double pendulum) and 1.7 rad/s (pendulum).
+/// 0.02 sits 2× above the first and 5× below the second.
+constexpr double kDefaultDriftTolerance = 0.02;
+
+/// Returns kSuccess when the verdict passes, kFailed (failures on stderr) otherwise. InputError
+/// (exit 2, nothing written) for a bad problem file, solution or plots folder.
+int runSolveVerification(const std::string& problemFile, const std::string& solutionFile,
+                         const std::string& jsonPath, const ForwardCliOptions& forward,
+                         const std::string& plotsDir, double driftTolerance);
+
+}  // namespace musco::cli
