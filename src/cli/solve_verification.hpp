@@ -12,7 +12,7 @@ namespace musco::cli {
 
 /// Default of --drift-tolerance (rad or m, rad/s or m/s), from what the bundled solve examples
 /// measure (tests/cli/verify_solve_command_test.cpp; README, `musco verify`): converged, they
-/// drift by their Hermite–Simpson error (fourth order: ×1/16 per halving of the mesh, measured),
+/// drift by their Hermite–Simpson error (measured: values ×1/16 per halving of the mesh),
 /// at most 9.7e-3 rad/s (double pendulum, elbow speed, 20 intervals; values 8.4e-4 rad); with
 /// the controls 1 % larger by at least 0.10 rad/s (double pendulum) and 1.7 rad/s (pendulum).
 /// 0.02 sits 2× above the first and 5× below the second.

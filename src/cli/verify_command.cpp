@@ -55,8 +55,13 @@ void addVerifyCommand(CLI::App& app) {
       ->required();
   addInverseProblemOptions(cmd, o->problem);
   // Required for an inverse solution only: prepareInverse says so (exit 2) when they are missing.
-  CLI::Option* model = cmd->get_option("--model")->required(false);
-  CLI::Option* kinematics = cmd->get_option("--kinematics")->required(false);
+  CLI::Option* model = cmd->get_option("--model")->required(false)->description(
+      "OpenSim model (.osim); required for an inverse solution");
+  CLI::Option* kinematics = cmd->get_option("--kinematics")
+                                ->required(false)
+                                ->description(
+                                    "Coordinates table (.mot/.sto); required for an inverse "
+                                    "solution");
   cmd->add_option(
          "--problem", o->solveProblem,
          "Problem file (.toml) of a `musco solve` solution: integrate the whole model from "

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "forward_json.hpp"
 #include "run_musco.hpp"
 
 namespace musco {
@@ -19,14 +20,7 @@ using test::MuscoRun;
 using test::runMusco;
 using test::sourcePath;
 using test::TempDir;
-
-/// max over coordinates of |report.forward[key][coord]| (null counts as +∞).
-double worstAbs(const nlohmann::json& forward, const std::string& key) {
-  double worst = 0;
-  for (const auto& [name, v] : forward.at(key).items())
-    worst = std::max(worst, v.is_null() ? INFINITY : std::abs(v.get<double>()));
-  return worst;
-}
+using test::worstAbs;
 
 TEST(VerifyForwardCommand, Gait10dofDriftsOpenLoopAndTracksWithGains) {
   TempDir dir;

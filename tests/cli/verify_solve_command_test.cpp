@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "forward_json.hpp"
 #include "io/table_reader.hpp"
 #include "io/table_writer.hpp"
 #include "run_musco.hpp"
@@ -22,18 +23,11 @@ using test::MuscoRun;
 using test::runMusco;
 using test::sourcePath;
 using test::TempDir;
+using test::worstAbs;
 
 /// The tolerance the converged examples must meet: the default --drift-tolerance
 /// (cli/solve_verification.hpp says how it was chosen from the figures printed here).
 constexpr double kConvergedDrift = 0.02;
-
-/// max over the states of |report.forward[key][state]| (null counts as +∞).
-double worstAbs(const nlohmann::json& forward, const std::string& key) {
-  double worst = 0;
-  for (const auto& [name, v] : forward.at(key).items())
-    worst = std::max(worst, v.is_null() ? INFINITY : std::abs(v.get<double>()));
-  return worst;
-}
 
 struct Verified {
   MuscoRun run;

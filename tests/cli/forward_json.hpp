@@ -1,0 +1,18 @@
+#pragma once
+// Reading the "forward" section of a `musco verify` report (verify/forward_simulation.hpp).
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace musco::test {
+
+/// max over the entries of |forward[key][name]| (null counts as +∞).
+inline double worstAbs(const nlohmann::json& forward, const std::string& key) {
+  double worst = 0;
+  for (const auto& [name, v] : forward.at(key).items())
+    worst = std::max(worst, v.is_null() ? INFINITY : std::abs(v.get<double>()));
+  return worst;
+}
+
+}  // namespace musco::test
