@@ -31,9 +31,9 @@ int runSolveVerification(const std::string& problemFile, const std::string& solu
   // open-loop swing-up ends on an unstable equilibrium that amplifies local errors ~10^4-fold.
   options.tolerances = IntegratorTolerances{};
   progress(
-      "verifying: forward simulation of {} coordinates and {} controls from the solution's "
-      "initial state{}",
-      c->problem.numCoordinates(), c->problem.actuators.size(),
+      "verifying: forward simulation of {} coordinates, {} actuators and {} muscles from the "
+      "solution's initial state{}",
+      c->problem.numCoordinates(), c->problem.actuators.size(), c->problem.muscles.size(),
       options.track
           ? fmt::format(" with tracking gains KP {} KD {}", options.trackKp, options.trackKd)
           : std::string(" (open loop)"));

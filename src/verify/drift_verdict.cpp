@@ -21,10 +21,9 @@ DriftVerdict judgeDrift(const ForwardReport& r, double tolerance) {
       if (std::abs(r.drift(k, s)) > max) max = std::abs(r.drift(k, s)), worst = k;
     if (max > tolerance)
       v.failures.push_back(fmt::format(
-          "state '{}' drifts from the solution by {:.3g} {} at t = {:.6g} s (tolerance {:g})",
-          r.stateNames[s], max,
-          std::string(r.rotational[r.coordinateOf(s)] ? "rad" : "m") + (r.isSpeed(s) ? "/s" : ""),
-          r.times[worst], tolerance));
+          "state '{}' drifts from the solution by {:.3g}{} at t = {:.6g} s (tolerance {:g})",
+          r.stateNames[s], max, r.isMuscleState(s) ? "" : " " + r.stateUnit(s), r.times[worst],
+          tolerance));
   }
   v.pass = v.failures.empty();
   return v;

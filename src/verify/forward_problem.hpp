@@ -16,7 +16,8 @@
 //                transcription `scheme` implies (grid_interpolation.hpp)
 //   reference    optional: q_I, u_I at any t (the prescribed kinematics, or a solution's own
 //                states); the drift q − q_ref (and u − u_ref when speedNames is given) is
-//                measured against it at the grid times, and the PD tracking pulls toward it
+//                measured against it at the grid times, and the PD tracking pulls toward it;
+//                muscle states named in ForwardMuscle drift from the producer's grid states
 // Units SI (rad or m, rad/s or m/s; controls dimensionless, forces = control × optimal force).
 #include <Eigen/Core>
 #include <memory>
@@ -45,6 +46,9 @@ struct ForwardMuscle {
   const DeGrooteFregly2016Muscle* muscle = nullptr;
   bool activationIsState = false;  ///< false: a = e(t) (no activation dynamics)
   bool tendonIsState = false;      ///< compliant tendon (explicit F̃T dynamics); false: rigid
+  /// Labels of the muscle states' drift from the producer's grid states (activations,
+  /// normTendonForces below); empty: not compared (the inverse's muscle replay compares them).
+  std::string activationName, tendonForceName;
 };
 
 /// The pointed-to objects must outlive the problem and the simulation.

@@ -64,6 +64,11 @@ Json forwardJson(const ForwardReport& r) {
 }
 }  // namespace
 
+std::string ForwardReport::stateUnit(int s) const {
+  if (isMuscleState(s)) return {};
+  return std::string(rotational[stateCoordinates[s]] ? "rad" : "m") + (isSpeed(s) ? "/s" : "");
+}
+
 std::string formatSummary(const ForwardReport& r) {
   std::ostringstream out;
   out << fmt::format(
@@ -73,21 +78,23 @@ std::string formatSummary(const ForwardReport& r) {
       : r.succeeded() ? fmt::format("stopped at t = {:.4f} (the model fell)", r.reachedTime)
                       : fmt::format("FAILED at t = {:.4f}", r.reachedTime));
   for (int s = 0; s < static_cast<int>(r.stateNames.size()); ++s) {
-    const int e = r.coordinateOf(s);
-    const double scale = r.rotational[e] ? 180.0 / M_PI : 100.0;
+    const int e = r.stateCoordinates[s];
+    const bool muscle = r.isMuscleState(s);
+    const double scale = muscle ? 1.0 : r.rotational[e] ? 180.0 / M_PI : 100.0;
     const std::string unit =
-        std::string(r.rotational[e] ? "deg" : "cm") + (r.isSpeed(s) ? "/s" : "");
+        muscle ? std::string()
+               : std::string(r.rotational[e] ? "deg" : "cm") + (r.isSpeed(s) ? "/s" : "");
     out << fmt::format("  {:<22} drift {} {:>9.3f} {} rms {:>8.3f} max {:>8.3f}", r.stateNames[s],
                        r.reachedEnd() ? "at end " : "at stop", r.driftLast[s] * scale, unit,
                        r.driftRms[s] * scale, r.driftMax[s] * scale);
-    if (!r.isSpeed(s)) {  // speeds have no threshold
+    if (r.stateKinds[s] == ForwardReport::StateKind::Value) {  // the only ones with a threshold
       if (std::isnan(r.driftTimeExceeding[s]))
         out << " | within threshold";
       else
         out << fmt::format(" | exceeds {} at t = {:.3f}", r.rotational[e] ? "1 deg" : "1 cm",
                            r.driftTimeExceeding[s]);
     }
-    if (r.track && !r.isSpeed(s))
+    if (r.track && r.stateKinds[s] == ForwardReport::StateKind::Value)
       out << fmt::format(" | PD force rms {:.3g} max {:.3g}", r.trackingForceRms[e],
                          r.trackingForceMax[e]);
     out << "\n";

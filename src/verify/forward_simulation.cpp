@@ -310,9 +310,32 @@ ForwardReport simulateForward(const ForwardProblem& p, const ForwardOptions& opt
   r.track = options.track && p.reference;
   r.trackKp = options.trackKp;
   r.trackKd = options.trackKd;
-  r.stateNames = p.valueNames;
-  r.stateNames.insert(r.stateNames.end(), p.speedNames.begin(), p.speedNames.end());
+  // The compared states and where each sits in y (muscle states after ForwardOde is built).
+  using Kind = ForwardReport::StateKind;
+  auto compare = [&](const std::string& name, Kind kind, int coordinate) {
+    r.stateNames.push_back(name);
+    r.stateKinds.push_back(kind);
+    r.stateCoordinates.push_back(coordinate);
+  };
+  for (int e = 0; e < E; ++e) compare(p.valueNames[e], Kind::Value, e);
+  for (size_t e = 0; e < p.speedNames.size(); ++e) compare(p.speedNames[e], Kind::Speed, int(e));
+  struct MuscleState {
+    int muscle;
+    bool tendon;
+  };
+  std::vector<MuscleState> muscleStates;  // per compared muscle state, in order
+  for (size_t m = 0; m < p.muscles.size(); ++m)
+    if (p.muscles[m].activationIsState && !p.muscles[m].activationName.empty()) {
+      compare(p.muscles[m].activationName, Kind::Muscle, -1);
+      muscleStates.push_back({int(m), false});
+    }
+  for (size_t m = 0; m < p.muscles.size(); ++m)
+    if (p.muscles[m].tendonIsState && !p.muscles[m].tendonForceName.empty()) {
+      compare(p.muscles[m].tendonForceName, Kind::Muscle, -1);
+      muscleStates.push_back({int(m), true});
+    }
   const int S = static_cast<int>(r.stateNames.size());
+  const int speeds = static_cast<int>(p.speedNames.size());
   Eigen::VectorXd threshold = Eigen::VectorXd::Constant(S, kNaN);  // NaN: never exceeded
   for (int e = 0; e < E; ++e) {
     const bool rot = p.spec->coordinates[p.coordinates[e]].motionType !=
@@ -348,10 +371,16 @@ ForwardReport simulateForward(const ForwardProblem& p, const ForwardOptions& opt
 
   const auto start = std::chrono::steady_clock::now();
   auto record = [&](int k, const Eigen::VectorXd& y) {
+    for (size_t i = 0; i < muscleStates.size(); ++i) {  // against the producer's grid states
+      const auto [m, tendon] = muscleStates[i];
+      r.drift(k, E + speeds + Eigen::Index(i)) =
+          tendon ? y[ode.tendonIndex(m)] - p.normTendonForces(k, m)
+                 : y[ode.activationIndex(m)] - p.activations(k, m);
+    }
     if (!p.reference) return;
     p.reference->calc(p.times[k], qRef, uRef);
     r.drift.row(k).head(E) = (y.head(E) - qRef).transpose();
-    if (S > E) r.drift.row(k).tail(E) = (y.segment(E, E) - uRef).transpose();
+    if (speeds > 0) r.drift.row(k).segment(E, E) = (y.segment(E, E) - uRef).transpose();
     r.trackingForce.row(k) = ode.trackingForce(p.times[k], y).transpose();
   };
   record(0, y0);

@@ -33,13 +33,14 @@
 // with the producer's muscle states and controls, M_r (u̇_I − u̇_ref) (for an inverse solution,
 // its force-balance residual recomputed through this path) should be ≈ 0.
 // Reported, at the grid times t_k, for each compared state s (the values q_e, then the speeds
-// u_e when the problem names them): drift_ks = y_s(t_k) − y_ref,s(t_k), drift_end_s (at t1),
-// drift_rms_s = √(Σ_k drift_ks² / G), drift_max_s, the first t_k at which a value's |drift|
-// exceeds 1° (rotational) or 1 cm (translational; speeds have no threshold), and, with gains,
-// the PD generalized force per coordinate: tracking_force_rms_e, tracking_force_max_e. A failed
-// integration (an open-loop gait falls) is a result: `failure` says why, rows after it are NaN;
-// so is a stop once a value's drift exceeds 30° or 30 cm (`stopped`: the model fell), after
-// which drift_end is null and the threshold times are those reached before.
+// u_e when the problem names them, then the named muscle states against the producer's): drift_ks =
+// y_s(t_k) − y_ref,s(t_k), drift_end_s (at t1), drift_rms_s = √(Σ_k drift_ks² / G), drift_max_s,
+// the first t_k at which a value's |drift| exceeds 1° (rotational) or 1 cm (translational; speeds
+// have no threshold), and, with gains, the PD generalized force per coordinate:
+// tracking_force_rms_e, tracking_force_max_e. A failed integration (an open-loop gait falls) is a
+// result: `failure` says why, rows after it are NaN; so is a stop once a value's drift exceeds 30°
+// or 30 cm (`stopped`: the model fell), after which drift_end is null and the threshold times are
+// those reached before.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -67,8 +68,12 @@ struct ForwardReport {
   std::vector<double> times;                 ///< grid times (G)
   std::vector<std::string> coordinateNames;  ///< integrated coordinates (E)
   std::vector<bool> rotational;              ///< per coordinate (threshold 1° or 1 cm)
-  /// The compared states (S = E, or 2E with speeds): state s < E is q_s, s ≥ E is u_{s−E}.
+  /// The compared states: the values q_e, then the speeds u_e (when the problem names them),
+  /// then the named muscle states (activations, then normalized tendon forces).
+  enum class StateKind { Value, Speed, Muscle };
   std::vector<std::string> stateNames;
+  std::vector<StateKind> stateKinds;
+  std::vector<int> stateCoordinates;             ///< e of a value or speed, −1 for a muscle state
   Eigen::MatrixXd drift;                         ///< G × S, y − y_ref; NaN after a failure
   Eigen::VectorXd driftEnd, driftRms, driftMax;  ///< per state (end: NaN if not reached)
   Eigen::VectorXd driftLast;                     ///< per state, at the last grid time reached
@@ -92,8 +97,10 @@ struct ForwardReport {
   bool succeeded() const { return failure.empty(); }
   bool reachedEnd() const { return failure.empty() && stopped.empty(); }
   int numCoordinates() const { return static_cast<int>(coordinateNames.size()); }
-  bool isSpeed(int s) const { return s >= numCoordinates(); }
-  int coordinateOf(int s) const { return isSpeed(s) ? s - numCoordinates() : s; }
+  bool isSpeed(int s) const { return stateKinds[s] == StateKind::Speed; }
+  bool isMuscleState(int s) const { return stateKinds[s] == StateKind::Muscle; }
+  /// "rad", "m", "rad/s", "m/s" or "" (muscle states are dimensionless).
+  std::string stateUnit(int s) const;
 };
 
 /// Throws Error when the problem's sizes do not agree (a producer's bug); integration failures

@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "io/table.hpp"
+#include "model/geometry_batch.hpp"
 #include "model/simbody_model.hpp"
 #include "solve/problem_file.hpp"
 #include "solve/solve_model.hpp"
@@ -74,12 +75,15 @@ std::unique_ptr<SolveForwardCase> makeSolveForwardCase(const std::string& proble
   c->model = loadSolveModel(pf);
   const SolveModel& m = *c->model;
 
-  // Every column must be a state or control of this model: a solution of another problem is
-  // refused rather than half-used. Implicit mode's accelerations are derivatives, not inputs.
+  // Every column must be a variable of this model: a solution of another problem is refused
+  // rather than half-used. Implicit mode's accelerations and the tendons' implicit derivatives
+  // are derivatives, not inputs.
   for (const std::string& label : t.labels) {
     const bool known =
         std::find(m.stateNames.begin(), m.stateNames.end(), label) != m.stateNames.end() ||
         std::find(m.controlNames.begin(), m.controlNames.end(), label) != m.controlNames.end() ||
+        std::find(m.algebraicNames.begin(), m.algebraicNames.end(), label) !=
+            m.algebraicNames.end() ||
         endsWith(label, "/accel");
     if (!known)
       throw InputError(solutionFile, "column '" + label + "'",
@@ -132,9 +136,30 @@ std::unique_ptr<SolveForwardCase> makeSolveForwardCase(const std::string& proble
   for (size_t a = 0; a < m.actuators.size(); ++a)
     p.actuatorControls.col(Eigen::Index(a)) =
         requiredColumn(t, solutionFile, m.controlNames[a], "control");
-  p.excitations.resize(G, 0);
-  p.activations.resize(G, 0);
-  p.normTendonForces.resize(G, 0);
+  // Muscles: their excitations drive them, their activation and compliant-tendon states start
+  // from the first row and are compared with the solution's (Moco's names, solve_model.hpp).
+  p.geometry = m.geometry.get();
+  const Eigen::Index M = static_cast<Eigen::Index>(m.muscles.size());
+  p.excitations.resize(G, M);
+  p.activations.resize(G, M);
+  p.normTendonForces = Eigen::MatrixXd::Zero(G, M);
+  for (Eigen::Index i = 0; i < M; ++i) {
+    const DeGrooteFregly2016Muscle& muscle = m.muscles[i];
+    const std::string path = "/forceset/" + muscle.getName();
+    ForwardMuscle f{m.muscleIndices[i], &muscle, !muscle.ignoresActivationDynamics(),
+                    !muscle.isTendonRigid()};
+    p.excitations.col(i) = requiredColumn(t, solutionFile, path, "control");
+    p.activations.col(i) = p.excitations.col(i);  // a = e without activation dynamics
+    if (f.activationIsState) {
+      f.activationName = path + "/activation";
+      p.activations.col(i) = requiredColumn(t, solutionFile, f.activationName, "state");
+    }
+    if (f.tendonIsState) {
+      f.tendonForceName = path + "/normalized_tendon_force";
+      p.normTendonForces.col(i) = requiredColumn(t, solutionFile, f.tendonForceName, "state");
+    }
+    p.muscles.push_back(f);
+  }
   p.reference = std::make_shared<SolutionReference>(*grid, std::move(q), std::move(u));
   return c;
 }

@@ -8,10 +8,11 @@
 // every state, values and speeds, is measured against the solution's trajectory. Locked
 // coordinates hold their default values, as in the solve.
 //
-// Muscles: `musco solve` has none yet (loadSolveModel refuses enabled muscles). When it does,
-// their /forceset/<m>/activation and /normalized_tendon_force columns become the
-// ForwardProblem's muscle states (activations, normTendonForces, ForwardMuscle flags) and
-// /forceset/<m> their excitations, as makeInverseForwardProblem fills them.
+// Muscles (DeGrooteFregly2016, as the solve converts them): /forceset/<m> drives each by its
+// excitation; /forceset/<m>/activation (with activation dynamics) and
+// /forceset/<m>/normalized_tendon_force (compliant tendons, solved in implicit mode, integrated
+// here with the explicit tendon dynamics as the inverse verification does) are the initial
+// muscle states from the first row and are compared with the solution at every grid time.
 #include <memory>
 #include <string>
 

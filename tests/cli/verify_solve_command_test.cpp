@@ -52,12 +52,15 @@ std::string solve(const std::string& problem, const TempDir& dir) {
   return solution;
 }
 
-/// The solution with every control multiplied by `factor`, written as `name`.
+/// The solution with every control (/forceset/<name>: actuator controls and muscle
+/// excitations, not the muscles' states) multiplied by `factor`, written as `name`.
 std::string withControlsScaled(const std::string& solution, double factor, const TempDir& dir,
                                const std::string& name) {
   Table t = readTable(solution);
   for (Eigen::Index c = 0; c < t.numColumns(); ++c)
-    if (t.labels[c].rfind("/forceset/", 0) == 0) t.data.col(c) *= factor;
+    if (t.labels[c].rfind("/forceset/", 0) == 0 &&
+        t.labels[c].find('/', std::string("/forceset/").size()) == std::string::npos)
+      t.data.col(c) *= factor;
   writeTable(dir.file(name), t);
   return dir.file(name);
 }
@@ -106,6 +109,35 @@ TEST_P(VerifySolveExample, ConvergedSolutionStaysOnItsTrajectoryChangedControlsD
 INSTANTIATE_TEST_SUITE_P(BundledExamples, VerifySolveExample,
                          ::testing::Values("pendulum_swing_up_solve.toml",
                                            "double_pendulum_reach_solve.toml"));
+
+// One muscle (compliant tendon, activation dynamics) lifting a mass in minimum time: the
+// muscle states start from the solution's first row and are compared too. The motion is short
+// (0.066 s) and small (1 cm): halving the excitation moves the states by 20× more than the
+// converged drift, but still within the default tolerance (an absolute one: README).
+TEST(VerifySolveCommand, HangingMassMuscleStatesAreIntegratedAndCompared) {
+  TempDir dir;
+  const std::string problem = sourcePath("examples/hanging_mass_solve.toml");
+  const std::string solution = solve(problem, dir);
+  const Verified ok = verify(problem, solution, dir);
+  EXPECT_EQ(ok.run.exitCode, 0) << ok.run.out << ok.run.err;
+  ASSERT_TRUE(ok.report.is_object()) << ok.run.err;
+  const nlohmann::json& f = ok.report.at("forward").at("drift_max");
+  for (const char* state :
+       {"/jointset/joint/height/value", "/jointset/joint/height/speed",
+        "/forceset/muscle/activation", "/forceset/muscle/normalized_tendon_force"})
+    EXPECT_TRUE(f.contains(state)) << state << " in " << f.dump();
+  const double converged = worstAbs(ok.report.at("forward"), "drift_max");
+  std::cout << "hanging mass, converged: worst |drift| " << converged << " (" << f.dump() << ")\n";
+  EXPECT_LT(converged, 2e-3);
+
+  const std::string halved = withControlsScaled(solution, 0.5, dir, "halved.sto");
+  const Verified bad = verify(problem, halved, dir);
+  ASSERT_TRUE(bad.report.is_object()) << bad.run.err;
+  const double drifted = worstAbs(bad.report.at("forward"), "drift_max");
+  std::cout << "hanging mass, excitation × 0.5: worst |drift| " << drifted << " ("
+            << bad.report.at("forward").at("drift_max").dump() << ")\n";
+  EXPECT_GT(drifted, 10 * converged);
+}
 
 TEST(VerifySolveCommand, SolutionOfAnotherProblemIsAnInputErrorAndWritesNothing) {
   TempDir dir;
