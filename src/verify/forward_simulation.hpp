@@ -77,7 +77,8 @@ struct ForwardReport {
   Eigen::MatrixXd drift;                         ///< G × S, y − y_ref; NaN after a failure
   Eigen::VectorXd driftEnd, driftRms, driftMax;  ///< per state (end: NaN if not reached)
   Eigen::VectorXd driftLast;                     ///< per state, at the last grid time reached
-  /// per state; NaN: not within the time reached (speeds: always NaN, no threshold)
+  /// per state; NaN: not within the time reached (speeds, muscle states: always NaN, no
+  /// threshold)
   std::vector<double> driftTimeExceeding;
   bool track = false;
   double trackKp = 0, trackKd = 0;
