@@ -54,6 +54,11 @@ int runSolve(const SolveCommandOptions& o) {
   for (size_t i = 0; i < r.objectiveTerms.size(); ++i)
     fmt::print("  objective_{:<24} {:.10g}\n", c.costNames[i], r.objectiveTerms[i].second);
   fmt::print("final time: {:.10g} s\n", s.times.back());
+  const auto& parameters = c.ocp->getVariables(VariableKind::Parameter);
+  for (int j = 0; j < c.ocp->numParameters(); ++j)
+    if (j != c.ocp->getFinalTimeParameter())
+      fmt::print("parameter {}: {:.12g}\n", parameters[j].name,
+                 s.trajectory(0, c.ocp->offsetOf(VariableKind::Parameter) + j));
   fmt::print("time: solve {:.3f} s ({:.2f} ms/iteration)\n", s.seconds,
              r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0);
   fmt::print("output: {}\n", file.output);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
+#include "dynamics/body_mass_parameters.hpp"
 
 namespace musco {
 
@@ -67,6 +68,7 @@ void MultibodyEvaluator::setState(double t, const double* z) {
     u_[i] = z[columns_.u[i]];
   }
   fd_->setState(t, q_, u_);
+  if (masses_) masses_->setState(t, q_, u_);
 }
 
 const Eigen::VectorXd& MultibodyEvaluator::calcAppliedForces(const double* z) {

@@ -16,6 +16,7 @@
 namespace musco {
 
 class AppliedLoads;
+class BodyMassParameters;
 
 struct CoordinateActuation {
   int coordinate = -1;      ///< ModelSpec coordinate index
@@ -47,6 +48,11 @@ class MultibodyEvaluator {
   const std::string& coordinateName(int j) const;
   ForwardDynamics& forwardDynamics() { return *fd_; }
 
+  /// Body masses as parameters (dynamics/body_mass_parameters.hpp), for the implicit residual;
+  /// their state follows setState. Built on the same model, coordinates, locks and loads.
+  void setBodyMasses(std::shared_ptr<BodyMassParameters> masses) { masses_ = std::move(masses); }
+  BodyMassParameters* bodyMasses() const { return masses_.get(); }
+
   /// Sets q_I, u_I from z.
   void setState(double t, const double* z);
   /// Q(q, x) at the state last set.
@@ -71,6 +77,7 @@ class MultibodyEvaluator {
   std::vector<PointOnLine> constraints_;
   int numConstraintRows_ = 0;
   bool hasLoads_ = false;
+  std::shared_ptr<BodyMassParameters> masses_;
 };
 
 }  // namespace musco

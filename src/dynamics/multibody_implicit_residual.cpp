@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "common/error.hpp"
+#include "dynamics/body_mass_parameters.hpp"
 
 namespace musco {
 
@@ -21,13 +22,21 @@ std::vector<int> controlColumns(const MultibodyEvaluator& e) {
   return c;
 }
 
+std::vector<int> massColumns(const MultibodyEvaluator& e) {
+  std::vector<int> c;
+  if (const BodyMassParameters* m = e.bodyMasses())
+    for (const BodyMassParameter& p : m->parameters()) c.push_back(p.column);
+  return c;
+}
+
 }  // namespace
 
 MultibodyImplicitResidual::Columns MultibodyImplicitResidual::columnsOf(
     const MultibodyEvaluator& e, const std::vector<int>& accelerations,
     const std::vector<int>& multipliers) {
   return {concatenate(e.columns().q, e.columns().u),
-          concatenate(concatenate(accelerations, multipliers), controlColumns(e))};
+          concatenate(concatenate(concatenate(accelerations, multipliers), controlColumns(e)),
+                      massColumns(e))};
 }
 
 MultibodyImplicitResidual::MultibodyImplicitResidual(MultibodyEvaluator evaluator, int numInputs,
@@ -45,7 +54,8 @@ MultibodyImplicitResidual::MultibodyImplicitResidual(MultibodyEvaluator&& evalua
                       std::move(columns.differenced), std::move(columns.linear)),
       n_(this->evaluator().numIndependent()),
       accelerations_(accelerations),
-      multipliers_(multipliers) {
+      multipliers_(multipliers),
+      masses_(massColumns(this->evaluator())) {
   if (static_cast<int>(accelerations_.size()) != n_)
     throw Error(
         fmt::format("multibody residual: {} independent coordinates but {} "
@@ -59,10 +69,19 @@ MultibodyImplicitResidual::MultibodyImplicitResidual(MultibodyEvaluator&& evalua
   auto in = [](const std::vector<int>& set, int c) {
     return std::find(set.begin(), set.end(), c) != set.end();
   };
-  // M_r, G and C_I depend on q only: u–linear pairs vanish.
+  // M_r, G and C_I depend on q only: u–linear pairs vanish, except u–m (velocity products scale
+  // with the mass); of the linear pairs only m–υ remains (d_p is affine in υ).
+  auto linearButMass = [&](int c) { return in(linear, c) && !in(masses_, c); };
   declareSparsity(
-      [&](int a, int b) { return (in(u, a) && in(linear, b)) || (in(u, b) && in(linear, a)); });
+      [&](int a, int b) {
+        return (in(u, a) && linearButMass(b)) || (in(u, b) && linearButMass(a));
+      },
+      [&](int a, int b) {
+        return (in(masses_, a) && in(accelerations_, b)) ||
+               (in(masses_, b) && in(accelerations_, a));
+      });
   upsilon_.resize(n_);
+  reduced_.resize(n_);
   base_.resize(n_);
   column_.resize(n_);
 }
@@ -81,6 +100,7 @@ void MultibodyImplicitResidual::evaluate(double t, const double* z, Eigen::Vecto
   e.setState(t, z);
   for (int i = 0; i < n_; ++i) upsilon_[i] = z[accelerations_[i]];
   e.forwardDynamics().calcReducedInverseDynamics(upsilon_, r);
+  addMassTerms(z, r);
   r -= e.calcAppliedForces(z);
   if (!multipliers_.empty()) {
     const Eigen::MatrixXd& G = e.calcConstraintJacobian();
@@ -94,12 +114,16 @@ void MultibodyImplicitResidual::evaluateLinearColumns(double t, const double* z,
   e.setState(t, z);
   ForwardDynamics& fd = e.forwardDynamics();
   // ∂r/∂υ_j = M_r e_j = r(υ = e_j) − r(υ = 0) of the affine inverse dynamics.
+  // With body masses as parameters, M_r(m) = M_r(m⁰) + Σ_p (m_p − m_p⁰) ∂d_p/∂υ: the mass terms
+  // are in both evaluations.
   upsilon_.setZero();
   fd.calcReducedInverseDynamics(upsilon_, base_);
+  addMassTerms(z, base_);
   for (int j = 0; j < n_; ++j) {
     upsilon_.setZero();
     upsilon_[j] = 1.0;
     fd.calcReducedInverseDynamics(upsilon_, column_);
+    addMassTerms(z, column_);
     out.col(j) = column_ - base_;
   }
   int col = n_;
@@ -109,6 +133,21 @@ void MultibodyImplicitResidual::evaluateLinearColumns(double t, const double* z,
   }
   for (size_t a = 0; a < e.actuators().size(); ++a)
     out.col(col++) = -e.calcActuatorDirection(static_cast<int>(a));
+  if (BodyMassParameters* m = e.bodyMasses()) {  // ∂r/∂m_p = d_p at the point's υ
+    for (int i = 0; i < n_; ++i) upsilon_[i] = z[accelerations_[i]];
+    fd.calcReducedInverseDynamics(upsilon_, reduced_);
+    for (size_t p = 0; p < masses_.size(); ++p)
+      out.col(col++) = m->calcDirection(static_cast<int>(p), upsilon_, reduced_);
+  }
+}
+
+void MultibodyImplicitResidual::addMassTerms(const double* z, Eigen::VectorXd& r) const {
+  BodyMassParameters* m = evaluator().bodyMasses();
+  if (!m) return;
+  reduced_ = r;
+  for (size_t p = 0; p < masses_.size(); ++p)
+    r += (z[masses_[p]] - m->referenceMass(static_cast<int>(p))) *
+         m->calcDirection(static_cast<int>(p), upsilon_, reduced_);
 }
 
 }  // namespace musco

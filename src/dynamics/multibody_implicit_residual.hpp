@@ -6,9 +6,12 @@
 //                    = M_r(q) υ + C_Iᵀ τ_ID(q, u, ċ) + G(q)ᵀ λ − Q(q, x)     (n rows, N·m or N)
 // enforced = 0 at every grid point (midpoints included), with the dynamics rows q̇ = u, u̇ = υ
 // linear (ocp/linear_function). Inputs: the n_z point variables.
+// With body masses as parameters (the evaluator's BodyMassParameters) r gains
+// Σ_p (m_p − m_p⁰) d_p(q, u, υ) (dynamics/body_mass_parameters.hpp).
 // Derivatives (dynamics/simbody_function.hpp): r is affine in (υ, λ, x): ∂r/∂υ = M_r (columns by
-// differencing the affine inverse dynamics, exact), ∂r/∂λ = Gᵀ, ∂r/∂x_a = −F_a C_Iᵀ e_c; ∂r/∂q
-// and ∂r/∂u by central differences through Simbody; u–(υ, λ, x) second derivatives vanish.
+// differencing the affine inverse dynamics, exact), ∂r/∂λ = Gᵀ, ∂r/∂x_a = −F_a C_Iᵀ e_c,
+// ∂r/∂m_p = d_p (exact); ∂r/∂q and ∂r/∂u by central differences through Simbody; u–(υ, λ, x)
+// second derivatives vanish, m–υ ones do not (d_p is affine in υ), m–(λ, x, m) ones do.
 #include "dynamics/simbody_function.hpp"
 
 namespace musco {
@@ -41,9 +44,12 @@ class MultibodyImplicitResidual : public SimbodyFunction {
                             const std::vector<int>& accelerations,
                             const std::vector<int>& multipliers, Columns columns);
 
+  /// r holds C_Iᵀ τ_ID(q, u, υ; m⁰) at υ = upsilon_ (the state set): adds Σ_p (m_p − m_p⁰) d_p.
+  void addMassTerms(const double* z, Eigen::VectorXd& r) const;
+
   int n_;
-  std::vector<int> accelerations_, multipliers_;
-  mutable Eigen::VectorXd upsilon_, base_, column_;
+  std::vector<int> accelerations_, multipliers_, masses_;
+  mutable Eigen::VectorXd upsilon_, base_, column_, reduced_;
 };
 
 }  // namespace musco

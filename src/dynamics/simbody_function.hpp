@@ -3,8 +3,9 @@
 // dense Jacobian over the columns it reads, split into
 //   differenced columns D (q, and u where y is not affine in it): ∂y/∂z_D by central
 //     differences through Simbody (dynamics/finite_differences.hpp);
-//   linear columns L (accelerations, multipliers, velocity corrections, controls): y is affine
-//     in z_L jointly, ∂y/∂z_L supplied exactly by the derived class at z;
+//   linear columns L (accelerations, multipliers, velocity corrections, controls, body-mass
+//     parameters): y is affine in each z_L, ∂y/∂z_L supplied exactly by the derived class at z;
+//     jointly affine except for the L–L pairs the derived class keeps (a mass times υ);
 // and a Hessian over the pairs of D ∪ L that can be nonzero (L–L pairs vanish, and the derived
 // class may exclude more), by second-order central differences of wᵀy. Jacobian values in
 // pattern order: row r, then D (in order), then L (in order). One MultibodyEvaluator behind a
@@ -32,13 +33,18 @@ class SimbodyFunction : public OcpFunction {
                    double* hessian) const override;
 
  protected:
-  /// `vanishes(a, b)`: true for a pair (beyond L–L) whose second derivative is exactly 0.
+  /// `vanishes(a, b)`: true for a pair (beyond L–L) whose second derivative is exactly 0;
+  /// `keepsLinearPair(a, b)`: true for an L–L pair whose second derivative is not 0.
   SimbodyFunction(std::string name, int numInputs, int numOutputs, bool dependsOnTime,
                   MultibodyEvaluator evaluator, std::vector<int> differenced,
                   std::vector<int> linear);
   /// Call once from the derived constructor (after its members are set).
+  template <typename Vanishes, typename KeepsLinearPair>
+  void declareSparsity(Vanishes&& vanishes, KeepsLinearPair&& keepsLinearPair);
   template <typename Vanishes>
-  void declareSparsity(Vanishes&& vanishes);
+  void declareSparsity(Vanishes&& vanishes) {
+    declareSparsity(vanishes, [](int, int) { return false; });
+  }
 
   /// y at z (the lock is held; set the evaluator's state from z first).
   virtual void evaluate(double t, const double* z, Eigen::VectorXd& y) const = 0;
@@ -59,8 +65,8 @@ class SimbodyFunction : public OcpFunction {
   mutable std::vector<double> z_;
 };
 
-template <typename Vanishes>
-void SimbodyFunction::declareSparsity(Vanishes&& vanishes) {
+template <typename Vanishes, typename KeepsLinearPair>
+void SimbodyFunction::declareSparsity(Vanishes&& vanishes, KeepsLinearPair&& keepsLinearPair) {
   std::vector<int> dense = differenced_;
   dense.insert(dense.end(), linear_.begin(), linear_.end());
   SparsityPattern jacobian;
@@ -73,7 +79,8 @@ void SimbodyFunction::declareSparsity(Vanishes&& vanishes) {
   };
   SparsityPattern hessian;
   for (const SparsityEntry& e : denseLowerTriangle(dense)) {
-    if ((isLinear(e.row) && isLinear(e.col)) || vanishes(e.row, e.col)) continue;
+    const bool linearPair = isLinear(e.row) && isLinear(e.col);
+    if ((linearPair && !keepsLinearPair(e.row, e.col)) || vanishes(e.row, e.col)) continue;
     hessian.push_back(e);
     hessianPairs_.push_back({e.row, e.col});
   }

@@ -73,8 +73,8 @@ void OcpProblem::setMidpointCorrection(std::shared_ptr<const OcpFunction> functi
     throw Error("midpoint correction: one state per output expected");
   for (int s : states)
     if (s < 0 || s >= numStates())
-      throw Error(fmt::format("midpoint correction '{}': state {} does not exist",
-                              function->getName(), s));
+      throw Error(
+          fmt::format("midpoint correction '{}': state {} does not exist", function->getName(), s));
   correction_ = {std::move(function), std::move(states)};
 }
 
@@ -92,7 +92,10 @@ void OcpProblem::addPathConstraint(std::shared_ptr<const OcpFunction> g, bool at
                     atMidpoints);
 }
 void OcpProblem::addCost(std::shared_ptr<const OcpFunction> integrand, double weight) {
-  costs_.push_back({std::move(integrand), weight});
+  costs_.push_back({std::move(integrand), weight, false});
+}
+void OcpProblem::addEndpointCost(std::shared_ptr<const OcpFunction> cost, double weight) {
+  costs_.push_back({std::move(cost), weight, true});
 }
 void OcpProblem::addEndpointConstraint(std::shared_ptr<const OcpFunction> v,
                                        std::vector<double> lower, std::vector<double> upper) {
@@ -163,7 +166,8 @@ void OcpProblem::validate() const {
     checkConstraintBounds("path constraint", *c.function, c.lower, c.upper);
   }
   for (const auto& c : costs_) {
-    checkFunction("cost", c.integrand.get(), nz, 1);
+    checkFunction(c.endpoint ? "endpoint cost" : "cost", c.integrand.get(),
+                  c.endpoint ? 2 * nz : nz, 1);
     if (!std::isfinite(c.weight))
       throw Error(fmt::format("cost '{}': weight is not finite", c.integrand->getName()));
   }

@@ -1,7 +1,7 @@
 #pragma once
 // An optimal control problem in the form the transcriptions discretise (theory guide,
 // "Optimal control problem", with prescribed kinematics and a fixed time window):
-//   minimise    Σ_j w_j ∫_{t0}^{tf} L_j(z(t); t) dt                          cost terms
+//   minimise    Σ_j w_j ∫_{t0}^{tf} L_j(z(t); t) dt + Σ_e w_e E_e(z(t0), z(tf))   cost terms
 //   over z(t) and the parameters p (in z, constant), t_f free when setFreeFinalTime
 //   subject to  ẋ = f(z; t)                                                  dynamics (n_x rows)
 //               g_L ≤ g_c(z; t) ≤ g_U     at every mesh point (and at midpoints when asked)
@@ -30,8 +30,11 @@ struct PathConstraint {
 };
 
 struct CostTerm {
-  std::shared_ptr<const OcpFunction> integrand;  // scalar L(z; t)
+  std::shared_ptr<const OcpFunction> integrand;  // scalar L(z; t), or E(z_0, z_N) when endpoint
   double weight = 1.0;
+  /// An endpoint cost (Moco's goals that read the initial and final values): inputs
+  /// [z_0 | z_N], evaluated once, not integrated, never time-scaled.
+  bool endpoint = false;
 };
 
 /// The Hermite–Simpson velocity correction of kinematically constrained problems (theory guide:
@@ -74,6 +77,9 @@ class OcpProblem {
   /// Equality g = 0.
   void addPathConstraint(std::shared_ptr<const OcpFunction> g, bool atMidpoints = false);
   void addCost(std::shared_ptr<const OcpFunction> integrand, double weight = 1.0);
+  /// A scalar E(z_0, z_N) (inputs [z_0 | z_N]) added as w·E to the objective; it is one of
+  /// getCosts() (CostTerm::endpoint), in the order the costs were added.
+  void addEndpointCost(std::shared_ptr<const OcpFunction> cost, double weight = 1.0);
   void addEndpointConstraint(std::shared_ptr<const OcpFunction> v, std::vector<double> lower,
                              std::vector<double> upper);
   void addEndpointConstraint(std::shared_ptr<const OcpFunction> v);

@@ -119,22 +119,43 @@ struct Reader {
     }
   }
 
+  void readPairs(TomlTable& t, GoalEntry& g) const {
+    for (const std::string& v : t.getStringList("variables"))
+      g.pairs.push_back({v, v, false, {t.qualify("variables"), t.lineOf("variables")}});
+    for (TomlTable pair : t.getTableList("pairs")) {
+      PeriodicityEntry e;
+      const std::optional<std::string> initial = pair.getString("initial");
+      const std::optional<std::string> final = pair.getString("final");
+      if (!initial) pair.fail("initial", "required: the variable whose initial value is compared");
+      e.initial = *initial;
+      e.final = final.value_or(*initial);
+      e.negate = pair.getBoolean("negate").value_or(false);
+      e.where = {pair.qualify("initial"), pair.lineOf("initial")};
+      pair.checkNoUnknownKeys("initial, final, negate");
+      g.pairs.push_back(std::move(e));
+    }
+    if (g.pairs.empty())
+      t.fail("variables",
+             "a periodicity goal needs variables = [...] or pairs = [{ initial, final }]");
+  }
+
   void readGoal(const std::string& name, TomlTable t, ProblemFile& p) const {
+    static const char* kTypes =
+        "control-effort, final-time, state-tracking, periodicity, average-speed, "
+        "sum-squared-states, implicit-accelerations or multiplier-penalty";
     GoalEntry g;
     g.name = name;
     g.where = {"key '" + std::string("goals.") + name + "'", t.line()};
     const std::optional<std::string> type = t.getString("type");
-    if (!type) t.fail("type", "required: control-effort, final-time or state-tracking");
-    const std::string mode = t.getString("mode").value_or("cost");
-    if (mode == "endpoint-constraint")
-      g.mode = GoalMode::EndpointConstraint;
-    else if (mode != "cost")
-      t.fail("mode", "expected 'cost' or 'endpoint-constraint', got '" + mode + "'");
+    if (!type) t.fail("type", std::string("required: ") + kTypes);
+    std::string keys = "type, mode, weight";
     if (*type == "control-effort") {
       g.type = GoalType::ControlEffort;
       readWeights(t, g);
+      keys += ", weights";
     } else if (*type == "final-time") {
       g.type = GoalType::FinalTime;
+      keys += ", bounds";
     } else if (*type == "state-tracking") {
       g.type = GoalType::StateTracking;
       const std::optional<std::string> reference = t.getString("reference");
@@ -142,23 +163,80 @@ struct Reader {
       g.reference = resolve(*reference);
       g.allowUnusedColumns = t.getBoolean("allow-unused-columns").value_or(false);
       readWeights(t, g);
+      keys += ", weights, reference, allow-unused-columns";
+    } else if (*type == "periodicity") {
+      g.type = GoalType::Periodicity;
+      g.mode = GoalMode::EndpointConstraint;  // Moco's default for this goal
+      readPairs(t, g);
+      keys += ", variables, pairs";
+    } else if (*type == "average-speed") {
+      g.type = GoalType::AverageSpeed;
+      const std::optional<std::string> coordinate = t.getString("coordinate");
+      if (!coordinate)
+        t.fail("coordinate", "required: the coordinate's path /jointset/<joint>/<coord>");
+      g.coordinate = *coordinate;
+      const std::optional<double> speed = t.getNumber("speed");
+      if (!speed || !std::isfinite(*speed))
+        t.fail("speed", "required: the average speed (m/s or rad/s), a finite number");
+      g.speed = *speed;
+      keys += ", coordinate, speed";
+    } else if (*type == "sum-squared-states") {
+      g.type = GoalType::SumSquaredStates;
+      readWeights(t, g);
+      keys += ", weights";
+    } else if (*type == "implicit-accelerations") {
+      g.type = GoalType::ImplicitAccelerations;
+    } else if (*type == "multiplier-penalty") {
+      g.type = GoalType::MultiplierPenalty;
     } else {
-      t.fail("type", "expected control-effort, final-time or state-tracking, got '" + *type + "'");
+      t.fail("type", "expected " + std::string(kTypes) + ", got '" + *type + "'");
     }
+    if (const std::optional<std::string> mode = t.getString("mode")) {
+      if (*mode == "endpoint-constraint")
+        g.mode = GoalMode::EndpointConstraint;
+      else if (*mode == "cost")
+        g.mode = GoalMode::Cost;
+      else
+        t.fail("mode", "expected 'cost' or 'endpoint-constraint', got '" + *mode + "'");
+    }
+    const bool endpointForm = g.type == GoalType::FinalTime || g.type == GoalType::Periodicity ||
+                              g.type == GoalType::AverageSpeed;
     if (g.mode == GoalMode::EndpointConstraint) {
-      if (g.type != GoalType::FinalTime)
-        t.fail("mode", "only a final-time goal has an endpoint-constraint form");
-      g.bounds = t.getBounds("bounds");
-      if (!g.bounds) t.fail("bounds", "required by mode = 'endpoint-constraint': t_f − t_0 bounds");
+      if (!endpointForm)
+        t.fail("mode",
+               "only final-time, periodicity and average-speed goals have an "
+               "endpoint-constraint form");
+      if (t.getNumber("weight"))
+        t.fail("weight", "a goal in mode 'endpoint-constraint' has no weight");
+      if (g.type == GoalType::FinalTime) {
+        g.bounds = t.getBounds("bounds");
+        if (!g.bounds)
+          t.fail("bounds", "required by mode = 'endpoint-constraint': t_f − t_0 bounds");
+      }
     } else {
       g.weight = t.getNumber("weight").value_or(1.0);
-      if (!(g.weight >= 0)) t.fail("weight", "expected a weight >= 0");
+      if (!(g.weight >= 0) || !std::isfinite(g.weight)) t.fail("weight", "expected a weight >= 0");
     }
-    t.checkNoUnknownKeys(g.type == GoalType::FinalTime ? "type, mode, weight, bounds"
-                         : g.type == GoalType::ControlEffort
-                             ? "type, mode, weight, weights"
-                             : "type, mode, weight, weights, reference, allow-unused-columns");
+    t.checkNoUnknownKeys(keys);
     p.goals.push_back(std::move(g));
+  }
+
+  void readParameters(TomlTable t, ProblemFile& p) const {
+    for (const std::string& path : t.keys()) {
+      ParameterEntry e;
+      e.path = path;
+      e.where = {t.qualify(path), t.lineOf(path)};
+      std::optional<TomlTable> entry = t.getTable(path);
+      const std::optional<Bounds> bounds = entry->getBounds("bounds");
+      if (!bounds || !std::isfinite(bounds->lower) || !std::isfinite(bounds->upper))
+        entry->fail("bounds", "required: finite [lower, upper] of the parameter");
+      e.bounds = *bounds;
+      e.guess = entry->getNumber("guess");
+      if (e.guess && (*e.guess < bounds->lower || *e.guess > bounds->upper))
+        entry->fail("guess", "must lie within the parameter's bounds");
+      entry->checkNoUnknownKeys("bounds, guess");
+      p.parameters.push_back(std::move(e));
+    }
   }
 
   void readSolver(TomlTable t, ProblemFile& p) const {
@@ -195,6 +273,7 @@ ProblemFile readProblemFile(const std::string& path) {
   if (auto b = t.getTable("bounds")) reader.readBounds(*b, p);
   if (auto goals = t.getTable("goals"))
     for (const std::string& name : goals->keys()) reader.readGoal(name, *goals->getTable(name), p);
+  if (auto parameters = t.getTable("parameters")) reader.readParameters(*parameters, p);
   if (auto guess = t.getTable("initial-guess")) {
     p.guessFile = reader.resolve(guess->getString("file").value_or(""));
     guess->checkNoUnknownKeys("file");
@@ -205,7 +284,8 @@ ProblemFile readProblemFile(const std::string& path) {
     o->checkNoUnknownKeys("solution");
   }
   t.checkNoUnknownKeys(
-      "model, dynamics, transcription, time, bounds, goals, initial-guess, solver, output");
+      "model, dynamics, transcription, time, bounds, goals, parameters, initial-guess, solver, "
+      "output");
   return p;
 }
 

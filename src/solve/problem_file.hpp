@@ -27,7 +27,23 @@ struct VariableBoundsEntry {
   std::optional<Bounds> bounds, initial, final;
 };
 
-enum class GoalType { ControlEffort, FinalTime, StateTracking };
+enum class GoalType {
+  ControlEffort,
+  FinalTime,
+  StateTracking,
+  Periodicity,
+  AverageSpeed,
+  SumSquaredStates,
+  ImplicitAccelerations,
+  MultiplierPenalty
+};
+
+/// periodicity: x_final(final) = ± x_initial(initial) (Moco's MocoPeriodicityGoalPair).
+struct PeriodicityEntry {
+  std::string initial, final;  ///< variable paths (states or controls)
+  bool negate = false;
+  KeyLocation where;
+};
 enum class GoalMode { Cost, EndpointConstraint };
 
 struct GoalEntry {
@@ -43,6 +59,17 @@ struct GoalEntry {
   bool allowUnusedColumns = false;  ///< state tracking: ignore columns that are no state
   /// Endpoint-constraint form of final-time: t_f − t_0 ∈ bounds.
   std::optional<Bounds> bounds;
+  std::vector<PeriodicityEntry> pairs;  ///< periodicity
+  std::string coordinate;               ///< average-speed: /jointset/<joint>/<coord>
+  double speed = 0;                     ///< average-speed: v (m/s or rad/s)
+};
+
+/// [parameters] "<path>" = { bounds = [lo, hi], guess = g }: a time-invariant variable.
+struct ParameterEntry {
+  std::string path;  ///< /bodyset/<body>/mass
+  KeyLocation where;
+  Bounds bounds;
+  std::optional<double> guess;  ///< default: the bounds' midpoint
 };
 
 struct ProblemFile {
@@ -64,6 +91,8 @@ struct ProblemFile {
   std::vector<VariableBoundsEntry> bounds;
   // [goals.<name>]
   std::vector<GoalEntry> goals;
+  // [parameters]
+  std::vector<ParameterEntry> parameters;
   // [initial-guess]
   std::string guessFile;  ///< empty: from the bounds
   // [solver]

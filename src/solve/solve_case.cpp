@@ -8,17 +8,16 @@
 #include <limits>
 
 #include "common/error.hpp"
+#include "dynamics/body_mass_parameters.hpp"
 #include "dynamics/multibody_explicit_dynamics.hpp"
 #include "dynamics/multibody_implicit_residual.hpp"
 #include "io/table_reader.hpp"
 #include "model/simbody_model.hpp"
 #include "nlp/ipopt_solver.hpp"
-#include "ocp/goals/final_time_goal.hpp"
-#include "ocp/goals/state_tracking_goal.hpp"
 #include "ocp/linear_function.hpp"
-#include "ocp/sum_of_squares.hpp"
+#include "solve/solve_goals.hpp"
 #include "solve/solve_guess.hpp"
-#include "solve/tracking_reference.hpp"
+#include "solve/solve_parameters.hpp"
 
 namespace musco {
 namespace {
@@ -64,78 +63,13 @@ std::vector<VariableInfo> makeVariables(const ProblemFile& p, const SolveModel& 
   return vars;
 }
 
-int findControl(const SolveModel& m, const std::string& name) {
-  for (size_t a = 0; a < m.controlNames.size(); ++a)
-    if (m.controlNames[a] == name) return static_cast<int>(a);
-  return -1;
-}
-
-/// Returns the goal name of each cost added.
-std::vector<std::string> addGoals(const ProblemFile& p, const SolveModel& m,
-                                  const std::vector<double>& times, OcpProblem& ocp) {
-  std::vector<std::string> names;
-  const int nz = ocp.numPointVariables(), nu = ocp.offsetOf(VariableKind::Control);
-  for (const GoalEntry& g : p.goals) {
-    if (g.mode == GoalMode::Cost) names.push_back(g.name);
-    switch (g.type) {
-      case GoalType::ControlEffort: {
-        std::vector<SquaredTerm> terms;
-        for (int a = 0; a < ocp.numControls(); ++a) terms.push_back({nu + a, 1.0, 0.0});
-        for (const auto& [name, weight] : g.weights) {
-          const int a = findControl(m, name);
-          if (a < 0)
-            throw InputError(p.file, g.weightsWhere.line,
-                             g.weightsWhere.key + ": '" + name + "' names no control of the model");
-          terms[a].weight = weight;
-        }
-        if (terms.empty())
-          throw InputError(p.file, g.where.line,
-                           g.where.key +
-                               ": a control-effort goal needs a control (the model has "
-                               "no CoordinateActuator: add model.reserves)");
-        ocp.addCost(std::make_shared<SumOfSquares>(g.name, nz, std::move(terms)), g.weight);
-        break;
-      }
-      case GoalType::FinalTime:
-        if (g.mode == GoalMode::Cost) {
-          ocp.addCost(std::make_shared<FinalTimeGoal>(nz), g.weight);
-        } else {
-          if (!ocp.hasFreeFinalTime())
-            throw InputError(p.file, g.where.line,
-                             g.where.key +
-                                 ": the endpoint-constraint form needs a free final "
-                                 "time (time.final = [lower, upper])");
-          const int col = nz + ocp.offsetOf(VariableKind::Parameter) + ocp.getFinalTimeParameter();
-          ocp.addEndpointConstraint(std::make_shared<LinearFunction>(
-                                        g.name, 2 * nz, 1, std::vector<LinearTerm>{{0, col, 1.0}},
-                                        std::vector<double>{-ocp.getInitialTime()}),
-                                    {g.bounds->lower}, {g.bounds->upper});
-        }
-        break;
-      case GoalType::StateTracking: {
-        if (ocp.hasFreeFinalTime())
-          throw InputError(p.file, g.where.line,
-                           g.where.key +
-                               ": state tracking needs a fixed final time (its "
-                               "reference depends on time)");
-        TrackingReference r = calcTrackingReference(g, p, m, times);
-        ocp.addCost(std::make_shared<StateTrackingGoal>(g.name, nz, std::move(r.columns),
-                                                        std::move(r.weights), std::move(r.values)),
-                    g.weight);
-        break;
-      }
-    }
-  }
-  if (ocp.getCosts().empty())
-    throw InputError(p.file, 0, "no goal with mode 'cost': add one under [goals]");
-  return names;
-}
-
 /// The multibody dynamics of the independent coordinates, states interleaved (q_i at 2i, u_i at
 /// 2i + 1), controls after them, accelerations υ (implicit mode) after the controls; locked
 /// coordinates at their default values. Explicit: q̇ = u, u̇ = M_r⁻¹(…). Implicit: q̇ = u, u̇ = υ
-/// and the residual M_r υ + … − Q = 0 at every grid point (midpoints included).
-void addDynamics(const SolveModel& m, bool implicit, OcpProblem& ocp) {
+/// and the residual M_r υ + … − Q = 0 at every grid point (midpoints included), with the body
+/// masses that are parameters (implicit mode only).
+void addDynamics(const SolveModel& m, bool implicit, std::vector<BodyMassParameter> masses,
+                 OcpProblem& ocp) {
   const int nz = ocp.numPointVariables();
   MultibodyColumns columns;
   std::vector<CoordinateActuation> actuation;
@@ -169,8 +103,12 @@ void addDynamics(const SolveModel& m, bool implicit, OcpProblem& ocp) {
   }
   ocp.setDynamics(
       std::make_shared<LinearFunction>("q' = u, u' = udot", nz, ocp.numStates(), std::move(rates)));
-  ocp.addPathConstraint(std::make_shared<MultibodyImplicitResidual>(
-                            *m.model, m.coordinates, locked, nz, columns, accelerations, actuation),
+  MultibodyEvaluator evaluator(*m.model, m.coordinates, locked, nz, columns, actuation, nullptr);
+  if (!masses.empty())
+    evaluator.setBodyMasses(std::make_shared<BodyMassParameters>(*m.model, m.coordinates, locked,
+                                                                 nullptr, std::move(masses)));
+  ocp.addPathConstraint(std::make_shared<MultibodyImplicitResidual>(std::move(evaluator), nz,
+                                                                    std::move(accelerations)),
                         /*atMidpoints=*/true);
 }
 
@@ -200,9 +138,10 @@ std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
     for (const std::string& state : m.stateNames)
       if (state.size() > 6 && state.compare(state.size() - 6, 6, "/value") == 0)
         ocp.addAlgebraic({state.substr(0, state.size() - 6) + "/accel", {-1000, 1000}, {}, {}, 0});
+  std::vector<BodyMassParameter> masses = addParameters(p, m, ocp);
   if (p.finalTimeBounds) ocp.setFreeFinalTime(*p.finalTimeBounds);
 
-  addDynamics(m, implicit, ocp);
+  addDynamics(m, implicit, std::move(masses), ocp);
 
   const std::vector<double> times =
       gridTimes(p.transcription, ocp.getInitialTime(), ocp.getFinalTime());

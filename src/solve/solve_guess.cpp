@@ -28,10 +28,11 @@ double interpolate(const std::vector<double>& t, const Eigen::VectorXd& y, doubl
 }
 
 /// The G × n_z guess whose column of every state, control and algebraic variable is
-/// fill(variable, s_k) at the normalised times s_k = (t_k − t_0)/(t_f − t_0); parameters keep
-/// their VariableInfo::guess.
-template <class Fill>
-Eigen::MatrixXd makeGuess(const OcpProblem& problem, const std::vector<double>& times, Fill fill) {
+/// fill(variable, s_k) at the normalised times s_k = (t_k − t_0)/(t_f − t_0); parameters are
+/// parameter(variable) at every grid point.
+template <class Fill, class Parameter>
+Eigen::MatrixXd makeGuess(const OcpProblem& problem, const std::vector<double>& times, Fill fill,
+                          Parameter parameter) {
   const int G = static_cast<int>(times.size());
   Eigen::MatrixXd Z(G, problem.numPointVariables());
   int col = 0;
@@ -39,7 +40,7 @@ Eigen::MatrixXd makeGuess(const OcpProblem& problem, const std::vector<double>& 
     for (const VariableInfo& v : problem.getVariables(static_cast<VariableKind>(kind))) {
       for (int k = 0; k < G; ++k)
         Z(k, col) = static_cast<VariableKind>(kind) == VariableKind::Parameter
-                        ? v.guess
+                        ? parameter(v)
                         : fill(v, (times[k] - times.front()) / (times.back() - times.front()));
       ++col;
     }
@@ -49,11 +50,14 @@ Eigen::MatrixXd makeGuess(const OcpProblem& problem, const std::vector<double>& 
 }  // namespace
 
 Eigen::MatrixXd calcBoundsGuess(const OcpProblem& problem, const std::vector<double>& times) {
-  return makeGuess(problem, times, [](const VariableInfo& v, double s) {
-    if (isFixed(v.initial) && isFixed(v.final))
-      return v.initial->lower + s * (v.final->lower - v.initial->lower);
-    return midpoint(v.bounds);
-  });
+  return makeGuess(
+      problem, times,
+      [](const VariableInfo& v, double s) {
+        if (isFixed(v.initial) && isFixed(v.final))
+          return v.initial->lower + s * (v.final->lower - v.initial->lower);
+        return midpoint(v.bounds);
+      },
+      [](const VariableInfo& v) { return v.guess; });
 }
 
 Eigen::MatrixXd calcTableGuess(const OcpProblem& problem, const std::vector<double>& times,
@@ -63,17 +67,22 @@ Eigen::MatrixXd calcTableGuess(const OcpProblem& problem, const std::vector<doub
   const double T0 = table.time.front(), T1 = table.time.back();
   std::string name;
   Eigen::VectorXd y;
-  return makeGuess(problem, times, [&](const VariableInfo& v, double s) {
-    // A solution of the other dynamics mode has no accelerations: those start at 0.
-    if (!table.findColumn(v.name) && v.name.size() > 6 &&
-        v.name.compare(v.name.size() - 6, 6, "/accel") == 0)
-      return 0.0;
-    if (v.name != name) {
-      y = table.column(v.name);  // throws naming the file and the column
-      name = v.name;
-    }
-    return interpolate(table.time, y, T0 + s * (T1 - T0));
-  });
+  return makeGuess(
+      problem, times,
+      [&](const VariableInfo& v, double s) {
+        // A solution of the other dynamics mode has no accelerations: those start at 0.
+        if (!table.findColumn(v.name) && v.name.size() > 6 &&
+            v.name.compare(v.name.size() - 6, 6, "/accel") == 0)
+          return 0.0;
+        if (v.name != name) {
+          y = table.column(v.name);  // throws naming the file and the column
+          name = v.name;
+        }
+        return interpolate(table.time, y, T0 + s * (T1 - T0));
+      },
+      [&](const VariableInfo& v) {  // a previous solution's parameter column, else the guess
+        return table.findColumn(v.name) ? table.column(v.name)[0] : v.guess;
+      });
 }
 
 }  // namespace musco

@@ -9,6 +9,8 @@
 //    linearly at the grid times after the table's time is stretched onto the window
 //    (t_table = T_0 + (t − t_0)/(t_f − t_0)·(T_end − T_0)), so a solution of another final time
 //    is a guess for this one. A missing column is an InputError naming the table and the column.
+//    A parameter (a body mass) takes its column's first value when the table has one (musco's
+//    solutions write parameters as constant columns), else its VariableInfo::guess.
 #include <Eigen/Core>
 #include <vector>
 

@@ -9,6 +9,11 @@ namespace musco {
 Table makeSolveSolutionTable(const SolveCase& c, const SolveSolution& s) {
   const OcpProblem& ocp = *c.ocp;
   const int nx = ocp.numStates(), nu = ocp.numControls(), nv = ocp.numAlgebraic();
+  // Parameters other than the final time, each a constant column (Moco writes the value in the
+  // first row and NaN below it; musco's tables hold no NaN).
+  std::vector<int> parameters;
+  for (int j = 0; j < ocp.numParameters(); ++j)
+    if (j != ocp.getFinalTimeParameter()) parameters.push_back(j);
   Table t;
   t.name = "musco solve solution";
   t.inDegrees = false;
@@ -16,9 +21,15 @@ Table makeSolveSolutionTable(const SolveCase& c, const SolveSolution& s) {
   // Implicit mode's accelerations are derivatives, as in Moco's trajectories.
   for (VariableKind kind : {VariableKind::State, VariableKind::Control, VariableKind::Algebraic})
     for (const VariableInfo& v : ocp.getVariables(kind)) t.labels.push_back(v.name);
-  t.data = s.trajectory.leftCols(nx + nu + nv);
+  for (int j : parameters) t.labels.push_back(ocp.getVariables(VariableKind::Parameter)[j].name);
+  const int np = static_cast<int>(parameters.size());
+  t.data.resize(s.trajectory.rows(), nx + nu + nv + np);
+  t.data.leftCols(nx + nu + nv) = s.trajectory.leftCols(nx + nu + nv);
+  for (int i = 0; i < np; ++i)
+    t.data.col(nx + nu + nv + i) =
+        s.trajectory.col(ocp.offsetOf(VariableKind::Parameter) + parameters[i]);
 
-  t.metadata = makeMocoHeader(s.result, {nx, nu, 0, nv, 0}, c.costNames);
+  t.metadata = makeMocoHeader(s.result, {nx, nu, 0, nv, np}, c.costNames);
   // The final time is no parameter column in Moco: it is the last time, and said here.
   t.metadata.emplace_back("final_time", fmt::format("{}", s.times.back()));
   return t;

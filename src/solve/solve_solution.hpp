@@ -2,7 +2,8 @@
 // The solution table of `musco solve`, as Moco writes a MocoTrajectory (problem.md §4):
 //   time at every grid point (Hermite–Simpson midpoints included; stretched to the solved t_f
 //   when the final time is free), states /jointset/<joint>/<coord>/value and /speed, controls
-//   /forceset/<actuator>;
+//   /forceset/<actuator>, implicit accelerations /jointset/<joint>/<coord>/accel, parameters
+//   (/bodyset/<body>/mass) as constant columns;
 //   header num_states num_controls num_multipliers num_derivatives num_parameters success status
 //   objective num_iterations solver_duration objective_<goal> … final_time.
 // The final time is no parameter column (Moco's isn't either): it is the last time and the

@@ -122,6 +122,22 @@ std::optional<TomlTable> TomlTable::getTable(const std::string& key) {
   return TomlTable(*table, file_, (prefix_.empty() ? "" : prefix_ + ".") + quoteKey(key));
 }
 
+std::vector<TomlTable> TomlTable::getTableList(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return {};
+  const std::string name = (prefix_.empty() ? "" : prefix_ + ".") + quoteKey(key);
+  if (const toml::table* table = node->as_table()) return {TomlTable(*table, file_, name)};
+  const toml::array* array = node->as_array();
+  if (!array) fail(key, "expected a table or an array of tables");
+  std::vector<TomlTable> list;
+  for (size_t i = 0; i < array->size(); ++i) {
+    const toml::table* table = (*array)[i].as_table();
+    if (!table) fail(key, "expected a table or an array of tables");
+    list.emplace_back(*table, file_, name + "[" + std::to_string(i) + "]");
+  }
+  return list;
+}
+
 bool TomlTable::isTable(const std::string& key) const {
   const toml::node* node = table_->get(key);
   return node && node->is_table();

@@ -31,6 +31,8 @@ class TomlTable {
   /// A number fixes the value ([v, v]); [lower, upper] with lower ≤ upper bounds it.
   std::optional<Bounds> getBounds(const std::string& key);
   std::optional<TomlTable> getTable(const std::string& key);
+  /// A table or an array of tables (inline or [[key]]), each named "prefix.key[i]".
+  std::vector<TomlTable> getTableList(const std::string& key);
   bool isTable(const std::string& key) const;
   /// The keys of this table, in the order of the file (each marked read).
   std::vector<std::string> keys();

@@ -100,7 +100,8 @@ Transcription::Transcription(const OcpProblem& problem, const TranscriptionOptio
           std::shared_ptr<const OcpFunction>(std::shared_ptr<void>(), problem.getDynamics()));
     }
     for (size_t c = 0; c < problem.getCosts().size(); ++c)
-      costFunctions_[c] = scaled(problem.getCosts()[c].integrand);
+      if (!problem.getCosts()[c].endpoint)  // an endpoint cost is not integrated
+        costFunctions_[c] = scaled(problem.getCosts()[c].integrand);
   }
   quadrature_.assign(layout_.numGridPoints(), 0.0);
   for (int i = 1; i <= mesh_.numIntervals; ++i)
@@ -122,11 +123,18 @@ void Transcription::buildSlots() {
         slots_.push_back({SlotKind::Path, path[c].function.get(), static_cast<int>(c), k,
                           layout_.pathRow(static_cast<int>(c), k)});
     for (size_t c = 0; c < costs.size(); ++c) {
+      if (costs[c].endpoint) continue;
       Slot slot{SlotKind::Cost, costFunctions_[c], static_cast<int>(c), k, -1};
       slot.costScale = costs[c].weight * quadrature_[k];
       slots_.push_back(slot);
     }
   }
+  for (size_t c = 0; c < costs.size(); ++c)
+    if (costs[c].endpoint) {
+      Slot slot{SlotKind::Cost, costFunctions_[c], static_cast<int>(c), -1, -1};
+      slot.costScale = costs[c].weight;
+      slots_.push_back(slot);
+    }
   for (size_t e = 0; e < endpoint.size(); ++e)
     slots_.push_back({SlotKind::Endpoint, endpoint[e].function.get(), static_cast<int>(e), -1,
                       layout_.endpointRow(static_cast<int>(e))});

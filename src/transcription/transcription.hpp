@@ -9,6 +9,7 @@
 //   - its quadrature weights q_p:  ∫ L dt ≈ Σ_i Σ_p q_p L(z_{k_p}).
 // The NLP (x: every grid point's z, see nlp_layout.hpp):
 //   J(x)   = Σ_c w_c Σ_k Q_k L_c(z_k; k, t_k)       Q_k = Σ of q_p over intervals sharing k
+//            + Σ_e w_e E_e(z_0, z_N)                 (endpoint costs, CostTerm::endpoint)
 //   g(x)   = [ path g_c(z_k) at its grid points | stencils per interval | endpoint V(z_0, z_N) ]
 //   bounds = VariableInfo bounds (initial / final bounds at grid 0 / G−1)
 //   ∇²L    = σ Σ_c w_c Σ_k Q_k ∇²L_c + Σ_{path rows} λ ∇²g + Σ_k Σ_j μ_kj ∇²f_j(z_k)

@@ -3,10 +3,22 @@
 // differences, and declared-vs-actual sparsity, at random points.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
+#include "../model/simbody_test_models.hpp"
+#include "dynamics/body_mass_parameters.hpp"
+#include "dynamics/kinematic_constraint_function.hpp"
+#include "dynamics/multibody_explicit_dynamics.hpp"
+#include "dynamics/multibody_implicit_residual.hpp"
+#include "io/osim_reader.hpp"
+#include "model/simbody_model.hpp"
 #include "ocp/function_check.hpp"
+#include "ocp/goals/average_speed_goal.hpp"
+#include "ocp/goals/periodicity_goal.hpp"
+#include "ocp/goals/squared_variables_goals.hpp"
 #include "ocp/goals/state_tracking_goal.hpp"
+#include "ocp/squared_residual.hpp"
 #include "ocp/time_scaled_function.hpp"
 #include "test_problems.hpp"
 
@@ -36,6 +48,23 @@ std::vector<std::shared_ptr<const OcpFunction>> registry() {
   reference << 0.1, -0.3, 0.2, 0.4, -0.5, 0.0, 1.0, -1.0, 0.7, 0.25;
   all.push_back(std::make_shared<StateTrackingGoal>("state tracking", 4, std::vector<int>{3, 1},
                                                     std::vector<double>{2.0, 0.5}, reference));
+  // Endpoint goals over [z_0 | z_N] with n_z = 5 (column 4 the final time when free).
+  const auto periodicity = makePeriodicityResidual(
+      "periodicity", 5, {{0, 0, false}, {1, 2, true}, {2, 1, false}, {3, 3, true}});
+  all.push_back(periodicity);
+  all.push_back(std::make_shared<SquaredResidual>(periodicity, std::vector<double>{1, 2, 0.5, 3}));
+  const auto freeSpeed = std::make_shared<AverageSpeedGoal>("average speed", 5, 1, 1.3, -2.0, 4);
+  all.push_back(freeSpeed);
+  all.push_back(std::make_shared<SquaredResidual>(freeSpeed, std::vector<double>{2.5}));
+  const auto fixedSpeed =
+      std::make_shared<AverageSpeedGoal>("average speed, fixed t_f", 5, 2, -0.4, 0.1, -1, 1.7);
+  all.push_back(fixedSpeed);
+  all.push_back(std::make_shared<SquaredResidual>(fixedSpeed, std::vector<double>{0.7}));
+  // A nonlinear residual with a Hessian of its own (two rows, shared columns).
+  all.push_back(std::make_shared<SquaredResidual>(std::make_shared<PendulumDynamics>(),
+                                                  std::vector<double>{0.5, 2.0, 1.0}));
+  all.push_back(makeSumSquaredStatesGoal("sum of squared states", 5, {0, 2}, {1.5, 0.25}));
+  all.push_back(makeSquaredVariablesRegularization("implicit accelerations", 5, {4, 3}));
   return all;
 }
 
@@ -62,6 +91,127 @@ TEST(FunctionRegistry, EveryFunctionHasExactDerivativesAndDeclaresItsSparsity) {
        {doubleIntegrator(), linkedDoubleIntegrator(), implicitFirstOrder(true), nonlinearProblem(),
         brachistochrone(), slidingMassMinimumTime()})
     for (const OcpFunction* f : p.functions()) expectGood(*f, rng);
+}
+
+// ---- The Simbody functions (dynamics/): derivatives by central differences through Simbody,
+// checked against independent central differences of their calc (Jacobian, step 1e-5) and of
+// their calcJacobian (Hessian, the exact-Hessian option; step 1e-3, large enough that the
+// Jacobian's own differencing noise, ~1e-10, does not dominate), at operating points of the
+// bundled pendulums and the two-link arm with its tip on a line: angles within ±1.5 rad, speeds
+// within ±3 rad/s, controls within ±1, accelerations within ±8 rad/s², λ within ±10 N, masses
+// within [0.5, 3] kg.
+
+struct SimbodyCase {
+  std::shared_ptr<const OcpFunction> function;
+  std::vector<std::pair<double, double>> ranges;  // per input
+};
+
+std::vector<double> operatingPoint(const SimbodyCase& c, std::mt19937& rng) {
+  std::vector<double> z;
+  for (const auto& [lo, hi] : c.ranges) z.push_back(std::uniform_real_distribution<>(lo, hi)(rng));
+  return z;
+}
+
+constexpr std::pair<double, double> kAngle{-1.5, 1.5}, kSpeed{-3, 3}, kControl{-1, 1},
+    kAcceleration{-8, 8}, kMultiplier{-10, 10}, kCorrection{-0.1, 0.1}, kMass{0.5, 3};
+
+PointOnLine tipOnLine(const test::TwoLink& arm) {
+  PointOnLine tip;
+  tip.body = 2;
+  tip.station = {0, -arm.l2, 0};
+  tip.point = {0, -0.6, 0};
+  tip.normals = Eigen::Vector3d(0, 1, 0);
+  return tip;
+}
+
+TEST(FunctionRegistry, SimbodyFunctionsAgreeWithIndependentCentralDifferences) {
+  const SimbodyModel single(
+      readOsim(std::string(MUSCO_SOURCE_DIR) + "/models/pendulum/single_pendulum.osim"));
+  const SimbodyModel twin(
+      readOsim(std::string(MUSCO_SOURCE_DIR) + "/models/pendulum/double_pendulum.osim"));
+  const test::TwoLink arm;
+  ModelSpec armSpec = arm.spec(false);
+  armSpec.bodies[2].inertia = {0.02, 0.03, 0.04, 0.001, -0.002, 0.003};  // beyond point masses
+  const SimbodyModel twoLink(armSpec);
+  std::vector<SimbodyCase> cases;
+  // Pendulum, z = [θ, ω | τ | υ | m]: explicit dynamics; implicit residual with the bob's mass.
+  cases.push_back({std::make_shared<MultibodyExplicitDynamics>(
+                       single, std::vector<int>{0}, Eigen::VectorXd::Zero(1), 3,
+                       MultibodyColumns{{0}, {1}}, std::vector<CoordinateActuation>{{0, 10, 2}}),
+                   {kAngle, kSpeed, kControl}});
+  {
+    MultibodyEvaluator e(single, {0}, Eigen::VectorXd::Zero(1), 5, {{0}, {1}}, {{0, 10, 2}},
+                         nullptr);
+    e.setBodyMasses(std::make_shared<BodyMassParameters>(single, std::vector<int>{0},
+                                                         Eigen::VectorXd::Zero(1), nullptr,
+                                                         std::vector<BodyMassParameter>{{1, 4}}));
+    cases.push_back(
+        {std::make_shared<MultibodyImplicitResidual>(std::move(e), 5, std::vector<int>{3}),
+         {kAngle, kSpeed, kControl, kAcceleration, kMass}});
+  }
+  // Double pendulum as `musco solve` lays it out, z = [q0, u0, q1, u1 | x0, x1 | υ0, υ1].
+  const MultibodyColumns interleaved{{0, 2}, {1, 3}, {0, 2}, {1, 3}};
+  const std::vector<CoordinateActuation> twinActuators{{0, 10, 4}, {1, 10, 5}};
+  cases.push_back(
+      {std::make_shared<MultibodyExplicitDynamics>(
+           twin, std::vector<int>{0, 1}, Eigen::VectorXd::Zero(2), 8, interleaved, twinActuators),
+       {kAngle, kSpeed, kAngle, kSpeed, kControl, kControl, kAcceleration, kAcceleration}});
+  cases.push_back({std::make_shared<MultibodyImplicitResidual>(
+                       twin, std::vector<int>{0, 1}, Eigen::VectorXd::Zero(2), 8, interleaved,
+                       std::vector<int>{6, 7}, twinActuators),
+                   cases.back().ranges});
+  // Two-link arm (link 2 with inertia) with its tip on a line,
+  // z = [q0 q1 u0 u1 | x0 x1 | υ0 υ1 λ γ | m1 m2].
+  const std::vector<std::pair<double, double>> armRanges{
+      kAngle,        kAngle,        kSpeed,      kSpeed,      kControl, kControl,
+      kAcceleration, kAcceleration, kMultiplier, kCorrection, kMass,    kMass};
+  auto evaluator = [&] {
+    return MultibodyEvaluator(twoLink, {0, 1}, Eigen::VectorXd::Zero(2), 12, {{0, 1}, {2, 3}},
+                              {{0, 10, 4}, {1, 10, 5}}, nullptr, {tipOnLine(arm)});
+  };
+  {
+    MultibodyEvaluator e = evaluator();
+    e.setBodyMasses(std::make_shared<BodyMassParameters>(
+        twoLink, std::vector<int>{0, 1}, Eigen::VectorXd::Zero(2), nullptr,
+        std::vector<BodyMassParameter>{{1, 10}, {2, 11}}));
+    cases.push_back({std::make_shared<MultibodyImplicitResidual>(
+                         std::move(e), 12, std::vector<int>{6, 7}, std::vector<int>{8}),
+                     armRanges});
+  }
+  for (ConstraintLevel level :
+       {ConstraintLevel::Position, ConstraintLevel::Velocity, ConstraintLevel::Acceleration})
+    cases.push_back(
+        {std::make_shared<KinematicConstraintFunction>(
+             evaluator(), 12, level,
+             level == ConstraintLevel::Acceleration ? std::vector<int>{6, 7} : std::vector<int>{}),
+         armRanges});
+  cases.push_back(
+      {std::make_shared<VelocityCorrectionFunction>(evaluator(), 12, std::vector<int>{9}),
+       armRanges});
+
+  std::mt19937 rng(11);
+  for (const SimbodyCase& c : cases) {
+    const OcpFunction& f = *c.function;
+    double jacobian = 0, hessian = 0;
+    for (int trial = 0; trial < 5; ++trial) {
+      const std::vector<double> z = operatingPoint(c, rng);
+      std::vector<double> w(f.numOutputs());
+      for (double& v : w) v = std::uniform_real_distribution<>(-1.5, 1.5)(rng);
+      const FunctionCheck j = checkFunction(f, {0, 0.0, false}, z, w, 1e-5, 1e-6);
+      const FunctionCheck h = checkFunction(f, {0, 0.0, false}, z, w, 1e-3, 1e-6);
+      EXPECT_TRUE(j.finite && h.finite) << f.getName();
+      EXPECT_EQ(j.undeclaredJacobian, 0) << j.describe();
+      EXPECT_EQ(j.undeclaredHessian, 0) << j.describe();
+      jacobian = std::max(jacobian, j.jacobianError);
+      hessian = std::max(hessian, h.hessianError);
+    }
+    std::printf(
+        "%-28s %2d inputs: Jacobian %.2e, Hessian %.2e (relative, vs central "
+        "differences)\n",
+        f.getName().c_str(), f.numInputs(), jacobian, hessian);
+    EXPECT_LT(jacobian, 1e-6) << f.getName();
+    EXPECT_LT(hessian, 1e-3) << f.getName();
+  }
 }
 
 // The checker itself must fail on wrong derivatives and on undeclared entries.

@@ -118,5 +118,58 @@ TEST(SolveProblemFile, MusclesAreRefusedUnlessRemoved) {
   expectRefused(text, {"gait10dof18musc.osim", "muscle '", "model.remove-muscles = true"});
 }
 
+TEST(SolveProblemFile, BadGoalsOfTheCatalogueAreNamed) {
+  const std::string effort = "[goals.effort]\ntype = \"control-effort\"\n";
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"),
+                {"key 'goals.p.variables'", "needs variables"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"
+                                                     "variables = [\"/jointset/pin/phi/speed\"]\n"),
+                {"key 'goals.p.variables'", "'/jointset/pin/phi/speed' is no state or control",
+                 "/jointset/pin/theta/speed"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"
+                                                     "pairs = [{ final = \"/forceset/tau\" }]\n"),
+                {"key 'goals.p.pairs[0].initial'", "required"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"
+                                                     "variables = \"/forceset/tau\"\nweight = 2\n"),
+                {"key 'goals.p.weight'", "no weight"});
+  expectRefused(
+      swingUpProblem("final = 2", effort + "[goals.s]\ntype = \"average-speed\"\n"
+                                           "coordinate = \"/jointset/pin/phi\"\nspeed = 1\n"),
+      {"key 'goals.s'", "coordinate '/jointset/pin/phi' has no value state"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.s]\ntype = \"average-speed\"\n"
+                                                     "coordinate = \"/jointset/pin/theta\"\n"),
+                {"key 'goals.s.speed'", "required"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.e]\ntype = \"control-effort\"\n"
+                                                     "mode = \"endpoint-constraint\"\n"),
+                {"key 'goals.e.mode'", "only final-time, periodicity and average-speed"});
+  expectRefused(swingUpProblem("final = 2",
+                               "[goals.q]\ntype = \"sum-squared-states\"\n"
+                               "weights = { \"/forceset/tau\" = 1 }\n"),
+                {"key 'goals.q.weights'", "'/forceset/tau' names no state"});
+  expectRefused(swingUpProblem("final = 2", "[goals.a]\ntype = \"implicit-accelerations\"\n"),
+                {"key 'goals.a'", "implicit mode only"});
+  expectRefused(swingUpProblem("final = 2", "[goals.l]\ntype = \"multiplier-penalty\"\n"),
+                {"key 'goals.l'", "no kinematic constraint"});
+}
+
+TEST(SolveProblemFile, BadParametersAreNamed) {
+  const std::string implicitMode = "\n[dynamics]\nmode = \"implicit\"\n";
+  expectRefused(swingUpProblem() + implicitMode +
+                    "\n[parameters]\n\"/bodyset/bob/length\" = { bounds = [0, 1] }\n",
+                {"key 'parameters.\"/bodyset/bob/length\"'", "expected a body mass"});
+  expectRefused(swingUpProblem() + implicitMode +
+                    "\n[parameters]\n\"/bodyset/rod/mass\" = { bounds = [0, 1] }\n",
+                {"key 'parameters.\"/bodyset/rod/mass\"'", "no body 'rod'"});
+  expectRefused(
+      swingUpProblem() + implicitMode + "\n[parameters]\n\"/bodyset/bob/mass\" = { guess = 1 }\n",
+      {"key 'parameters.\"/bodyset/bob/mass\".bounds'", "required"});
+  expectRefused(swingUpProblem() + implicitMode +
+                    "\n[parameters]\n\"/bodyset/bob/mass\" = { bounds = [0.5, 2], guess = 3 }\n",
+                {"key 'parameters.\"/bodyset/bob/mass\".guess'", "within"});
+  expectRefused(
+      swingUpProblem() + "\n[parameters]\n\"/bodyset/bob/mass\" = { bounds = [0.5, 2] }\n",
+      {"key 'parameters.\"/bodyset/bob/mass\"'", "dynamics.mode = 'implicit'"});
+}
+
 }  // namespace
 }  // namespace musco

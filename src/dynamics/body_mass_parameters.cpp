@@ -1,0 +1,53 @@
+#include "dynamics/body_mass_parameters.hpp"
+
+#include <fmt/format.h>
+
+#include "common/error.hpp"
+
+namespace musco {
+
+BodyMassParameters::BodyMassParameters(const SimbodyModel& model,
+                                       const std::vector<int>& independent,
+                                       const Eigen::VectorXd& lockedValues,
+                                       const AppliedLoads* loads,
+                                       std::vector<BodyMassParameter> parameters)
+    : parameters_(std::move(parameters)) {
+  const ModelSpec& spec = model.spec();
+  for (size_t p = 0; p < parameters_.size(); ++p) {
+    const int b = parameters_[p].body;
+    if (b < 1 || b >= static_cast<int>(spec.bodies.size()))
+      throw Error("body mass parameter: body index out of range");
+    for (size_t o = 0; o < p; ++o)
+      if (parameters_[o].body == b)
+        throw Error(fmt::format("body mass parameter: body '{}' twice", spec.bodies[b].name));
+    const double m0 = spec.bodies[b].mass;
+    if (!(m0 > 0))
+      throw Error(fmt::format(
+          "body mass parameter: body '{}' has no mass in the model (its mass centre and inertia "
+          "per unit mass must be known)",
+          spec.bodies[b].name));
+    ModelSpec doubled = spec;
+    doubled.bodies[b].mass = 2 * m0;
+    for (double& i : doubled.bodies[b].inertia) i *= 2;  // about the mass centre: ∝ mass
+    reference_.push_back(m0);
+    models_.push_back(std::make_unique<SimbodyModel>(doubled));
+    dynamics_.push_back(
+        std::make_unique<ForwardDynamics>(*models_.back(), loads, independent, lockedValues));
+  }
+  direction_.resize(static_cast<Eigen::Index>(independent.size()));
+}
+
+BodyMassParameters::~BodyMassParameters() = default;
+
+void BodyMassParameters::setState(double t, const Eigen::VectorXd& qI, const Eigen::VectorXd& uI) {
+  for (auto& fd : dynamics_) fd->setState(t, qI, uI);
+}
+
+const Eigen::VectorXd& BodyMassParameters::calcDirection(int p, const Eigen::VectorXd& upsilon,
+                                                         const Eigen::VectorXd& reduced) {
+  dynamics_[p]->calcReducedInverseDynamics(upsilon, direction_);
+  direction_ = (direction_ - reduced) / reference_[p];
+  return direction_;
+}
+
+}  // namespace musco
