@@ -63,7 +63,8 @@ TEST(SolveProblemFile, UnknownDynamicsModeIsRefused) {
 
 TEST(SolveProblemFile, OtherMistakesNameTheirKey) {
   expectRefused(replaced(swingUpProblem(), "\"control-effort\"", "\"effort\""),
-                {"key 'goals.effort.type'", "control-effort, final-time or state-tracking"});
+                {"key 'goals.effort.type'",
+                 "control-effort, final-time, state-tracking, periodicity", "got 'effort'"});
   expectRefused(replaced(swingUpProblem(), "num-intervals = 30", "num-intervals = 0"),
                 {"key 'transcription.num-intervals'"});
   expectRefused(replaced(swingUpProblem(), "hessian = \"exact\"", "hessian = \"bfgs\""),
