@@ -7,6 +7,13 @@
 
 namespace musco {
 
+int LowerTriangleBuilder::operator()(int row, int col) {
+  const auto key = std::make_pair(std::max(row, col), std::min(row, col));
+  auto [it, inserted] = index_.try_emplace(key, static_cast<int>(pattern_.size()));
+  if (inserted) pattern_.push_back({key.first, key.second});
+  return it->second;
+}
+
 SparsityPattern denseLowerTriangle(const std::vector<int>& cols) {
   std::vector<int> sorted = cols;
   std::sort(sorted.begin(), sorted.end());

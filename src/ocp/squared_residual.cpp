@@ -7,15 +7,6 @@
 
 namespace musco {
 
-namespace {
-
-std::vector<double>& buffer(std::vector<double>& b, size_t n) {
-  if (b.size() < n) b.resize(n);
-  return b;
-}
-
-}  // namespace
-
 SquaredResidual::SquaredResidual(std::shared_ptr<const OcpFunction> residual,
                                  std::vector<double> weights)
     : OcpFunction(residual->getName(), residual->numInputs(), 1),
@@ -33,14 +24,7 @@ SquaredResidual::SquaredResidual(std::shared_ptr<const OcpFunction> residual,
     if (inserted) jacobian.push_back({0, e.col});
     jacobianDestination_.push_back(it->second);
   }
-  std::map<std::pair<int, int>, int> index;
-  SparsityPattern hessian;
-  auto at = [&](int row, int col) {
-    const auto key = std::make_pair(std::max(row, col), std::min(row, col));
-    auto [it, inserted] = index.try_emplace(key, static_cast<int>(hessian.size()));
-    if (inserted) hessian.push_back({key.first, key.second});
-    return it->second;
-  };
+  LowerTriangleBuilder at;
   for (const SparsityEntry& e : residual_->getHessianPattern())
     hessianDestination_.push_back(at(e.row, e.col));
   // Every pair of entries a ≤ b of one row: (J_a J_b) at (max, min) of their columns, once.
@@ -49,12 +33,12 @@ SquaredResidual::SquaredResidual(std::shared_ptr<const OcpFunction> residual,
       if (jp[a].row == jp[b].row)
         outer_.push_back(
             {at(jp[a].col, jp[b].col), static_cast<int>(a), static_cast<int>(b), jp[a].row});
-  setSparsity(std::move(jacobian), std::move(hessian));
+  setSparsity(std::move(jacobian), at.pattern());
 }
 
 void SquaredResidual::calc(const PointContext& ctx, const double* z, double* values) const {
   thread_local std::vector<double> r;
-  double* res = buffer(r, weights_.size()).data();
+  double* res = growScratch(r, weights_.size());
   residual_->calc(ctx, z, res);
   double sum = 0;
   for (size_t i = 0; i < weights_.size(); ++i) sum += weights_[i] * res[i] * res[i];
@@ -65,8 +49,8 @@ void SquaredResidual::calcJacobian(const PointContext& ctx, const double* z,
                                    double* jacobian) const {
   thread_local std::vector<double> r, j;
   const SparsityPattern& jp = residual_->getJacobianPattern();
-  double* res = buffer(r, weights_.size()).data();
-  double* jac = buffer(j, jp.size()).data();
+  double* res = growScratch(r, weights_.size());
+  double* jac = growScratch(j, jp.size());
   residual_->calc(ctx, z, res);
   residual_->calcJacobian(ctx, z, jac);
   std::fill(jacobian, jacobian + getJacobianPattern().size(), 0.0);
@@ -79,9 +63,9 @@ void SquaredResidual::calcHessian(const PointContext& ctx, const double* z, cons
   thread_local std::vector<double> r, j, h, w;
   const SparsityPattern& jp = residual_->getJacobianPattern();
   const size_t m = weights_.size();
-  double* res = buffer(r, m).data();
-  double* jac = buffer(j, jp.size()).data();
-  double* inner = buffer(w, m).data();
+  double* res = growScratch(r, m);
+  double* jac = growScratch(j, jp.size());
+  double* inner = growScratch(w, m);
   residual_->calc(ctx, z, res);
   residual_->calcJacobian(ctx, z, jac);
   std::fill(hessian, hessian + getHessianPattern().size(), 0.0);
@@ -93,7 +77,7 @@ void SquaredResidual::calcHessian(const PointContext& ctx, const double* z, cons
   }
   if (hessianDestination_.empty()) return;
   for (size_t i = 0; i < m; ++i) inner[i] = 2 * weights[0] * weights_[i] * res[i];
-  double* hh = buffer(h, hessianDestination_.size()).data();
+  double* hh = growScratch(h, hessianDestination_.size());
   residual_->calcHessian(ctx, z, inner, hh);
   for (size_t n = 0; n < hessianDestination_.size(); ++n) hessian[hessianDestination_[n]] += hh[n];
 }

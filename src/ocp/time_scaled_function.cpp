@@ -10,15 +10,6 @@
 
 namespace musco {
 
-namespace {
-
-std::vector<double>& buffer(std::vector<double>& b, size_t n) {
-  if (b.size() < n) b.resize(n);
-  return b;
-}
-
-}  // namespace
-
 TimeScaledFunction::TimeScaledFunction(std::shared_ptr<const OcpFunction> inner,
                                        int finalTimeColumn, double initialTime,
                                        double referenceFinalTime)
@@ -36,19 +27,12 @@ TimeScaledFunction::TimeScaledFunction(std::shared_ptr<const OcpFunction> inner,
                       "does not allow",
                       getName()));
   for (int r = 0; r < numOutputs(); ++r) jacobian.push_back({r, column_});
-  std::map<std::pair<int, int>, int> index;
-  SparsityPattern hessian;
-  auto at = [&](int row, int col) {
-    const auto key = std::make_pair(std::max(row, col), std::min(row, col));
-    auto [it, inserted] = index.try_emplace(key, static_cast<int>(hessian.size()));
-    if (inserted) hessian.push_back({key.first, key.second});
-    return it->second;
-  };
+  LowerTriangleBuilder at;
   for (const SparsityEntry& e : inner_->getHessianPattern())
     innerHessian_.push_back(at(e.row, e.col));
   for (const SparsityEntry& e : inner_->getJacobianPattern())
     crossHessian_.push_back(at(column_, e.col));
-  setSparsity(std::move(jacobian), std::move(hessian));
+  setSparsity(std::move(jacobian), at.pattern());
 }
 
 void TimeScaledFunction::calc(const PointContext& ctx, const double* z, double* values) const {
@@ -73,12 +57,12 @@ void TimeScaledFunction::calcHessian(const PointContext& ctx, const double* z,
   const SparsityPattern& jp = inner_->getJacobianPattern();
   std::fill(hessian, hessian + getHessianPattern().size(), 0.0);
   if (!innerHessian_.empty()) {
-    double* h = buffer(innerHessian, innerHessian_.size()).data();
+    double* h = growScratch(innerHessian, innerHessian_.size());
     inner_->calcHessian(ctx, z, weights, h);
     const double s = scale(z);
     for (size_t i = 0; i < innerHessian_.size(); ++i) hessian[innerHessian_[i]] += s * h[i];
   }
-  double* jac = buffer(innerJacobian, jp.size()).data();
+  double* jac = growScratch(innerJacobian, jp.size());
   inner_->calcJacobian(ctx, z, jac);
   // Lower triangle: the cross term (c, j) appears once; for j = c it would be 2·∂f/∂z_c, but f
   // does not depend on z_c (checked in the constructor).
