@@ -221,6 +221,41 @@ struct Reader {
     p.goals.push_back(std::move(g));
   }
 
+  void readConstraint(const std::string& name, TomlTable t, ProblemFile& p) const {
+    ConstraintEntry c;
+    c.name = name;
+    c.where = {"key 'constraints." + name + "'", t.line()};
+    const std::optional<std::string> type = t.getString("type");
+    if (!type || *type != "point-on-line")
+      t.fail("type", "expected 'point-on-line' (the only kinematic constraint so far)");
+    const std::optional<std::string> body = t.getString("body");
+    if (!body) t.fail("body", "required: the body whose station is held on the line");
+    c.body = *body;
+    auto vector3 = [&](const std::string& key, bool required) {
+      const std::vector<double> v = t.getVector(key, 3);
+      if (v.empty() && required) t.fail(key, "required: [x, y, z] (m)");
+      return v.empty() ? std::array<double, 3>{0, 0, 0} : std::array<double, 3>{v[0], v[1], v[2]};
+    };
+    c.station = vector3("station", false);
+    c.point = vector3("point", false);
+    const std::vector<std::vector<double>> normals = t.getVectorList("normals", 3);
+    if (normals.empty() || normals.size() > 2)
+      t.fail("normals", "required: one or two unit normals of the line, [x, y, z] or [[…], […]]");
+    for (const std::vector<double>& n : normals) {
+      const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (std::abs(norm - 1) > 1e-9) t.fail("normals", "each normal must have unit length");
+      c.normals.push_back({n[0], n[1], n[2]});
+    }
+    if (c.normals.size() == 2) {
+      const auto& a = c.normals[0];
+      const auto& b = c.normals[1];
+      if (std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) > 1e-9)
+        t.fail("normals", "the two normals must be orthogonal");
+    }
+    t.checkNoUnknownKeys("type, body, station, point, normals");
+    p.constraints.push_back(std::move(c));
+  }
+
   void readParameters(TomlTable t, ProblemFile& p) const {
     for (const std::string& path : t.keys()) {
       ParameterEntry e;
@@ -274,6 +309,9 @@ ProblemFile readProblemFile(const std::string& path) {
   if (auto goals = t.getTable("goals"))
     for (const std::string& name : goals->keys()) reader.readGoal(name, *goals->getTable(name), p);
   if (auto parameters = t.getTable("parameters")) reader.readParameters(*parameters, p);
+  if (auto constraints = t.getTable("constraints"))
+    for (const std::string& name : constraints->keys())
+      reader.readConstraint(name, *constraints->getTable(name), p);
   if (auto guess = t.getTable("initial-guess")) {
     p.guessFile = reader.resolve(guess->getString("file").value_or(""));
     guess->checkNoUnknownKeys("file");
@@ -284,8 +322,8 @@ ProblemFile readProblemFile(const std::string& path) {
     o->checkNoUnknownKeys("solution");
   }
   t.checkNoUnknownKeys(
-      "model, dynamics, transcription, time, bounds, goals, parameters, initial-guess, solver, "
-      "output");
+      "model, dynamics, transcription, time, bounds, goals, parameters, constraints, "
+      "initial-guess, solver, output");
   return p;
 }
 

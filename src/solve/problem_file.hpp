@@ -5,6 +5,7 @@
 // relative paths against the file's folder; nothing is loaded here (the model and tables are
 // read by prepareSolve, solve/solve_case.hpp). Every InputError names the file, the line and
 // the key (`time.final`, `bounds."/forceset/tau"`).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,16 @@ struct ParameterEntry {
   std::optional<double> guess;  ///< default: the bounds' midpoint
 };
 
+/// [constraints.<name>] type = "point-on-line": station `station` of body `body` held on the
+/// line through `point` whose unit normals are `normals` (one for a planar model, two in 3D).
+struct ConstraintEntry {
+  std::string name;
+  KeyLocation where;
+  std::string body;
+  std::array<double, 3> station{0, 0, 0}, point{0, 0, 0};
+  std::vector<std::array<double, 3>> normals;
+};
+
 struct ProblemFile {
   std::string file;  ///< the problem file itself
   // [model]
@@ -93,6 +104,8 @@ struct ProblemFile {
   std::vector<GoalEntry> goals;
   // [parameters]
   std::vector<ParameterEntry> parameters;
+  // [constraints.<name>]
+  std::vector<ConstraintEntry> constraints;
   // [initial-guess]
   std::string guessFile;  ///< empty: from the bounds
   // [solver]

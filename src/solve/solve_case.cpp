@@ -15,6 +15,7 @@
 #include "model/simbody_model.hpp"
 #include "nlp/ipopt_solver.hpp"
 #include "ocp/linear_function.hpp"
+#include "solve/solve_constraints.hpp"
 #include "solve/solve_goals.hpp"
 #include "solve/solve_guess.hpp"
 #include "solve/solve_parameters.hpp"
@@ -67,8 +68,9 @@ std::vector<VariableInfo> makeVariables(const ProblemFile& p, const SolveModel& 
 /// 2i + 1), controls after them, accelerations υ (implicit mode) after the controls; locked
 /// coordinates at their default values. Explicit: q̇ = u, u̇ = M_r⁻¹(…). Implicit: q̇ = u, u̇ = υ
 /// and the residual M_r υ + … − Q = 0 at every grid point (midpoints included), with the body
-/// masses that are parameters (implicit mode only).
-void addDynamics(const SolveModel& m, bool implicit, std::vector<BodyMassParameter> masses,
+/// masses that are parameters and the kinematic constraints (implicit mode only).
+void addDynamics(const ProblemFile& p, const SolveModel& m, bool implicit,
+                 std::vector<BodyMassParameter> masses, const SolveConstraints& constraints,
                  OcpProblem& ocp) {
   const int nz = ocp.numPointVariables();
   MultibodyColumns columns;
@@ -103,13 +105,18 @@ void addDynamics(const SolveModel& m, bool implicit, std::vector<BodyMassParamet
   }
   ocp.setDynamics(
       std::make_shared<LinearFunction>("q' = u, u' = udot", nz, ocp.numStates(), std::move(rates)));
-  MultibodyEvaluator evaluator(*m.model, m.coordinates, locked, nz, columns, actuation, nullptr);
+  auto makeEvaluator = [&] {
+    return MultibodyEvaluator(*m.model, m.coordinates, locked, nz, columns, actuation, nullptr,
+                              constraints.lines);
+  };
+  MultibodyEvaluator evaluator = makeEvaluator();
   if (!masses.empty())
     evaluator.setBodyMasses(std::make_shared<BodyMassParameters>(*m.model, m.coordinates, locked,
                                                                  nullptr, std::move(masses)));
-  ocp.addPathConstraint(std::make_shared<MultibodyImplicitResidual>(std::move(evaluator), nz,
-                                                                    std::move(accelerations)),
+  ocp.addPathConstraint(std::make_shared<MultibodyImplicitResidual>(
+                            std::move(evaluator), nz, accelerations, constraints.multipliers),
                         /*atMidpoints=*/true);
+  addConstraintFunctions(p, constraints, makeEvaluator, columns.q, accelerations, ocp);
 }
 
 }  // namespace
@@ -138,10 +145,11 @@ std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
     for (const std::string& state : m.stateNames)
       if (state.size() > 6 && state.compare(state.size() - 6, 6, "/value") == 0)
         ocp.addAlgebraic({state.substr(0, state.size() - 6) + "/accel", {-1000, 1000}, {}, {}, 0});
+  const SolveConstraints constraints = addConstraintVariables(p, m, ocp);
   std::vector<BodyMassParameter> masses = addParameters(p, m, ocp);
   if (p.finalTimeBounds) ocp.setFreeFinalTime(*p.finalTimeBounds);
 
-  addDynamics(m, implicit, std::move(masses), ocp);
+  addDynamics(p, m, implicit, std::move(masses), constraints, ocp);
 
   const std::vector<double> times =
       gridTimes(p.transcription, ocp.getInitialTime(), ocp.getFinalTime());

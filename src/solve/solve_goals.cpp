@@ -37,13 +37,13 @@ std::string variableList(const OcpProblem& ocp, std::vector<VariableKind> kinds)
   throw InputError(p.file, where.line, where.key + ": " + what);
 }
 
-/// Columns of the algebraic variables whose name ends with `suffix`.
-std::vector<int> algebraicEndingWith(const OcpProblem& ocp, const std::string& suffix) {
+/// Columns of the algebraic variables whose name contains `part` (the accelerations
+/// …/accel, the multipliers /constraintset/<name>/lambda_<k>).
+std::vector<int> algebraicNamed(const OcpProblem& ocp, const std::string& part) {
   std::vector<int> columns;
   const std::vector<VariableInfo>& vars = ocp.getVariables(VariableKind::Algebraic);
   for (size_t j = 0; j < vars.size(); ++j)
-    if (vars[j].name.size() > suffix.size() &&
-        vars[j].name.compare(vars[j].name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    if (vars[j].name.find(part) != std::string::npos)
       columns.push_back(ocp.offsetOf(VariableKind::Algebraic) + static_cast<int>(j));
   return columns;
 }
@@ -147,7 +147,7 @@ void addSumSquaredStates(const ProblemFile& p, const GoalEntry& g, OcpProblem& o
 
 void addSquaredAlgebraic(const ProblemFile& p, const GoalEntry& g, const std::string& suffix,
                          const std::string& missing, OcpProblem& ocp) {
-  const std::vector<int> columns = algebraicEndingWith(ocp, suffix);
+  const std::vector<int> columns = algebraicNamed(ocp, suffix);
   if (columns.empty()) fail(p, g.where, missing);
   ocp.addCost(makeSquaredVariablesRegularization(g.name, ocp.numPointVariables(), columns),
               g.weight);
@@ -194,8 +194,10 @@ std::vector<std::string> addGoals(const ProblemFile& p, const SolveModel& m,
                             ocp);
         break;
       case GoalType::MultiplierPenalty:
-        addSquaredAlgebraic(p, g, "/lambda",
-                            "the problem has no kinematic constraint, hence no multiplier λ", ocp);
+        addSquaredAlgebraic(p, g, "/lambda_",
+                            "the problem has no kinematic constraint ([constraints.<name>]), "
+                            "hence no multiplier λ",
+                            ocp);
         break;
     }
   }

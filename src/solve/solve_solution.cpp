@@ -29,7 +29,14 @@ Table makeSolveSolutionTable(const SolveCase& c, const SolveSolution& s) {
     t.data.col(nx + nu + nv + i) =
         s.trajectory.col(ocp.offsetOf(VariableKind::Parameter) + parameters[i]);
 
-  t.metadata = makeMocoHeader(s.result, {nx, nu, 0, nv, np}, c.costNames);
+  // Algebraic variables: the accelerations are derivatives, λ multipliers (γ̄ slacks, uncounted:
+  // Moco's header has no slack count).
+  int multipliers = 0, derivatives = 0;
+  for (const VariableInfo& v : ocp.getVariables(VariableKind::Algebraic)) {
+    if (v.name.find("/lambda_") != std::string::npos) ++multipliers;
+    if (v.name.size() > 6 && v.name.compare(v.name.size() - 6, 6, "/accel") == 0) ++derivatives;
+  }
+  t.metadata = makeMocoHeader(s.result, {nx, nu, multipliers, derivatives, np}, c.costNames);
   // The final time is no parameter column in Moco: it is the last time, and said here.
   t.metadata.emplace_back("final_time", fmt::format("{}", s.times.back()));
   return t;

@@ -94,6 +94,49 @@ std::vector<std::string> TomlTable::getStringList(const std::string& key) {
   fail(key, "expected a string or an array of strings");
 }
 
+namespace {
+
+/// The array's numbers if it holds exactly `size` finite ones.
+std::optional<std::vector<double>> numbersOf(const toml::array& array, int size) {
+  if (static_cast<int>(array.size()) != size) return std::nullopt;
+  std::vector<double> v;
+  for (const toml::node& element : array) {
+    if (!element.is_number()) return std::nullopt;
+    v.push_back(*element.value<double>());
+    if (!std::isfinite(v.back())) return std::nullopt;
+  }
+  return v;
+}
+
+}  // namespace
+
+std::vector<double> TomlTable::getVector(const std::string& key, int size) {
+  const toml::node* node = find(key);
+  if (!node) return {};
+  const toml::array* array = node->as_array();
+  std::optional<std::vector<double>> v = array ? numbersOf(*array, size) : std::nullopt;
+  if (!v) fail(key, "expected [" + std::to_string(size) + " finite numbers]");
+  return *v;
+}
+
+std::vector<std::vector<double>> TomlTable::getVectorList(const std::string& key, int size) {
+  const toml::node* node = find(key);
+  if (!node) return {};
+  const toml::array* array = node->as_array();
+  const std::string expected =
+      "expected [" + std::to_string(size) + " finite numbers] or an array of them";
+  if (!array || array->empty()) fail(key, expected);
+  if (auto one = numbersOf(*array, size)) return {*one};
+  std::vector<std::vector<double>> list;
+  for (const toml::node& element : *array) {
+    const toml::array* inner = element.as_array();
+    std::optional<std::vector<double>> v = inner ? numbersOf(*inner, size) : std::nullopt;
+    if (!v) fail(key, expected);
+    list.push_back(*v);
+  }
+  return list;
+}
+
 std::optional<Bounds> TomlTable::getBounds(const std::string& key) {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;

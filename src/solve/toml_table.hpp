@@ -28,6 +28,10 @@ class TomlTable {
   std::optional<bool> getBoolean(const std::string& key);
   /// A string or an array of strings.
   std::vector<std::string> getStringList(const std::string& key);
+  /// `size` finite numbers, [a, b, …] (empty when the key is absent).
+  std::vector<double> getVector(const std::string& key, int size);
+  /// One such vector or an array of them ([[…], […]]).
+  std::vector<std::vector<double>> getVectorList(const std::string& key, int size);
   /// A number fixes the value ([v, v]); [lower, upper] with lower ≤ upper bounds it.
   std::optional<Bounds> getBounds(const std::string& key);
   std::optional<TomlTable> getTable(const std::string& key);

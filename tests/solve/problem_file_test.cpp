@@ -172,5 +172,23 @@ TEST(SolveProblemFile, BadParametersAreNamed) {
       {"key 'parameters.\"/bodyset/bob/mass\"'", "dynamics.mode = 'implicit'"});
 }
 
+TEST(SolveProblemFile, BadConstraintsAreNamed) {
+  const std::string implicitMode = "\n[dynamics]\nmode = \"implicit\"\n";
+  const std::string line =
+      "\n[constraints.tip]\ntype = \"point-on-line\"\nbody = \"bob\"\nnormals = [0, 1, 0]\n";
+  expectRefused(swingUpProblem() + line, {"key 'constraints.tip'", "dynamics.mode = 'implicit'"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "\"bob\"", "\"rod\""),
+                {"key 'constraints.tip'", "no body 'rod'"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "[0, 1, 0]", "[0, 2, 0]"),
+                {"key 'constraints.tip.normals'", "unit length"});
+  expectRefused(
+      swingUpProblem() + implicitMode + replaced(line, "[0, 1, 0]", "[[0, 1, 0], [0, 1, 0]]"),
+      {"key 'constraints.tip.normals'", "orthogonal"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "[0, 1, 0]", "[0, 1]"),
+                {"key 'constraints.tip.normals'", "3 finite numbers"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "point-on-line", "point-on-plane"),
+                {"key 'constraints.tip.type'", "point-on-line"});
+}
+
 }  // namespace
 }  // namespace musco
