@@ -256,6 +256,30 @@ struct Reader {
     p.constraints.push_back(std::move(c));
   }
 
+  void readPathConstraint(const std::string& name, TomlTable t, ProblemFile& p) const {
+    PathConstraintEntry c;
+    c.name = name;
+    c.where = {"key 'path-constraints." + name + "'", t.line()};
+    const std::optional<std::string> type = t.getString("type");
+    if (!type || *type != "linear")
+      t.fail("type", "expected 'linear' (lo <= sum of coefficient * variable <= hi)");
+    std::optional<TomlTable> terms = t.getTable("terms");
+    if (!terms) t.fail("terms", "required: { \"<variable path>\" = coefficient, … }");
+    c.termsWhere = {t.qualify("terms"), t.lineOf("terms")};
+    for (const std::string& key : terms->keys()) {
+      const double coefficient = *terms->getNumber(key);
+      if (!std::isfinite(coefficient)) terms->fail(key, "expected a finite coefficient");
+      c.terms.push_back({key, coefficient});
+    }
+    if (c.terms.empty()) t.fail("terms", "needs at least one variable");
+    const std::optional<Bounds> bounds = t.getBounds("bounds");
+    if (!bounds) t.fail("bounds", "required: [lower, upper] (inf allowed) or a number (equality)");
+    c.bounds = *bounds;
+    c.atMidpoints = t.getBoolean("at-midpoints").value_or(false);
+    t.checkNoUnknownKeys("type, terms, bounds, at-midpoints");
+    p.pathConstraints.push_back(std::move(c));
+  }
+
   void readParameters(TomlTable t, ProblemFile& p) const {
     for (const std::string& path : t.keys()) {
       ParameterEntry e;
@@ -312,6 +336,9 @@ ProblemFile readProblemFile(const std::string& path) {
   if (auto constraints = t.getTable("constraints"))
     for (const std::string& name : constraints->keys())
       reader.readConstraint(name, *constraints->getTable(name), p);
+  if (auto path = t.getTable("path-constraints"))
+    for (const std::string& name : path->keys())
+      reader.readPathConstraint(name, *path->getTable(name), p);
   if (auto guess = t.getTable("initial-guess")) {
     p.guessFile = reader.resolve(guess->getString("file").value_or(""));
     guess->checkNoUnknownKeys("file");
@@ -323,7 +350,7 @@ ProblemFile readProblemFile(const std::string& path) {
   }
   t.checkNoUnknownKeys(
       "model, dynamics, transcription, time, bounds, goals, parameters, constraints, "
-      "initial-guess, solver, output");
+      "path-constraints, initial-guess, solver, output");
   return p;
 }
 

@@ -83,6 +83,16 @@ struct ConstraintEntry {
   std::vector<std::array<double, 3>> normals;
 };
 
+/// [path-constraints.<name>] type = "linear": lo ≤ Σ_j c_j z_j ≤ hi at every mesh point (and at
+/// Hermite–Simpson midpoints when `atMidpoints`).
+struct PathConstraintEntry {
+  std::string name;
+  KeyLocation where, termsWhere;
+  std::vector<std::pair<std::string, double>> terms;  ///< variable path, coefficient
+  Bounds bounds;
+  bool atMidpoints = false;
+};
+
 struct ProblemFile {
   std::string file;  ///< the problem file itself
   // [model]
@@ -106,6 +116,8 @@ struct ProblemFile {
   std::vector<ParameterEntry> parameters;
   // [constraints.<name>]
   std::vector<ConstraintEntry> constraints;
+  // [path-constraints.<name>]
+  std::vector<PathConstraintEntry> pathConstraints;
   // [initial-guess]
   std::string guessFile;  ///< empty: from the bounds
   // [solver]

@@ -19,6 +19,7 @@
 #include "solve/solve_goals.hpp"
 #include "solve/solve_guess.hpp"
 #include "solve/solve_parameters.hpp"
+#include "solve/solve_path_constraints.hpp"
 
 namespace musco {
 namespace {
@@ -150,6 +151,7 @@ std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
   if (p.finalTimeBounds) ocp.setFreeFinalTime(*p.finalTimeBounds);
 
   addDynamics(p, m, implicit, std::move(masses), constraints, ocp);
+  addPathConstraints(p, ocp);
 
   const std::vector<double> times =
       gridTimes(p.transcription, ocp.getInitialTime(), ocp.getFinalTime());

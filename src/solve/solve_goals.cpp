@@ -10,28 +10,10 @@
 #include "ocp/squared_residual.hpp"
 #include "ocp/sum_of_squares.hpp"
 #include "solve/tracking_reference.hpp"
+#include "solve/variable_lookup.hpp"
 
 namespace musco {
 namespace {
-
-/// The column in z of the state, control or algebraic variable named `path`, or −1.
-int findVariable(const OcpProblem& ocp, const std::string& path,
-                 std::vector<VariableKind> kinds = {VariableKind::State, VariableKind::Control}) {
-  for (VariableKind kind : kinds) {
-    const std::vector<VariableInfo>& vars = ocp.getVariables(kind);
-    for (size_t j = 0; j < vars.size(); ++j)
-      if (vars[j].name == path) return ocp.offsetOf(kind) + static_cast<int>(j);
-  }
-  return -1;
-}
-
-std::string variableList(const OcpProblem& ocp, std::vector<VariableKind> kinds) {
-  std::string list;
-  for (VariableKind kind : kinds)
-    for (const VariableInfo& v : ocp.getVariables(kind))
-      list += (list.empty() ? "" : ", ") + v.name;
-  return list;
-}
 
 [[noreturn]] void fail(const ProblemFile& p, const KeyLocation& where, const std::string& what) {
   throw InputError(p.file, where.line, where.key + ": " + what);
@@ -104,7 +86,7 @@ void addPeriodicity(const ProblemFile& p, const GoalEntry& g, OcpProblem& ocp) {
       if (findVariable(ocp, path) < 0)
         fail(p, e.where,
              "'" + path + "' is no state or control of the problem (" +
-                 variableList(ocp, {VariableKind::State, VariableKind::Control}) + ")");
+                 listVariables(ocp, {VariableKind::State, VariableKind::Control}) + ")");
     pairs.push_back({a, b, e.negate});
   }
   addEndpointGoal(g, makePeriodicityResidual(g.name, ocp.numPointVariables(), pairs), ocp);
@@ -115,7 +97,7 @@ void addAverageSpeed(const ProblemFile& p, const GoalEntry& g, OcpProblem& ocp) 
   if (value < 0)
     fail(p, g.where,
          "coordinate '" + g.coordinate + "' has no value state (the problem's states: " +
-             variableList(ocp, {VariableKind::State}) + ")");
+             listVariables(ocp, {VariableKind::State}) + ")");
   const int time = ocp.hasFreeFinalTime()
                        ? ocp.offsetOf(VariableKind::Parameter) + ocp.getFinalTimeParameter()
                        : -1;
@@ -138,7 +120,7 @@ void addSumSquaredStates(const ProblemFile& p, const GoalEntry& g, OcpProblem& o
     if (c < 0)
       fail(p, g.weightsWhere,
            "'" + name + "' names no state (the problem's: " +
-               variableList(ocp, {VariableKind::State}) + ")");
+               listVariables(ocp, {VariableKind::State}) + ")");
     weights[c - ocp.offsetOf(VariableKind::State)] = weight;
   }
   ocp.addCost(makeSumSquaredStatesGoal(g.name, ocp.numPointVariables(), columns, weights),

@@ -190,5 +190,20 @@ TEST(SolveProblemFile, BadConstraintsAreNamed) {
                 {"key 'constraints.tip.type'", "point-on-line"});
 }
 
+TEST(SolveProblemFile, BadPathConstraintsAreNamed) {
+  const std::string path =
+      "\n[path-constraints.c]\ntype = \"linear\"\nterms = { \"/forceset/tau\" = 1 }\n"
+      "bounds = [-0.5, 0.5]\n";
+  expectRefused(swingUpProblem() + replaced(path, "/forceset/tau", "/forceset/tau2"),
+                {"key 'path-constraints.c.terms'", "'/forceset/tau2' is no variable",
+                 "/jointset/pin/theta/value"});
+  expectRefused(swingUpProblem() + replaced(path, "bounds = [-0.5, 0.5]\n", ""),
+                {"key 'path-constraints.c.bounds'", "required"});
+  expectRefused(swingUpProblem() + replaced(path, "\"linear\"", "\"nonlinear\""),
+                {"key 'path-constraints.c.type'", "expected 'linear'"});
+  expectRefused(swingUpProblem() + replaced(path, "= 1 }", "= \"one\" }"),
+                {"key 'path-constraints.c.terms.\"/forceset/tau\"'", "expected a number"});
+}
+
 }  // namespace
 }  // namespace musco

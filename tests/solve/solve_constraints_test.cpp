@@ -15,8 +15,10 @@
 namespace musco {
 namespace {
 
+using test::headerNumber;
 using test::MuscoRun;
 using test::runMusco;
+using test::solveProblem;
 using test::TempDir;
 
 constexpr double kL1 = 0.7, kL2 = 0.5, kLineY = -0.6;
@@ -49,20 +51,6 @@ std::string slideProblem(const std::string& scheme, const std::string& extraGoal
          "\n[solver]\ntolerance = 1e-9\nconstraint-tolerance = 1e-10\nhessian = \"exact\"\n";
 }
 
-double headerNumber(const Table& t, const std::string& key) {
-  return std::stod(t.metadataValue(key).value_or("nan"));
-}
-
-Table solve(const TempDir& dir, const std::string& name, const std::string& problem) {
-  const std::string sol = dir.file(name + ".sto");
-  const MuscoRun run =
-      runMusco("solve " + dir.write(name + ".toml", problem) + " --output " + sol + " --quiet");
-  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
-  if (run.exitCode != 0) return {};
-  std::cout << run.out;
-  return readTable(sol);
-}
-
 /// max |tip y − line| over the rows `every` apart from the first.
 double worstPhi(const Table& t, int every, int first = 0) {
   const Eigen::VectorXd q0 = t.column("/jointset/shoulder/q0/value");
@@ -76,8 +64,8 @@ double worstPhi(const Table& t, int every, int first = 0) {
 
 TEST(SolveConstraints, ATipHeldOnALineInBothTranscriptions) {
   TempDir dir;
-  const Table trap = solve(dir, "trap", slideProblem("trapezoidal"));
-  const Table hs = solve(dir, "hs", slideProblem("hermite-simpson"));
+  const Table trap = solveProblem(dir, "trap", slideProblem("trapezoidal"));
+  const Table hs = solveProblem(dir, "hs", slideProblem("hermite-simpson"));
   ASSERT_GT(trap.numRows() * hs.numRows(), 0);
   EXPECT_EQ(hs.metadataValue("num_multipliers").value_or(""), "1");
   const double gamma = hs.column("/constraintset/tip/gamma_0").cwiseAbs().maxCoeff();
@@ -99,11 +87,12 @@ TEST(SolveConstraints, ATipHeldOnALineInBothTranscriptions) {
 
 TEST(SolveConstraints, TheMultiplierPenaltyLowersTheConstraintForce) {
   TempDir dir;
-  const Table plain = solve(dir, "plain", slideProblem("hermite-simpson"));
-  const Table penalised = solve(dir, "penalised",
-                                slideProblem("hermite-simpson",
-                                             "[goals.lambda]\ntype = \"multiplier-penalty\"\n"
-                                             "weight = 0.01\n"));
+  const Table plain = solveProblem(dir, "plain", slideProblem("hermite-simpson"));
+  const Table penalised =
+      solveProblem(dir, "penalised",
+                   slideProblem("hermite-simpson",
+                                "[goals.lambda]\ntype = \"multiplier-penalty\"\n"
+                                "weight = 0.01\n"));
   ASSERT_GT(plain.numRows() * penalised.numRows(), 0);
   auto rms = [](const Eigen::VectorXd& v) { return std::sqrt(v.squaredNorm() / v.size()); };
   const double before = rms(plain.column("/constraintset/tip/lambda_0"));

@@ -15,184 +15,139 @@
 namespace musco {
 namespace {
 
+using test::headerNumber;
 using test::MuscoRun;
 using test::runMusco;
+using test::solveProblem;
 using test::TempDir;
-
-const char* kSliderModel = R"(<?xml version="1.0" encoding="UTF-8" ?>
-<OpenSimDocument Version="40000">
-  <Model name="sliding_mass">
-    <gravity>0 -9.81 0</gravity>
-    <Ground name="ground" />
-    <BodySet name="bodyset"><objects>
-      <Body name="block"><mass>1</mass><mass_center>0 0 0</mass_center>
-        <inertia>0.1 0.1 0.1 0 0 0</inertia></Body>
-    </objects></BodySet>
-    <JointSet name="jointset"><objects>
-      <SliderJoint name="slider">
-        <socket_parent_frame>ground_offset</socket_parent_frame>
-        <socket_child_frame>block_offset</socket_child_frame>
-        <coordinates><Coordinate name="x"><default_value>0</default_value>
-          <range>-10 10</range></Coordinate></coordinates>
-        <frames>
-          <PhysicalOffsetFrame name="ground_offset"><socket_parent>/ground</socket_parent>
-            <translation>0 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>
-          <PhysicalOffsetFrame name="block_offset"><socket_parent>/bodyset/block</socket_parent>
-            <translation>0 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>
-        </frames>
-      </SliderJoint>
-    </objects></JointSet>
-    <ForceSet name="forceset"><objects>
-      <CoordinateActuator name="push"><coordinate>x</coordinate><optimal_force>1</optimal_force>
-        <min_control>-1000</min_control><max_control>1000</max_control></CoordinateActuator>
-    </objects></ForceSet>
-  </Model>
-</OpenSimDocument>
-)";
-
-constexpr const char* kValue = "/jointset/slider/x/value";
-constexpr const char* kSpeed = "/jointset/slider/x/speed";
-
-/// The slider problem: `time` and `bounds` lines of those tables, then `goals`.
-std::string sliderProblem(const TempDir& dir, const std::string& time, const std::string& bounds,
-                          const std::string& goals) {
-  return "[model]\nfile = \"" + dir.write("slider.osim", kSliderModel) +
-         "\"\n\n[transcription]\nnum-intervals = 10\n\n[time]\ninitial = 0\n" + time +
-         "\n\n[bounds]\n" + bounds + "\n" + goals +
-         "\n[solver]\ntolerance = 1e-10\nconstraint-tolerance = 1e-10\nhessian = \"exact\"\n";
-}
-
-double headerNumber(const Table& t, const std::string& key) {
-  return std::stod(t.metadataValue(key).value_or("nan"));
-}
-
-/// Solves `problem` with `musco solve`; the solution (exit 0 expected).
-Table solve(const TempDir& dir, const std::string& name, const std::string& problem) {
-  const std::string sol = dir.file(name + ".sto");
-  const MuscoRun run =
-      runMusco("solve " + dir.write(name + ".toml", problem) + " --output " + sol + " --quiet");
-  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
-  if (run.exitCode != 0) return {};
-  std::cout << run.out;
-  return readTable(sol);
-}
 
 double first(const Table& t, const char* label) { return t.column(label)[0]; }
 double last(const Table& t, const char* label) { return t.column(label)[t.numRows() - 1]; }
 
 const std::string kEffort = "[goals.effort]\ntype = \"control-effort\"\n";
-const std::string kRestToRest = std::string("\"") + kValue + "\" = { initial = 0 }\n\"" + kSpeed +
+const std::string kRestToRest = std::string("\"") + test::kSliderValue +
+                                "\" = { initial = 0 }\n\"" + test::kSliderSpeed +
                                 "\" = { initial = 0, final = 0 }\n";
 
 TEST(SolveGoals, AverageSpeedWithAFreeFinalTimeHasItsClosedForm) {
   // min ∫x² + 3 t_f, (q_f − q_0)/t_f = 1, rest to rest: J(T) = 12/T + 3T, T* = 2, J* = 12.
   TempDir dir;
-  const Table s = solve(dir, "speed",
-                        sliderProblem(dir, "final = [0.5, 5]\nfinal-guess = 1", kRestToRest,
-                                      kEffort + "[goals.time]\ntype = \"final-time\"\nweight = 3\n"
-                                                "[goals.speed]\ntype = \"average-speed\"\n"
-                                                "coordinate = \"/jointset/slider/x\"\nspeed = 1\n"
-                                                "mode = \"endpoint-constraint\"\n"));
+  const Table s =
+      solveProblem(dir, "speed",
+                   test::sliderProblem(dir, "final = [0.5, 5]\nfinal-guess = 1", kRestToRest,
+                                       kEffort + "[goals.time]\ntype = \"final-time\"\nweight = 3\n"
+                                                 "[goals.speed]\ntype = \"average-speed\"\n"
+                                                 "coordinate = \"/jointset/slider/x\"\nspeed = 1\n"
+                                                 "mode = \"endpoint-constraint\"\n"));
   ASSERT_GT(s.numRows(), 0);
   const double tf = s.time.back();
   std::printf(
       "average speed 1 with a free final time: t_f = %.10f (closed form 2), q_f = %.10f, "
       "objective %.10f (12)\n",
-      tf, last(s, kValue), headerNumber(s, "objective"));
+      tf, last(s, test::kSliderValue), headerNumber(s, "objective"));
   EXPECT_NEAR(tf, 2.0, 1e-7);
-  EXPECT_NEAR(last(s, kValue), 2.0, 1e-7);
+  EXPECT_NEAR(last(s, test::kSliderValue), 2.0, 1e-7);
   EXPECT_NEAR(headerNumber(s, "objective"), 12.0, 1e-7);
 }
 
 TEST(SolveGoals, AverageSpeedAsACostBalancesTheEffort) {
   // T = 1, q_f free: J(d) = 12 d² + 12 (d − 1)², d* = 1/2, J* = 6 (3 each).
   TempDir dir;
-  const Table s = solve(dir, "speed_cost",
-                        sliderProblem(dir, "final = 1", kRestToRest,
-                                      kEffort + "[goals.speed]\ntype = \"average-speed\"\n"
-                                                "coordinate = \"/jointset/slider/x\"\nspeed = 1\n"
-                                                "weight = 12\n"));
+  const Table s =
+      solveProblem(dir, "speed_cost",
+                   test::sliderProblem(dir, "final = 1", kRestToRest,
+                                       kEffort + "[goals.speed]\ntype = \"average-speed\"\n"
+                                                 "coordinate = \"/jointset/slider/x\"\nspeed = 1\n"
+                                                 "weight = 12\n"));
   ASSERT_GT(s.numRows(), 0);
   std::printf("average speed as a cost: q_f = %.10f (closed form 0.5), objective_speed %.10f (3)\n",
-              last(s, kValue), headerNumber(s, "objective_speed"));
-  EXPECT_NEAR(last(s, kValue), 0.5, 1e-8);
+              last(s, test::kSliderValue), headerNumber(s, "objective_speed"));
+  EXPECT_NEAR(last(s, test::kSliderValue), 0.5, 1e-8);
   EXPECT_NEAR(headerNumber(s, "objective_speed"), 3.0, 1e-7);
   EXPECT_NEAR(headerNumber(s, "objective_effort"), 3.0, 1e-7);
 }
 
 TEST(SolveGoals, PeriodicityAndSymmetryHaveTheirClosedForms) {
   TempDir dir;
-  const std::string ends = std::string("\"") + kValue + "\" = { initial = 0, final = 1 }\n";
+  const std::string ends =
+      std::string("\"") + test::kSliderValue + "\" = { initial = 0, final = 1 }\n";
   // u_f = u_0 free, q 0 → 1 in 1 s: u ≡ 1 with no effort at all.
-  const Table periodic =
-      solve(dir, "periodic",
-            sliderProblem(dir, "final = 1", ends,
+  const Table periodic = solveProblem(
+      dir, "periodic",
+      test::sliderProblem(dir, "final = 1", ends,
                           kEffort + "[goals.periodic]\ntype = \"periodicity\"\nvariables = \"" +
-                              kSpeed + "\"\n"));
+                              test::kSliderSpeed + "\"\n"));
   // u_f = −u_0 (Moco's negated pair): the optimum is the rest-to-rest cubic, ∫x² = 12.
-  const Table symmetric = solve(
+  const Table symmetric = solveProblem(
       dir, "symmetric",
-      sliderProblem(dir, "final = 1", ends,
-                    kEffort + "[goals.symmetric]\ntype = \"periodicity\"\npairs = [{ initial = \"" +
-                        kSpeed + "\", final = \"" + kSpeed + "\", negate = true }]\n"));
+      test::sliderProblem(dir, "final = 1", ends,
+                          kEffort +
+                              "[goals.symmetric]\ntype = \"periodicity\"\npairs = [{ initial = \"" +
+                              test::kSliderSpeed + "\", final = \"" + test::kSliderSpeed +
+                              "\", negate = true }]\n"));
   // As a cost 2 (u_f − u_0)² with u_0 = 0: J(v) = 12 − 12v + 6v², v* = 1, J* = 6 (2 of it the
   // periodicity term).
-  const Table cost =
-      solve(dir, "cost",
-            sliderProblem(dir, "final = 1", ends + "\"" + kSpeed + "\" = { initial = 0 }\n",
+  const Table cost = solveProblem(
+      dir, "cost",
+      test::sliderProblem(dir, "final = 1",
+                          ends + "\"" + test::kSliderSpeed + "\" = { initial = 0 }\n",
                           kEffort +
                               "[goals.periodic]\ntype = \"periodicity\"\nmode = \"cost\"\n"
                               "weight = 2\nvariables = [\"" +
-                              kSpeed + "\"]\n"));
+                              test::kSliderSpeed + "\"]\n"));
   ASSERT_GT(periodic.numRows() * symmetric.numRows() * cost.numRows(), 0);
   std::printf(
       "periodic speed: u_0 = %.10f, u_f = %.10f (closed form 1), objective %.2e; negated: u_0 = "
       "%.2e, u_f = %.2e, objective %.10f (12); as a cost: u_f = %.10f (1), objective %.10f (6), "
       "objective_periodic %.10f (2)\n",
-      first(periodic, kSpeed), last(periodic, kSpeed), headerNumber(periodic, "objective"),
-      first(symmetric, kSpeed), last(symmetric, kSpeed), headerNumber(symmetric, "objective"),
-      last(cost, kSpeed), headerNumber(cost, "objective"),
+      first(periodic, test::kSliderSpeed), last(periodic, test::kSliderSpeed),
+      headerNumber(periodic, "objective"), first(symmetric, test::kSliderSpeed),
+      last(symmetric, test::kSliderSpeed), headerNumber(symmetric, "objective"),
+      last(cost, test::kSliderSpeed), headerNumber(cost, "objective"),
       headerNumber(cost, "objective_periodic"));
-  EXPECT_NEAR(first(periodic, kSpeed), 1.0, 1e-8);
-  EXPECT_NEAR(last(periodic, kSpeed), 1.0, 1e-8);
+  EXPECT_NEAR(first(periodic, test::kSliderSpeed), 1.0, 1e-8);
+  EXPECT_NEAR(last(periodic, test::kSliderSpeed), 1.0, 1e-8);
   EXPECT_LT(headerNumber(periodic, "objective"), 1e-10);
-  EXPECT_NEAR(first(symmetric, kSpeed), 0.0, 1e-8);
-  EXPECT_NEAR(last(symmetric, kSpeed), 0.0, 1e-8);
+  EXPECT_NEAR(first(symmetric, test::kSliderSpeed), 0.0, 1e-8);
+  EXPECT_NEAR(last(symmetric, test::kSliderSpeed), 0.0, 1e-8);
   EXPECT_NEAR(headerNumber(symmetric, "objective"), 12.0, 1e-7);
-  EXPECT_NEAR(last(cost, kSpeed), 1.0, 1e-8);
+  EXPECT_NEAR(last(cost, test::kSliderSpeed), 1.0, 1e-8);
   EXPECT_NEAR(headerNumber(cost, "objective"), 6.0, 1e-7);
   EXPECT_NEAR(headerNumber(cost, "objective_periodic"), 2.0, 1e-7);
 }
 
 TEST(SolveGoals, SumOfSquaredStatesHasItsClosedForms) {
   TempDir dir;
-  const std::string ends = std::string("\"") + kValue + "\" = { initial = 0, final = 1 }\n";
+  const std::string ends =
+      std::string("\"") + test::kSliderValue + "\" = { initial = 0, final = 1 }\n";
   // ∫(q² + u²) with q 0 → 1 in 1 s, speeds free: q = sinh t / sinh 1, J = coth 1. No cost on
   // the control (a singular problem): q and J converge at O(h⁴), the speeds at O(h²) only
   // (u(0.5) off by 8.0e-4, 2.0e-4, 5.0e-5 at 10, 20, 40 intervals; q(0.5) by 1.6e-7, 9.8e-9,
   // 6.2e-10).
-  const Table both = solve(
-      dir, "both",
-      sliderProblem(dir, "final = 1", ends, "[goals.states]\ntype = \"sum-squared-states\"\n"));
+  const Table both =
+      solveProblem(dir, "both",
+                   test::sliderProblem(dir, "final = 1", ends,
+                                       "[goals.states]\ntype = \"sum-squared-states\"\n"));
   // Weights: only the speed, twice: u ≡ 1, J = 2.
-  const Table speed =
-      solve(dir, "speed",
-            sliderProblem(dir, "final = 1", ends,
+  const Table speed = solveProblem(
+      dir, "speed",
+      test::sliderProblem(dir, "final = 1", ends,
                           "[goals.states]\ntype = \"sum-squared-states\"\nweights = { \"" +
-                              std::string(kValue) + "\" = 0, \"" + kSpeed + "\" = 2 }\n"));
+                              std::string(test::kSliderValue) + "\" = 0, \"" + test::kSliderSpeed +
+                              "\" = 2 }\n"));
   ASSERT_GT(both.numRows() * speed.numRows(), 0);
   ASSERT_NEAR(both.time[10], 0.5, 1e-15);
   const double coth1 = std::cosh(1.0) / std::sinh(1.0);
-  const double q = both.column(kValue)[10], qExact = std::sinh(0.5) / std::sinh(1.0);
+  const double q = both.column(test::kSliderValue)[10], qExact = std::sinh(0.5) / std::sinh(1.0);
   std::printf(
       "sum of squared states: objective %.12f (coth 1 = %.12f, Δ %.1e), q(0.5) %.10f (Δ %.1e); "
       "speed only ×2: %.12f (2), u_0 %.10f (1)\n",
       headerNumber(both, "objective"), coth1, headerNumber(both, "objective") - coth1, q,
-      q - qExact, headerNumber(speed, "objective"), first(speed, kSpeed));
+      q - qExact, headerNumber(speed, "objective"), first(speed, test::kSliderSpeed));
   EXPECT_NEAR(headerNumber(both, "objective"), coth1, 1e-6);
   EXPECT_NEAR(q, qExact, 1e-6);
   EXPECT_NEAR(headerNumber(speed, "objective"), 2.0, 1e-8);
-  EXPECT_NEAR(first(speed, kSpeed), 1.0, 1e-8);
+  EXPECT_NEAR(first(speed, test::kSliderSpeed), 1.0, 1e-8);
 }
 
 TEST(SolveGoals, ImplicitAccelerationsAreTheCubicsAcceleration) {
@@ -202,7 +157,7 @@ TEST(SolveGoals, ImplicitAccelerationsAreTheCubicsAcceleration) {
   std::string problem =
       test::swingUpProblem("final = 2", "[goals.smooth]\ntype = \"implicit-accelerations\"\n",
                            "\n[dynamics]\nmode = \"implicit\"\n");
-  const Table s = solve(dir, "smooth", problem);
+  const Table s = solveProblem(dir, "smooth", problem);
   ASSERT_GT(s.numRows(), 0);
   const double expected = 12 * M_PI * M_PI / 8;
   std::printf("implicit accelerations: objective %.12f (12π²/8 = %.12f)\n",
