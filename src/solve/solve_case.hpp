@@ -1,14 +1,14 @@
 #pragma once
 // `musco solve` as a library call: a problem file (solve/problem_file.hpp) → the model, the
 // OcpProblem on it, its transcription and initial guess (prepareSolve), then Ipopt (solveCase).
-// The OcpProblem (problem.md §2, explicit multibody dynamics):
-//   z = [ q_0, u_0, q_1, u_1, … (states) | x_a (controls) | t_f (parameter, when free) ]
-//   ẋ = [u; M_r⁻¹(Σ_a x_a F_a C_Iᵀe_a − C_Iᵀτ_ID)] (dynamics/multibody_explicit_dynamics.hpp)
-//   min Σ_goals w_g J_g,  goals: control-effort ∫Σ_a w_a x_a² dt (ocp/sum_of_squares.hpp),
-//   final-time t_f − t_0 (ocp/goals/final_time_goal.hpp), state-tracking
-//   ∫Σ_j w_j (z_j − r_j(t))² dt (ocp/goals/state_tracking_goal.hpp; r: a GCV spline of degree 5
-//   through the reference table, as Moco's MocoStateTrackingGoal); final-time's
-//   endpoint-constraint form t_f − t_0 ∈ [lo, hi] (ocp/linear_function.hpp).
+// The OcpProblem (problem.md §2):
+//   z = [ q_0, u_0, q_1, u_1, … (states) | x_a (controls) | υ (implicit mode), λ, γ̄ (kinematic
+//         constraints: solve/solve_constraints.hpp) | body masses (solve/solve_parameters.hpp),
+//         t_f (when free) ]
+//   explicit: ẋ = [u; M_r⁻¹(Σ_a x_a F_a C_Iᵀe_a − C_Iᵀτ_ID)] (dynamics/multibody_explicit_dynamics)
+//   implicit: ẋ = [u; υ], M_r υ + C_Iᵀτ_ID + Gᵀλ − Q = 0 (dynamics/multibody_implicit_residual)
+//   min Σ_goals w_g J_g and the goals' endpoint constraints (solve/solve_goals.hpp: the goal
+//   catalogue), the linear path constraints (solve/solve_path_constraints.hpp).
 // Default bounds (Moco's): coordinate values within the coordinate's range, speeds [−50, 50],
 // controls [min_control, max_control] of the actuator; [bounds] entries replace them.
 #include <Eigen/Core>

@@ -19,17 +19,6 @@ namespace {
   throw InputError(p.file, where.line, where.key + ": " + what);
 }
 
-/// Columns of the algebraic variables whose name contains `part` (the accelerations
-/// …/accel, the multipliers /constraintset/<name>/lambda_<k>).
-std::vector<int> algebraicNamed(const OcpProblem& ocp, const std::string& part) {
-  std::vector<int> columns;
-  const std::vector<VariableInfo>& vars = ocp.getVariables(VariableKind::Algebraic);
-  for (size_t j = 0; j < vars.size(); ++j)
-    if (vars[j].name.find(part) != std::string::npos)
-      columns.push_back(ocp.offsetOf(VariableKind::Algebraic) + static_cast<int>(j));
-  return columns;
-}
-
 /// A residual goal as an endpoint constraint r = 0, or as the endpoint cost w Σ r².
 void addEndpointGoal(const GoalEntry& g, std::shared_ptr<const OcpFunction> residual,
                      OcpProblem& ocp) {
@@ -127,9 +116,9 @@ void addSumSquaredStates(const ProblemFile& p, const GoalEntry& g, OcpProblem& o
               g.weight);
 }
 
-void addSquaredAlgebraic(const ProblemFile& p, const GoalEntry& g, const std::string& suffix,
+void addSquaredAlgebraic(const ProblemFile& p, const GoalEntry& g, AlgebraicRole role,
                          const std::string& missing, OcpProblem& ocp) {
-  const std::vector<int> columns = algebraicNamed(ocp, suffix);
+  const std::vector<int> columns = algebraicColumns(ocp, role);
   if (columns.empty()) fail(p, g.where, missing);
   ocp.addCost(makeSquaredVariablesRegularization(g.name, ocp.numPointVariables(), columns),
               g.weight);
@@ -170,13 +159,13 @@ std::vector<std::string> addGoals(const ProblemFile& p, const SolveModel& m,
         addSumSquaredStates(p, g, ocp);
         break;
       case GoalType::ImplicitAccelerations:
-        addSquaredAlgebraic(p, g, "/accel",
+        addSquaredAlgebraic(p, g, AlgebraicRole::Acceleration,
                             "the implicit accelerations exist in implicit mode only "
                             "(dynamics.mode = 'implicit')",
                             ocp);
         break;
       case GoalType::MultiplierPenalty:
-        addSquaredAlgebraic(p, g, "/lambda_",
+        addSquaredAlgebraic(p, g, AlgebraicRole::Multiplier,
                             "the problem has no kinematic constraint ([constraints.<name>]), "
                             "hence no multiplier λ",
                             ocp);

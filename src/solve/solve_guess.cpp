@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "solve/variable_lookup.hpp"
 
 namespace musco {
 namespace {
@@ -72,10 +73,7 @@ Eigen::MatrixXd calcTableGuess(const OcpProblem& problem, const std::vector<doub
       [&](const VariableInfo& v, double s) {
         // A solution of the other dynamics mode has no accelerations, one without constraints
         // no multipliers or velocity corrections: those start at 0.
-        const bool zeroIfMissing =
-            v.name.find("/lambda_") != std::string::npos ||
-            v.name.find("/gamma_") != std::string::npos ||
-            (v.name.size() > 6 && v.name.compare(v.name.size() - 6, 6, "/accel") == 0);
+        const bool zeroIfMissing = algebraicRole(v.name) != AlgebraicRole::Other;
         if (!table.findColumn(v.name) && zeroIfMissing) return 0.0;
         if (v.name != name) {
           y = table.column(v.name);  // throws naming the file and the column

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "nlp/moco_header.hpp"
+#include "solve/variable_lookup.hpp"
 
 namespace musco {
 
@@ -33,8 +34,8 @@ Table makeSolveSolutionTable(const SolveCase& c, const SolveSolution& s) {
   // Moco's header has no slack count).
   int multipliers = 0, derivatives = 0;
   for (const VariableInfo& v : ocp.getVariables(VariableKind::Algebraic)) {
-    if (v.name.find("/lambda_") != std::string::npos) ++multipliers;
-    if (v.name.size() > 6 && v.name.compare(v.name.size() - 6, 6, "/accel") == 0) ++derivatives;
+    if (algebraicRole(v.name) == AlgebraicRole::Multiplier) ++multipliers;
+    if (algebraicRole(v.name) == AlgebraicRole::Acceleration) ++derivatives;
   }
   t.metadata = makeMocoHeader(s.result, {nx, nu, multipliers, derivatives, np}, c.costNames);
   // The final time is no parameter column in Moco: it is the last time, and said here.

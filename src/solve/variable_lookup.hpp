@@ -12,6 +12,14 @@ namespace musco {
 int findVariable(const OcpProblem& ocp, const std::string& path,
                  const std::vector<VariableKind>& kinds = {VariableKind::State,
                                                            VariableKind::Control});
+/// What an algebraic variable is, by its path: an implicit acceleration
+/// /jointset/<joint>/<coord>/accel, a multiplier /constraintset/<name>/lambda_<k>, a velocity
+/// correction /constraintset/<name>/gamma_<k> (solve/solve_constraints.hpp).
+enum class AlgebraicRole { Acceleration, Multiplier, VelocityCorrection, Other };
+AlgebraicRole algebraicRole(const std::string& path);
+/// The columns in z of the algebraic variables of `role`.
+std::vector<int> algebraicColumns(const OcpProblem& ocp, AlgebraicRole role);
+
 /// The names of the variables of `kinds`, comma-separated, for messages.
 std::string listVariables(const OcpProblem& ocp, const std::vector<VariableKind>& kinds);
 

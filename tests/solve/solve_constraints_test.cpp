@@ -108,5 +108,18 @@ TEST(SolveConstraints, TheMultiplierPenaltyLowersTheConstraintForce) {
   EXPECT_LT(worstPhi(penalised, 1), 1e-8);
 }
 
+TEST(SolveConstraints, TheBundledExampleIsThisProblem) {
+  TempDir dir;
+  const MuscoRun run =
+      runMusco("solve " + test::sourcePath("examples/double_pendulum_tip_on_line_solve.toml") +
+               " --output " + dir.file("sol.sto") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table s = readTable(dir.file("sol.sto"));
+  std::printf("tip-on-line example: objective %.10f, |φ| %.1e\n", headerNumber(s, "objective"),
+              worstPhi(s, 1));
+  EXPECT_NEAR(headerNumber(s, "objective"), 0.660788, 1e-6);
+  EXPECT_LT(worstPhi(s, 1), 1e-8);
+}
+
 }  // namespace
 }  // namespace musco
