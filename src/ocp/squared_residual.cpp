@@ -12,6 +12,10 @@ SquaredResidual::SquaredResidual(std::shared_ptr<const OcpFunction> residual,
     : OcpFunction(residual->getName(), residual->numInputs(), 1),
       residual_(std::move(residual)),
       weights_(std::move(weights)) {
+  // The scratch buffers are per thread and per function, not per object: a nested
+  // SquaredResidual would overwrite its outer one's.
+  if (dynamic_cast<const SquaredResidual*>(residual_.get()))
+    throw Error("squared residual '" + getName() + "': the residual is itself a squared residual");
   if (static_cast<int>(weights_.size()) != residual_->numOutputs())
     throw Error("squared residual '" + getName() + "': one weight per residual row expected");
   for (double w : weights_)

@@ -8,7 +8,7 @@
 // columns r depends on (Jacobian), and the inner Hessian's entries together with every pair of
 // columns in one row of the inner Jacobian (Hessian). The inputs are those of r, so z is
 // [z_0 | z_N] for an endpoint residual. The scratch buffers are per thread (thread_local) and
-// grown once.
+// grown once; the residual must not itself be a SquaredResidual (checked).
 #include <memory>
 #include <vector>
 
@@ -18,7 +18,8 @@ namespace musco {
 
 class SquaredResidual : public OcpFunction {
  public:
-  /// `weights`: w_i, one per output of `residual`, each ≥ 0 (throws musco::Error otherwise).
+  /// `weights`: w_i, one per output of `residual`, each ≥ 0 (throws musco::Error otherwise, and
+  /// for a residual that is a SquaredResidual).
   SquaredResidual(std::shared_ptr<const OcpFunction> residual, std::vector<double> weights);
 
   bool dependsOnTime() const override { return residual_->dependsOnTime(); }

@@ -26,6 +26,7 @@ std::vector<BodyMassParameter> addParameters(const ProblemFile& p, const SolveMo
       fail("body '" + body +
            "' has no mass in the model (its mass centre and inertia per unit "
            "mass must be known)");
+    if (e.bounds.lower < 0) fail("a mass's bounds must not be negative");
     if (p.dynamicsMode != "implicit")
       fail(
           "a body mass parameter needs dynamics.mode = 'implicit' (the explicit dynamics take "
