@@ -231,13 +231,12 @@ struct Reader {
     const std::optional<std::string> body = t.getString("body");
     if (!body) t.fail("body", "required: the body whose station is held on the line");
     c.body = *body;
-    auto vector3 = [&](const std::string& key, bool required) {
+    auto vector3 = [&](const std::string& key) {  // absent: the origin
       const std::vector<double> v = t.getVector(key, 3);
-      if (v.empty() && required) t.fail(key, "required: [x, y, z] (m)");
       return v.empty() ? std::array<double, 3>{0, 0, 0} : std::array<double, 3>{v[0], v[1], v[2]};
     };
-    c.station = vector3("station", false);
-    c.point = vector3("point", false);
+    c.station = vector3("station");
+    c.point = vector3("point");
     const std::vector<std::vector<double>> normals = t.getVectorList("normals", 3);
     if (normals.empty() || normals.size() > 2)
       t.fail("normals", "required: one or two unit normals of the line, [x, y, z] or [[…], […]]");
