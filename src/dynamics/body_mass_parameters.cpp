@@ -34,7 +34,12 @@ BodyMassParameters::BodyMassParameters(const SimbodyModel& model,
     dynamics_.push_back(
         std::make_unique<ForwardDynamics>(*models_.back(), loads, independent, lockedValues));
   }
-  direction_.resize(static_cast<Eigen::Index>(independent.size()));
+  const Eigen::Index n = static_cast<Eigen::Index>(independent.size());
+  direction_.resize(n);
+  zero_ = Eigen::VectorXd::Zero(n);
+  bias0_.resize(n);
+  bias_.resize(n);
+  scratch_.resize(n);
 }
 
 BodyMassParameters::~BodyMassParameters() = default;
@@ -48,6 +53,32 @@ const Eigen::VectorXd& BodyMassParameters::calcDirection(int p, const Eigen::Vec
   dynamics_[p]->calcReducedInverseDynamics(upsilon, direction_);
   direction_ = (direction_ - reduced) / reference_[p];
   return direction_;
+}
+
+void BodyMassParameters::calcAccelerations(ForwardDynamics& reference, const double* z,
+                                           const Eigen::VectorXd& Q, Eigen::VectorXd& udot) {
+  reference.calcAccelerations(Q, udot);  // builds M_r(m⁰)
+  reference.calcReducedInverseDynamics(zero_, bias0_);
+  mass_ = reference.reducedMass();
+  bias_ = bias0_;
+  for (size_t p = 0; p < parameters_.size(); ++p) {
+    const double s = (z[parameters_[p].column] - reference_[p]) / reference_[p];
+    ForwardDynamics& doubled = *dynamics_[p];
+    doubled.calcAccelerations(Q, scratch_);  // builds M_r,p
+    mass_ += s * (doubled.reducedMass() - reference.reducedMass());
+    doubled.calcReducedInverseDynamics(zero_, scratch_);
+    bias_ += s * (scratch_ - bias0_);
+  }
+  ldlt_.compute(mass_);
+  if (ldlt_.info() != Eigen::Success)
+    throw Error("body mass parameters: singular mass matrix at these masses");
+  udot = Q - bias_;
+  ldlt_.solveInPlace(udot);
+}
+
+void BodyMassParameters::solveMass(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  x = b;
+  ldlt_.solveInPlace(x);
 }
 
 }  // namespace musco

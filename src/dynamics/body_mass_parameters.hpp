@@ -12,10 +12,15 @@
 // and a copy whose body b_p has twice the mass and twice the central inertia: exact up to
 // rounding, since τ_ID is affine in m_b. The implicit residual adds Σ_p (m_p − m_p⁰) d_p; its
 // column ∂r/∂m_p = d_p is exact, and ∂²r/∂m_p∂υ = (M_r(2 m_p⁰) − M_r(m⁰))/m_p⁰ ≠ 0 (the only
-// second derivative in m beyond those in q and u). The explicit dynamics, where m enters
-// through M_r⁻¹, takes no parameters. Cost: one inverse dynamics per parameter per evaluation.
+// second derivative in m beyond those in q and u). The explicit dynamics solve the same affine
+// equations for u̇, with s_p = (m_p − m_p⁰)/m_p⁰:
+//   M_r(m) = M_r(m⁰) + Σ_p s_p (M_r,p − M_r(m⁰)),   b(m) = b(m⁰) + Σ_p s_p (b_p − b(m⁰))
+//   u̇ = M_r(m)⁻¹ (Q − b(m)),   b = C_Iᵀ τ_ID(q, u, ċ),   ∂u̇/∂m_p = −M_r(m)⁻¹ d_p(q, u, u̇)
+// (M_r,p, b_p: the doubled model's; the column exact, by the implicit function theorem on the
+// affine residual). Cost: one inverse dynamics per parameter per implicit evaluation, n_I + 2
+// per explicit one.
 // Not thread safe (owned by a MultibodyEvaluator).
-#include <Eigen/Core>
+#include <Eigen/Dense>
 #include <memory>
 #include <vector>
 
@@ -47,12 +52,21 @@ class BodyMassParameters {
   const Eigen::VectorXd& calcDirection(int p, const Eigen::VectorXd& upsilon,
                                        const Eigen::VectorXd& reduced);
 
+  /// Explicit dynamics: u̇ = M_r(m)⁻¹ (Q − b(m)) at the state last set, `reference` the model's
+  /// ForwardDynamics at that state, m from z.
+  void calcAccelerations(ForwardDynamics& reference, const double* z, const Eigen::VectorXd& Q,
+                         Eigen::VectorXd& udot);
+  /// M_r(m)⁻¹ b into x, with M_r(m) of the last calcAccelerations.
+  void solveMass(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+
  private:
   std::vector<BodyMassParameter> parameters_;
   std::vector<double> reference_;
   std::vector<std::unique_ptr<SimbodyModel>> models_;  // body b_p at twice its mass
   std::vector<std::unique_ptr<ForwardDynamics>> dynamics_;
-  Eigen::VectorXd direction_;
+  Eigen::VectorXd direction_, zero_, bias0_, bias_, scratch_;
+  Eigen::MatrixXd mass_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
 };
 
 }  // namespace musco

@@ -8,17 +8,19 @@
 
 namespace musco {
 
-MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
-                                                     std::vector<int> independent,
-                                                     const Eigen::VectorXd& lockedValues,
-                                                     int numInputs, MultibodyColumns columns,
-                                                     std::vector<CoordinateActuation> actuators,
-                                                     const AppliedLoads* loads)
+MultibodyExplicitDynamics::MultibodyExplicitDynamics(
+    const SimbodyModel& model, std::vector<int> independent, const Eigen::VectorXd& lockedValues,
+    int numInputs, MultibodyColumns columns, std::vector<CoordinateActuation> actuators,
+    const AppliedLoads* loads, std::vector<BodyMassParameter> masses)
     : OcpFunction("multibody dynamics", numInputs, 2 * static_cast<int>(independent.size())),
       dependsOnTime_(loads != nullptr),
       n_(static_cast<int>(independent.size())),
       evaluator_(model, std::move(independent), lockedValues, numInputs, std::move(columns),
                  std::move(actuators), loads) {
+  if (!masses.empty())
+    evaluator_.setBodyMasses(std::make_shared<BodyMassParameters>(
+        model, evaluator_.forwardDynamics().independentCoordinates(), lockedValues, loads,
+        std::move(masses)));
   const MultibodyColumns& c = evaluator_.columns();
   qdotRow_ = c.qdotRows;
   udotRow_ = c.udotRows;
@@ -38,6 +40,8 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
   std::vector<int> dense = differenced_, controls;
   for (const CoordinateActuation& a : evaluator_.actuators()) controls.push_back(a.column);
   dense.insert(dense.end(), controls.begin(), controls.end());
+  if (const BodyMassParameters* m = evaluator_.bodyMasses())
+    for (const BodyMassParameter& p : m->parameters()) dense.push_back(p.column);
 
   SparsityPattern jacobian;
   for (int i = 0; i < n_; ++i) jacobian.push_back({qdotRow_[i], c.u[i]});
@@ -72,7 +76,10 @@ std::string MultibodyExplicitDynamics::getOutputName(int i) const {
 void MultibodyExplicitDynamics::calcAccelerations(double t, const double* z,
                                                   Eigen::VectorXd& udot) const {
   evaluator_.setState(t, z);
-  evaluator_.forwardDynamics().calcAccelerations(evaluator_.calcAppliedForces(z), udot);
+  if (BodyMassParameters* m = evaluator_.bodyMasses())
+    m->calcAccelerations(evaluator_.forwardDynamics(), z, evaluator_.calcAppliedForces(z), udot);
+  else
+    evaluator_.forwardDynamics().calcAccelerations(evaluator_.calcAppliedForces(z), udot);
 }
 
 void MultibodyExplicitDynamics::calc(const PointContext& ctx, const double* z,
@@ -86,7 +93,9 @@ void MultibodyExplicitDynamics::calc(const PointContext& ctx, const double* z,
 void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const double* z,
                                              double* jacobian) const {
   std::lock_guard<std::mutex> lock(mutex_);
-  const int nd = 2 * n_ + static_cast<int>(evaluator_.actuators().size());  // per u̇ row
+  BodyMassParameters* masses = evaluator_.bodyMasses();
+  const int na = static_cast<int>(evaluator_.actuators().size());
+  const int nd = 2 * n_ + na + (masses ? static_cast<int>(masses->parameters().size()) : 0);
   for (int i = 0; i < n_; ++i) jacobian[i] = 1.0;
   double* rows = jacobian + n_;  // u̇ row r, dense column d at rows[r·nd + d]
   std::copy(z, z + numInputs(), z_.begin());
@@ -98,10 +107,20 @@ void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const doub
     for (int d = 0; d < 2 * n_; ++d) rows[r * nd + d] = block_(r, d);
   // Exact control columns: M_r⁻¹ F_a C_Iᵀ e_c, at the unperturbed state.
   calcAccelerations(ctx.time, z, udot_);
-  for (size_t a = 0; a < evaluator_.actuators().size(); ++a) {
-    evaluator_.forwardDynamics().solveMass(evaluator_.calcActuatorDirection(static_cast<int>(a)),
-                                           minus_);
-    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + static_cast<int>(a)] = minus_[r];
+  for (int a = 0; a < na; ++a) {
+    const Eigen::VectorXd& direction = evaluator_.calcActuatorDirection(a);
+    if (masses)
+      masses->solveMass(direction, minus_);
+    else
+      evaluator_.forwardDynamics().solveMass(direction, minus_);
+    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + a] = minus_[r];
+  }
+  if (!masses) return;
+  // Mass columns: −M_r(m)⁻¹ d_p(u̇) at the point's accelerations.
+  evaluator_.forwardDynamics().calcReducedInverseDynamics(udot_, plus_);
+  for (size_t p = 0; p < masses->parameters().size(); ++p) {
+    masses->solveMass(masses->calcDirection(static_cast<int>(p), udot_, plus_), minus_);
+    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + na + static_cast<int>(p)] = -minus_[r];
   }
 }
 

@@ -14,8 +14,12 @@
 //   ∂u̇/∂q, ∂u̇/∂u by central differences through Simbody (dynamics/finite_differences.hpp);
 //   the Hessian (dense over q, u, x; x–x blocks are exactly 0) by second-order central
 //   differences of u̇, for the exact-Hessian option. Evaluation is serialised by a mutex.
+// Body masses as parameters (dynamics/body_mass_parameters.hpp): u̇ = M_r(m)⁻¹(Q − b(m)), the
+// control columns M_r(m)⁻¹ F_a C_Iᵀ e_c and the mass columns −M_r(m)⁻¹ d_p(u̇), both exact; the
+// Hessian over q, u, x and m (x–x blocks 0) by second differences.
 #include <mutex>
 
+#include "dynamics/body_mass_parameters.hpp"
 #include "dynamics/multibody_evaluator.hpp"
 #include "ocp/ocp_function.hpp"
 
@@ -28,7 +32,8 @@ class MultibodyExplicitDynamics : public OcpFunction {
   MultibodyExplicitDynamics(const SimbodyModel& model, std::vector<int> independent,
                             const Eigen::VectorXd& lockedValues, int numInputs,
                             MultibodyColumns columns, std::vector<CoordinateActuation> actuators,
-                            const AppliedLoads* loads = nullptr);
+                            const AppliedLoads* loads = nullptr,
+                            std::vector<BodyMassParameter> masses = {});
 
   bool dependsOnTime() const override { return dependsOnTime_; }
   std::string getOutputName(int i) const override;

@@ -69,7 +69,7 @@ std::vector<VariableInfo> makeVariables(const ProblemFile& p, const SolveModel& 
 /// 2i + 1), controls after them, accelerations υ (implicit mode) after the controls; locked
 /// coordinates at their default values. Explicit: q̇ = u, u̇ = M_r⁻¹(…). Implicit: q̇ = u, u̇ = υ
 /// and the residual M_r υ + … − Q = 0 at every grid point (midpoints included), with the body
-/// masses that are parameters and the kinematic constraints (implicit mode only).
+/// masses that are parameters, and the kinematic constraints (implicit mode only).
 void addDynamics(const ProblemFile& p, const SolveModel& m, bool implicit,
                  std::vector<BodyMassParameter> masses, const SolveConstraints& constraints,
                  OcpProblem& ocp) {
@@ -92,8 +92,8 @@ void addDynamics(const ProblemFile& p, const SolveModel& m, bool implicit,
   for (size_t j = 0; j < m.spec.coordinates.size(); ++j)
     locked[static_cast<Eigen::Index>(j)] = m.spec.coordinates[j].defaultValue;
   if (!implicit) {
-    ocp.setDynamics(std::make_shared<MultibodyExplicitDynamics>(*m.model, m.coordinates, locked, nz,
-                                                                columns, actuation));
+    ocp.setDynamics(std::make_shared<MultibodyExplicitDynamics>(
+        *m.model, m.coordinates, locked, nz, columns, actuation, nullptr, std::move(masses)));
     return;
   }
   std::vector<int> accelerations;

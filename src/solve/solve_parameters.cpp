@@ -27,10 +27,6 @@ std::vector<BodyMassParameter> addParameters(const ProblemFile& p, const SolveMo
            "' has no mass in the model (its mass centre and inertia per unit "
            "mass must be known)");
     if (e.bounds.lower < 0) fail("a mass's bounds must not be negative");
-    if (p.dynamicsMode != "implicit")
-      fail(
-          "a body mass parameter needs dynamics.mode = 'implicit' (the explicit dynamics take "
-          "no parameters)");
     for (const BodyMassParameter& other : masses)
       if (other.body == index) fail("body '" + body + "' is a parameter twice");
     const double guess = e.guess.value_or(0.5 * (e.bounds.lower + e.bounds.upper));

@@ -2,9 +2,10 @@
 // The [parameters] table of a problem file: time-invariant variables of the OcpProblem
 // (VariableKind::Parameter, held constant by the transcription's continuity rows). Supported:
 //   "/bodyset/<body>/mass" = { bounds = [lo, hi], guess = g }     (kg; guess: the midpoint)
-// the body's mass with its mass centre and inertia per unit mass held, entering the implicit
-// multibody residual at every grid point (dynamics/body_mass_parameters.hpp), so it needs
-// dynamics.mode = "implicit". Anything else is an InputError naming the file, line and key.
+// the body's mass with its mass centre and inertia per unit mass held, entering the multibody
+// dynamics (explicit) or residual (implicit) at every grid point
+// (dynamics/body_mass_parameters.hpp). Anything else is an InputError naming the file, line and
+// key.
 #include <vector>
 
 #include "dynamics/body_mass_parameters.hpp"

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "../model/simbody_test_models.hpp"
+#include "dynamics/multibody_explicit_dynamics.hpp"
 #include "dynamics/multibody_implicit_residual.hpp"
 #include "model/simbody_model.hpp"
 #include "nlp/ipopt_solver.hpp"
@@ -115,6 +116,36 @@ TEST(BodyMassParameters, PointMassArmMatchesTheClosedForm) {
     worst = std::max(worst, (r - expected).cwiseAbs().maxCoeff());
   }
   std::printf("mass parameter vs the closed-form arm: worst |Δr| %.2e N·m\n", worst);
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(BodyMassParameters, ExplicitDynamicsMatchTheClosedForm) {
+  test::TwoLink arm;
+  const SimbodyModel model(arm.spec(false));
+  const MultibodyExplicitDynamics f(
+      model, {0, 1}, Eigen::VectorXd::Zero(2), kNz, {{kQ0, kQ1}, {kU0, kU1}, {}, {}},
+      {{0, kForce, kX0}, {1, kForce, kX1}}, nullptr, {{1, kM1}, {2, kM2}});
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> d(-1.5, 1.5);
+  double worst = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<double> z(kNz);
+    for (double& v : z) v = d(rng);
+    z[kM1] = 0.5 + 0.6 * trial;
+    z[kM2] = 3.0 - 0.4 * trial;
+    Eigen::Vector4d y;
+    f.calc({0, 0.0, false}, z.data(), y.data());
+    test::TwoLink other = arm;
+    other.m1 = z[kM1];
+    other.m2 = z[kM2];
+    const Eigen::Vector2d expected = other.forwardDynamics(
+        {z[kQ0], z[kQ1]}, {z[kU0], z[kU1]}, kForce * Eigen::Vector2d(z[kX0], z[kX1]));
+    worst = std::max(worst, (y.tail<2>() - expected).cwiseAbs().maxCoeff());
+  }
+  std::printf(
+      "explicit dynamics with both masses as parameters vs the closed form: worst "
+      "|Δu̇| %.2e rad/s²\n",
+      worst);
   EXPECT_LT(worst, 1e-10);
 }
 

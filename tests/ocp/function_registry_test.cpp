@@ -149,6 +149,12 @@ TEST(FunctionRegistry, SimbodyFunctionsAgreeWithIndependentCentralDifferences) {
         {std::make_shared<MultibodyImplicitResidual>(std::move(e), 5, std::vector<int>{3}),
          {kAngle, kSpeed, kControl, kAcceleration, kMass}});
   }
+  // Explicit dynamics with the bob's mass, z = [θ, ω | τ | m].
+  cases.push_back({std::make_shared<MultibodyExplicitDynamics>(
+                       single, std::vector<int>{0}, Eigen::VectorXd::Zero(1), 4,
+                       MultibodyColumns{{0}, {1}}, std::vector<CoordinateActuation>{{0, 10, 2}},
+                       nullptr, std::vector<BodyMassParameter>{{1, 3}}),
+                   {kAngle, kSpeed, kControl, kMass}});
   // Double pendulum as `musco solve` lays it out, z = [q0, u0, q1, u1 | x0, x1 | υ0, υ1].
   const MultibodyColumns interleaved{{0, 2}, {1, 3}, {0, 2}, {1, 3}};
   const std::vector<CoordinateActuation> twinActuators{{0, 10, 4}, {1, 10, 5}};
@@ -178,6 +184,12 @@ TEST(FunctionRegistry, SimbodyFunctionsAgreeWithIndependentCentralDifferences) {
                          std::move(e), 12, std::vector<int>{6, 7}, std::vector<int>{8}),
                      armRanges});
   }
+  cases.push_back({std::make_shared<MultibodyExplicitDynamics>(
+                       twoLink, std::vector<int>{0, 1}, Eigen::VectorXd::Zero(2), 12,
+                       MultibodyColumns{{0, 1}, {2, 3}},
+                       std::vector<CoordinateActuation>{{0, 10, 4}, {1, 10, 5}}, nullptr,
+                       std::vector<BodyMassParameter>{{1, 10}, {2, 11}}),
+                   armRanges});
   for (ConstraintLevel level :
        {ConstraintLevel::Position, ConstraintLevel::Velocity, ConstraintLevel::Acceleration})
     cases.push_back(

@@ -170,9 +170,6 @@ TEST(SolveProblemFile, BadParametersAreNamed) {
   expectRefused(swingUpProblem() + implicitMode +
                     "\n[parameters]\n\"/bodyset/bob/mass\" = { bounds = [-1, 2] }\n",
                 {"key 'parameters.\"/bodyset/bob/mass\"'", "must not be negative"});
-  expectRefused(
-      swingUpProblem() + "\n[parameters]\n\"/bodyset/bob/mass\" = { bounds = [0.5, 2] }\n",
-      {"key 'parameters.\"/bodyset/bob/mass\"'", "dynamics.mode = 'implicit'"});
 }
 
 TEST(SolveProblemFile, BadConstraintsAreNamed) {

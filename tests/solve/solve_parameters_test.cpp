@@ -17,9 +17,9 @@ using test::MuscoRun;
 using test::runMusco;
 using test::TempDir;
 
-std::string swingProblem(const std::string& extra) {
-  return "[model]\nfile = \"" + test::pendulumModel() +
-         "\"\n\n[dynamics]\nmode = \"implicit\"\n\n[transcription]\nnum-intervals = 20\n\n"
+std::string swingProblem(const std::string& extra, const std::string& mode = "implicit") {
+  return "[model]\nfile = \"" + test::pendulumModel() + "\"\n\n[dynamics]\nmode = \"" + mode +
+         "\"\n\n[transcription]\nnum-intervals = 20\n\n"
          "[time]\nfinal = 1\n\n[bounds]\n"
          "\"/jointset/pin/theta/value\" = { initial = 0 }\n"
          "\"/jointset/pin/theta/speed\" = { initial = 0 }\n"
@@ -29,35 +29,52 @@ std::string swingProblem(const std::string& extra) {
          "hessian = \"exact\"\n";
 }
 
-TEST(SolveParameters, ABodyMassIsEstimatedFromTheSwingItGenerated) {
-  TempDir dir;
-  const std::string swing = dir.file("swing.sto");
-  MuscoRun run = runMusco("solve " +
-                          dir.write("swing.toml", swingProblem("[goals.effort]\ntype = "
-                                                               "\"control-effort\"\n")) +
-                          " --output " + swing + " --quiet");
-  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
-
-  const std::string estimate = dir.file("estimate.sto");
+/// Solves the swing with the model's mass, then estimates the mass from it (both in `mode`);
+/// the estimate's solution table (in `dir`).
+Table estimateFromTheSwing(const TempDir& dir, const std::string& mode) {
+  const std::string swing = dir.file(mode + "_swing.sto");
+  MuscoRun run =
+      runMusco("solve " +
+               dir.write(mode + "_swing.toml",
+                         swingProblem("[goals.effort]\ntype = \"control-effort\"\n", mode)) +
+               " --output " + swing + " --quiet");
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  const std::string estimate = dir.file(mode + "_estimate.sto");
   run = runMusco(
       "solve " +
-      dir.write("estimate.toml",
+      dir.write(mode + "_estimate.toml",
                 swingProblem("[goals.track]\ntype = \"state-tracking\"\nreference = \"" + swing +
-                             "\"\nallow-unused-columns = true\nweight = 100\n\n"
-                             "[parameters]\n\"/bodyset/bob/mass\" = { bounds = "
-                             "[0.2, 5], guess = 2 }\n")) +
+                                 "\"\nallow-unused-columns = true\nweight = 100\n\n"
+                                 "[parameters]\n\"/bodyset/bob/mass\" = { bounds = "
+                                 "[0.2, 5], guess = 2 }\n",
+                             mode)) +
       " --output " + estimate + " --quiet");
-  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  if (run.exitCode != 0) return {};
   std::cout << run.out;
   EXPECT_NE(run.out.find("parameter /bodyset/bob/mass: "), std::string::npos);
-  const Table s = readTable(estimate);
+  return readTable(estimate);
+}
+
+TEST(SolveParameters, ABodyMassIsEstimatedFromTheSwingItGenerated) {
+  TempDir dir;
+  const Table s = estimateFromTheSwing(dir, "implicit");
+  const Table e = estimateFromTheSwing(dir, "explicit");
+  ASSERT_GT(s.numRows() * e.numRows(), 0);
   EXPECT_EQ(s.metadataValue("num_parameters").value_or(""), "1");
   const Eigen::VectorXd mass = s.column("/bodyset/bob/mass");
   EXPECT_EQ(mass.maxCoeff(), mass.minCoeff());  // one value, every row
   const double relative = std::abs(mass[0] - 1.0);
-  std::printf("estimated bob mass %.12f kg (true 1, from a guess of 2): relative error %.2e\n",
-              mass[0], relative);
+  const double explicitRelative = std::abs(e.column("/bodyset/bob/mass")[0] - 1.0);
+  std::printf(
+      "estimated bob mass %.12f kg implicit, %.12f kg explicit (true 1, from a guess of 2): "
+      "relative errors %.2e, %.2e\n",
+      mass[0], e.column("/bodyset/bob/mass")[0], relative, explicitRelative);
   EXPECT_LT(relative, 1e-6);
+  EXPECT_LT(explicitRelative, 1e-6);
+  const std::string swing = dir.file("implicit_swing.sto");
+  const std::string estimate = dir.file("implicit_estimate.sto");
+  MuscoRun run;
 
   // The estimate as the initial guess of the same problem (no iteration: the guess is written
   // back): the parameter column is read, not the bounds' midpoint 2.6.
