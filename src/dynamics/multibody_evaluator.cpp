@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
+#include "dynamics/body_mass_parameters.hpp"
 
 namespace musco {
 
@@ -78,6 +79,7 @@ void MultibodyEvaluator::setState(double t, const double* z, bool withMomentArms
   }
   fd_->setState(t, q_, u_);
   if (muscles_) muscles_->setState(fd_->kinematics(), fd_->fullQ(), withMomentArms);
+  if (masses_) masses_->setState(t, q_, u_);
 }
 
 const Eigen::VectorXd& MultibodyEvaluator::calcAppliedForces(const double* z) {

@@ -20,6 +20,7 @@
 namespace musco {
 
 class AppliedLoads;
+class BodyMassParameters;
 
 struct CoordinateActuation {
   int coordinate = -1;      ///< ModelSpec coordinate index
@@ -50,6 +51,11 @@ class MultibodyEvaluator {
   const std::vector<CoordinateActuation>& actuators() const { return actuators_; }
   const std::string& coordinateName(int j) const;
   ForwardDynamics& forwardDynamics() { return *fd_; }
+
+  /// Body masses as parameters (dynamics/body_mass_parameters.hpp), for the implicit residual;
+  /// their state follows setState. Built on the same model, coordinates, locks and loads.
+  void setBodyMasses(std::shared_ptr<BodyMassParameters> masses) { masses_ = std::move(masses); }
+  BodyMassParameters* bodyMasses() const { return masses_.get(); }
 
   /// Adds muscles to the applied forces (the geometry must outlive this). Throws Error as
   /// MuscleForces does.
@@ -88,6 +94,7 @@ class MultibodyEvaluator {
   std::vector<PointOnLine> constraints_;
   int numConstraintRows_ = 0;
   bool hasLoads_ = false;
+  std::shared_ptr<BodyMassParameters> masses_;
 };
 
 }  // namespace musco

@@ -8,15 +8,20 @@
 
 namespace musco {
 
-MultibodyExplicitDynamics::MultibodyExplicitDynamics(const SimbodyModel& model,
-                                                     std::vector<int> independent,
-                                                     const Eigen::VectorXd& lockedValues,
-                                                     int numInputs, MultibodyColumns columns,
-                                                     std::vector<CoordinateActuation> actuators,
-                                                     const AppliedLoads* loads)
+MultibodyExplicitDynamics::MultibodyExplicitDynamics(
+    const SimbodyModel& model, std::vector<int> independent, const Eigen::VectorXd& lockedValues,
+    int numInputs, MultibodyColumns columns, std::vector<CoordinateActuation> actuators,
+    const AppliedLoads* loads, std::vector<BodyMassParameter> masses)
     : MultibodyExplicitDynamics(
-          MultibodyEvaluator(model, std::move(independent), lockedValues, numInputs,
-                             std::move(columns), std::move(actuators), loads),
+          [&] {
+            MultibodyEvaluator e(model, independent, lockedValues, numInputs, std::move(columns),
+                                 std::move(actuators), loads);
+            if (!masses.empty())
+              e.setBodyMasses(std::make_shared<BodyMassParameters>(
+                  model, e.forwardDynamics().independentCoordinates(), lockedValues, loads,
+                  std::move(masses)));
+            return e;
+          }(),
           numInputs) {}
 
 MultibodyExplicitDynamics::MultibodyExplicitDynamics(MultibodyEvaluator evaluator, int numInputs)
@@ -43,6 +48,8 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(MultibodyEvaluator evaluato
   std::vector<int> dense = differenced_;
   const std::vector<int>& controls = evaluator_.forceColumns();
   dense.insert(dense.end(), controls.begin(), controls.end());
+  if (const BodyMassParameters* m = evaluator_.bodyMasses())
+    for (const BodyMassParameter& p : m->parameters()) dense.push_back(p.column);
 
   SparsityPattern jacobian;
   for (int i = 0; i < n_; ++i) jacobian.push_back({qdotRow_[i], c.u[i]});
@@ -77,7 +84,10 @@ std::string MultibodyExplicitDynamics::getOutputName(int i) const {
 void MultibodyExplicitDynamics::calcAccelerations(double t, const double* z,
                                                   Eigen::VectorXd& udot) const {
   evaluator_.setState(t, z);
-  evaluator_.forwardDynamics().calcAccelerations(evaluator_.calcAppliedForces(z), udot);
+  if (BodyMassParameters* m = evaluator_.bodyMasses())
+    m->calcAccelerations(evaluator_.forwardDynamics(), z, evaluator_.calcAppliedForces(z), udot);
+  else
+    evaluator_.forwardDynamics().calcAccelerations(evaluator_.calcAppliedForces(z), udot);
 }
 
 void MultibodyExplicitDynamics::calc(const PointContext& ctx, const double* z,
@@ -91,8 +101,9 @@ void MultibodyExplicitDynamics::calc(const PointContext& ctx, const double* z,
 void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const double* z,
                                              double* jacobian) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  BodyMassParameters* masses = evaluator_.bodyMasses();
   const int nf = static_cast<int>(evaluator_.forceColumns().size());
-  const int nd = 2 * n_ + nf;  // per u̇ row
+  const int nd = 2 * n_ + nf + (masses ? static_cast<int>(masses->parameters().size()) : 0);
   for (int i = 0; i < n_; ++i) jacobian[i] = 1.0;
   double* rows = jacobian + n_;  // u̇ row r, dense column d at rows[r·nd + d]
   std::copy(z, z + numInputs(), z_.begin());
@@ -105,8 +116,19 @@ void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const doub
   // Exact force columns: M_r⁻¹ ∂Q/∂z_c, at the unperturbed state.
   calcAccelerations(ctx.time, z, udot_);
   for (int k = 0; k < nf; ++k) {
-    evaluator_.forwardDynamics().solveMass(evaluator_.calcForceDirection(k), minus_);
+    const Eigen::VectorXd& direction = evaluator_.calcForceDirection(k);
+    if (masses)
+      masses->solveMass(direction, minus_);
+    else
+      evaluator_.forwardDynamics().solveMass(direction, minus_);
     for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + k] = minus_[r];
+  }
+  if (!masses) return;
+  // Mass columns: −M_r(m)⁻¹ d_p(u̇) at the point's accelerations.
+  evaluator_.forwardDynamics().calcReducedInverseDynamics(udot_, plus_);
+  for (size_t p = 0; p < masses->parameters().size(); ++p) {
+    masses->solveMass(masses->calcDirection(static_cast<int>(p), udot_, plus_), minus_);
+    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + nf + static_cast<int>(p)] = -minus_[r];
   }
 }
 

@@ -6,11 +6,14 @@
 //                    = M_r(q) υ + C_Iᵀ τ_ID(q, u, ċ) + G(q)ᵀ λ − Q(q, x)     (n rows, N·m or N)
 // enforced = 0 at every grid point (midpoints included), with the dynamics rows q̇ = u, u̇ = υ
 // linear (ocp/linear_function). Inputs: the n_z point variables.
+// With body masses as parameters (the evaluator's BodyMassParameters) r gains
+// Σ_p (m_p − m_p⁰) d_p(q, u, υ) (dynamics/body_mass_parameters.hpp).
 // Derivatives (dynamics/simbody_function.hpp): r is affine in (υ, λ, x, muscles' F̃T or a):
 // ∂r/∂υ = M_r (columns by differencing the affine inverse dynamics, exact), ∂r/∂λ = Gᵀ,
-// ∂r/∂x_a = −F_a C_Iᵀ e_c, ∂r/∂z_m = −r_{I,m} ∂F_T,m/∂z_m (dynamics/muscle_forces.hpp); ∂r/∂q
-// and ∂r/∂u by central differences through Simbody; u–(υ, λ, x, F̃T) second derivatives vanish
-// (a rigid tendon's activation column keeps its u pairs: its gain depends on vMT).
+// ∂r/∂x_a = −F_a C_Iᵀ e_c, ∂r/∂z_m = −r_{I,m} ∂F_T,m/∂z_m (dynamics/muscle_forces.hpp),
+// ∂r/∂m_p = d_p (exact); ∂r/∂q and ∂r/∂u by central differences through Simbody; u–(υ, λ, x,
+// F̃T) second derivatives vanish (a rigid tendon's activation column keeps its u pairs: its gain
+// depends on vMT), m–υ ones do not (d_p is affine in υ), m–(λ, x, m) ones do.
 #include "dynamics/simbody_function.hpp"
 
 namespace musco {
@@ -43,9 +46,12 @@ class MultibodyImplicitResidual : public SimbodyFunction {
                             const std::vector<int>& accelerations,
                             const std::vector<int>& multipliers, Columns columns);
 
+  /// r holds C_Iᵀ τ_ID(q, u, υ; m⁰) at υ = upsilon_ (the state set): adds Σ_p (m_p − m_p⁰) d_p.
+  void addMassTerms(const double* z, Eigen::VectorXd& r) const;
+
   int n_;
-  std::vector<int> accelerations_, multipliers_;
-  mutable Eigen::VectorXd upsilon_, base_, column_;
+  std::vector<int> accelerations_, multipliers_, masses_;
+  mutable Eigen::VectorXd upsilon_, base_, column_, reduced_;
 };
 
 }  // namespace musco

@@ -107,7 +107,8 @@ MusculoskeletalVariables MusculoskeletalProblem::defaultVariables() const {
   return v;
 }
 
-void MusculoskeletalProblem::addTo(OcpProblem& ocp, const MusculoskeletalVariables& vars) const {
+void MusculoskeletalProblem::addVariables(OcpProblem& ocp,
+                                          const MusculoskeletalVariables& vars) const {
   if (ocp.numStates() + ocp.numControls() + ocp.numAlgebraic() != 0)
     throw Error("musculoskeletal problem: the OcpProblem already has variables");
   if (static_cast<int>(vars.states.size()) != layout_.numStates ||
@@ -117,7 +118,11 @@ void MusculoskeletalProblem::addTo(OcpProblem& ocp, const MusculoskeletalVariabl
   for (const VariableInfo& v : vars.states) ocp.addState(v);
   for (const VariableInfo& v : vars.controls) ocp.addControl(v);
   for (const VariableInfo& v : vars.algebraic) ocp.addAlgebraic(v);
+}
 
+MultibodyEvaluator MusculoskeletalProblem::makeEvaluator(const OcpProblem& ocp,
+                                                         const Extras& extras,
+                                                         bool withConstraints) const {
   const int nz = ocp.numPointVariables(), n = numCoordinates();
   const ModelSpec& spec = *model_.spec;
   MultibodyColumns columns;
@@ -134,55 +139,67 @@ void MusculoskeletalProblem::addTo(OcpProblem& ocp, const MusculoskeletalVariabl
       throw Error("musculoskeletal problem: actuator '" + act.name + "' is no CoordinateActuator");
     actuation.push_back({act.coordinate, act.optimalForce, layout_.actuatorColumns[a]});
   }
-  std::vector<MuscleActuation> muscles;
-  std::vector<int> zetas;
-  for (size_t m = 0; m < model_.muscles.size(); ++m) {
-    const MuscleColumns& c = layout_.muscles[m];
-    muscles.push_back(
-        {model_.muscles[m], model_.muscleIndices[m], c.activation, c.normTendonForce});
-    if (c.tendonForceDerivative >= 0) zetas.push_back(c.tendonForceDerivative);
+  MultibodyEvaluator e(*model_.model, model_.coordinates, locked_, nz, columns, actuation,
+                       model_.loads,
+                       withConstraints ? extras.constraints : std::vector<PointOnLine>{});
+  if (!model_.muscles.empty()) {
+    std::vector<MuscleActuation> muscles;
+    for (size_t m = 0; m < model_.muscles.size(); ++m) {
+      const MuscleColumns& c = layout_.muscles[m];
+      muscles.push_back(
+          {model_.muscles[m], model_.muscleIndices[m], c.activation, c.normTendonForce});
+    }
+    e.setMuscles(*model_.geometry, std::move(muscles));
   }
-  auto evaluator = [&] {
-    MultibodyEvaluator e(*model_.model, model_.coordinates, locked_, nz, columns, actuation,
-                         model_.loads);
-    if (!muscles.empty()) e.setMuscles(*model_.geometry, muscles);
-    return e;
-  };
+  if (!extras.masses.empty())
+    e.setBodyMasses(std::make_shared<BodyMassParameters>(*model_.model, model_.coordinates, locked_,
+                                                         model_.loads, extras.masses));
+  return e;
+}
 
+void MusculoskeletalProblem::addDynamics(OcpProblem& ocp, const Extras& extras) const {
+  const int nz = ocp.numPointVariables(), n = numCoordinates();
+  if (!implicit_ && !extras.constraints.empty())
+    throw Error("musculoskeletal problem: kinematic constraints need the implicit mode");
   std::shared_ptr<const OcpFunction> multibody;
   if (!implicit_) {
-    multibody = std::make_shared<MultibodyExplicitDynamics>(evaluator(), nz);
+    multibody = std::make_shared<MultibodyExplicitDynamics>(makeEvaluator(ocp, extras, false), nz);
   } else {
     std::vector<int> accelerations;
     std::vector<LinearTerm> rates;
     for (int i = 0; i < n; ++i) {
-      const int a = ocp.offsetOf(VariableKind::Algebraic) + i;
+      const int a = accelerationColumn(ocp, i);
       accelerations.push_back(a);
       rates.push_back({qColumn(i), uColumn(i), 1.0});
       rates.push_back({uColumn(i), a, 1.0});
     }
     multibody = std::make_shared<LinearFunction>("q' = u, u' = udot", nz, 2 * n, std::move(rates));
     ocp.addPathConstraint(
-        std::make_shared<MultibodyImplicitResidual>(evaluator(), nz, accelerations),
+        std::make_shared<MultibodyImplicitResidual>(makeEvaluator(ocp, extras, true), nz,
+                                                    accelerations, extras.multipliers),
         /*atMidpoints=*/true);
   }
-  if (muscles.empty()) {
+  if (model_.muscles.empty()) {
     ocp.setDynamics(multibody);
     return;
   }
   std::vector<int> multibodyRows(2 * n), muscleRows(ocp.numStates(), -1);
   for (int r = 0; r < 2 * n; ++r) multibodyRows[r] = r;
   for (int r = 2 * n; r < ocp.numStates(); ++r) muscleRows[r] = r;
-  MuscleLayout layout = layout_;  // parameters (t_f, …) follow the algebraic variables
+  MuscleLayout layout = layout_;  // multipliers and parameters follow the algebraic variables
   layout.numAlgebraic = nz - layout.numStates - layout.numControls;
   auto muscleDynamics = std::make_shared<MuscleDynamicsFunction>(model_.muscles, layout);
   ocp.setDynamics(std::make_shared<StackedFunction>(
       "multibody and muscle dynamics", ocp.numStates(),
       std::vector<StackedFunction::Part>{{multibody, multibodyRows},
                                          {muscleDynamics, muscleRows}}));
+  std::vector<int> zetas;
+  for (const MuscleColumns& c : layout_.muscles)
+    if (c.tendonForceDerivative >= 0) zetas.push_back(c.tendonForceDerivative);
   if (!zetas.empty())
-    ocp.addPathConstraint(std::make_shared<MuscleEquilibriumFunction>(evaluator(), nz, zetas),
-                          /*atMidpoints=*/true);
+    ocp.addPathConstraint(
+        std::make_shared<MuscleEquilibriumFunction>(makeEvaluator(ocp, Extras{}, false), nz, zetas),
+        /*atMidpoints=*/true);
 }
 
 }  // namespace musco

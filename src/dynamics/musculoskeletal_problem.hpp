@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/body_mass_parameters.hpp"
+#include "dynamics/multibody_evaluator.hpp"
 #include "dynamics/muscle_layout.hpp"
 #include "io/model_spec.hpp"
 #include "muscle/degroote_fregly_muscle.hpp"
@@ -57,13 +59,32 @@ class MusculoskeletalProblem {
   int numCoordinates() const { return static_cast<int>(model_.coordinates.size()); }
   MusculoskeletalVariables defaultVariables() const;
   /// Adds `variables` (as from defaultVariables, bounds edited) to an `ocp` without states,
-  /// controls or algebraic variables, then its dynamics and constraints. Parameters (a free
-  /// final time) must be added before: the functions are built for the final size of z.
-  void addTo(OcpProblem& ocp, const MusculoskeletalVariables& variables) const;
+  /// controls or algebraic variables. Throws Error when the sizes do not match.
+  void addVariables(OcpProblem& ocp, const MusculoskeletalVariables& variables) const;
+
+  /// What a problem adds to the multibody functions beyond the model's forces.
+  struct Extras {
+    std::vector<BodyMassParameter> masses;  ///< body masses that are parameters
+    std::vector<PointOnLine> constraints;   ///< holonomic constraints (implicit mode only)
+    std::vector<int> multipliers;           ///< their λ columns, one per constraint row
+  };
+  /// After addVariables and every other variable of the problem (multipliers, parameters, a
+  /// free final time: the functions are built for the final size of z): the dynamics and the
+  /// path constraints (implicit residual, tendon equilibrium). Throws Error for constraints in
+  /// explicit mode.
+  void addDynamics(OcpProblem& ocp, const Extras& extras = {}) const;
+  /// An evaluator of the model at `ocp`'s point variables (muscles, masses and, if
+  /// `withConstraints`, the constraints of `extras` set), e.g. for constraint functions.
+  MultibodyEvaluator makeEvaluator(const OcpProblem& ocp, const Extras& extras,
+                                   bool withConstraints) const;
 
   // Columns in z (valid for a problem built by addTo).
   int qColumn(int i) const { return 2 * i; }
   int uColumn(int i) const { return 2 * i + 1; }
+  /// Implicit mode: υ_i's column (the first algebraic variables).
+  int accelerationColumn(const OcpProblem& ocp, int i) const {
+    return ocp.offsetOf(VariableKind::Algebraic) + i;
+  }
   /// Muscle m's activation (state; its excitation when a = e), F̃T, excitation and ζ columns.
   const MuscleColumns& muscleColumns(int m) const { return layout_.muscles[m]; }
   int actuatorColumn(int a) const { return layout_.actuatorColumns[a]; }

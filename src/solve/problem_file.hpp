@@ -5,6 +5,7 @@
 // relative paths against the file's folder; nothing is loaded here (the model and tables are
 // read by prepareSolve, solve/solve_case.hpp). Every InputError names the file, the line and
 // the key (`time.final`, `bounds."/forceset/tau"`).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,23 @@ struct VariableBoundsEntry {
   std::optional<Bounds> bounds, initial, final;
 };
 
-enum class GoalType { ControlEffort, FinalTime, StateTracking };
+enum class GoalType {
+  ControlEffort,
+  FinalTime,
+  StateTracking,
+  Periodicity,
+  AverageSpeed,
+  SumSquaredStates,
+  ImplicitAccelerations,
+  MultiplierPenalty
+};
+
+/// periodicity: x_final(final) = ± x_initial(initial) (Moco's MocoPeriodicityGoalPair).
+struct PeriodicityEntry {
+  std::string initial, final;  ///< variable paths (states or controls)
+  bool negate = false;
+  KeyLocation where;
+};
 enum class GoalMode { Cost, EndpointConstraint };
 
 struct GoalEntry {
@@ -43,6 +60,37 @@ struct GoalEntry {
   bool allowUnusedColumns = false;  ///< state tracking: ignore columns that are no state
   /// Endpoint-constraint form of final-time: t_f − t_0 ∈ bounds.
   std::optional<Bounds> bounds;
+  std::vector<PeriodicityEntry> pairs;  ///< periodicity
+  std::string coordinate;               ///< average-speed: /jointset/<joint>/<coord>
+  double speed = 0;                     ///< average-speed: v (m/s or rad/s)
+};
+
+/// [parameters] "<path>" = { bounds = [lo, hi], guess = g }: a time-invariant variable.
+struct ParameterEntry {
+  std::string path;  ///< /bodyset/<body>/mass
+  KeyLocation where;
+  Bounds bounds;
+  std::optional<double> guess;  ///< default: the bounds' midpoint
+};
+
+/// [constraints.<name>] type = "point-on-line": station `station` of body `body` held on the
+/// line through `point` whose unit normals are `normals` (one for a planar model, two in 3D).
+struct ConstraintEntry {
+  std::string name;
+  KeyLocation where;
+  std::string body;
+  std::array<double, 3> station{0, 0, 0}, point{0, 0, 0};
+  std::vector<std::array<double, 3>> normals;
+};
+
+/// [path-constraints.<name>] type = "linear": lo ≤ Σ_j c_j z_j ≤ hi at every mesh point (and at
+/// Hermite–Simpson midpoints when `atMidpoints`).
+struct PathConstraintEntry {
+  std::string name;
+  KeyLocation where, termsWhere;
+  std::vector<std::pair<std::string, double>> terms;  ///< variable path, coefficient
+  Bounds bounds;
+  bool atMidpoints = false;
 };
 
 struct ProblemFile {
@@ -68,6 +116,12 @@ struct ProblemFile {
   std::vector<VariableBoundsEntry> bounds;
   // [goals.<name>]
   std::vector<GoalEntry> goals;
+  // [parameters]
+  std::vector<ParameterEntry> parameters;
+  // [constraints.<name>]
+  std::vector<ConstraintEntry> constraints;
+  // [path-constraints.<name>]
+  std::vector<PathConstraintEntry> pathConstraints;
   // [initial-guess]
   std::string guessFile;  ///< empty: from the bounds
   // [solver]

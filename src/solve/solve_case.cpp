@@ -11,12 +11,12 @@
 #include "io/table_reader.hpp"
 #include "model/simbody_model.hpp"
 #include "nlp/ipopt_solver.hpp"
-#include "ocp/goals/final_time_goal.hpp"
-#include "ocp/goals/state_tracking_goal.hpp"
 #include "ocp/linear_function.hpp"
-#include "ocp/sum_of_squares.hpp"
+#include "solve/solve_constraints.hpp"
+#include "solve/solve_goals.hpp"
 #include "solve/solve_guess.hpp"
-#include "solve/tracking_reference.hpp"
+#include "solve/solve_parameters.hpp"
+#include "solve/solve_path_constraints.hpp"
 
 namespace musco {
 namespace {
@@ -47,71 +47,23 @@ MusculoskeletalVariables makeVariables(const ProblemFile& p, const SolveModel& m
   return vars;
 }
 
-int findControl(const SolveModel& m, const std::string& name) {
-  for (size_t a = 0; a < m.controlNames.size(); ++a)
-    if (m.controlNames[a] == name) return static_cast<int>(a);
-  return -1;
-}
-
-/// Returns the goal name of each cost added.
-std::vector<std::string> addGoals(const ProblemFile& p, const SolveModel& m,
-                                  const std::vector<double>& times, OcpProblem& ocp) {
-  std::vector<std::string> names;
-  const int nz = ocp.numPointVariables(), nu = ocp.offsetOf(VariableKind::Control);
-  for (const GoalEntry& g : p.goals) {
-    if (g.mode == GoalMode::Cost) names.push_back(g.name);
-    switch (g.type) {
-      case GoalType::ControlEffort: {
-        std::vector<SquaredTerm> terms;
-        for (int a = 0; a < ocp.numControls(); ++a) terms.push_back({nu + a, 1.0, 0.0});
-        for (const auto& [name, weight] : g.weights) {
-          const int a = findControl(m, name);
-          if (a < 0)
-            throw InputError(p.file, g.weightsWhere.line,
-                             g.weightsWhere.key + ": '" + name + "' names no control of the model");
-          terms[a].weight = weight;
-        }
-        if (terms.empty())
-          throw InputError(p.file, g.where.line,
-                           g.where.key +
-                               ": a control-effort goal needs a control (the model has "
-                               "no CoordinateActuator: add model.reserves)");
-        ocp.addCost(std::make_shared<SumOfSquares>(g.name, nz, std::move(terms)), g.weight);
-        break;
-      }
-      case GoalType::FinalTime:
-        if (g.mode == GoalMode::Cost) {
-          ocp.addCost(std::make_shared<FinalTimeGoal>(nz), g.weight);
-        } else {
-          if (!ocp.hasFreeFinalTime())
-            throw InputError(p.file, g.where.line,
-                             g.where.key +
-                                 ": the endpoint-constraint form needs a free final "
-                                 "time (time.final = [lower, upper])");
-          const int col = nz + ocp.offsetOf(VariableKind::Parameter) + ocp.getFinalTimeParameter();
-          ocp.addEndpointConstraint(std::make_shared<LinearFunction>(
-                                        g.name, 2 * nz, 1, std::vector<LinearTerm>{{0, col, 1.0}},
-                                        std::vector<double>{-ocp.getInitialTime()}),
-                                    {g.bounds->lower}, {g.bounds->upper});
-        }
-        break;
-      case GoalType::StateTracking: {
-        if (ocp.hasFreeFinalTime())
-          throw InputError(p.file, g.where.line,
-                           g.where.key +
-                               ": state tracking needs a fixed final time (its "
-                               "reference depends on time)");
-        TrackingReference r = calcTrackingReference(g, p, m, times);
-        ocp.addCost(std::make_shared<StateTrackingGoal>(g.name, nz, std::move(r.columns),
-                                                        std::move(r.weights), std::move(r.values)),
-                    g.weight);
-        break;
-      }
-    }
+/// The musculoskeletal problem's dynamics with the problem file's body-mass parameters and
+/// kinematic constraints (implicit mode only), and the constraints' own functions.
+void addDynamics(const ProblemFile& p, const MusculoskeletalProblem& dynamics,
+                 std::vector<BodyMassParameter> masses, const SolveConstraints& constraints,
+                 OcpProblem& ocp) {
+  MusculoskeletalProblem::Extras extras{std::move(masses), constraints.lines,
+                                        constraints.multipliers};
+  dynamics.addDynamics(ocp, extras);
+  if (constraints.lines.empty()) return;
+  std::vector<int> q, accelerations;
+  for (int i = 0; i < dynamics.numCoordinates(); ++i) {
+    q.push_back(dynamics.qColumn(i));
+    accelerations.push_back(dynamics.accelerationColumn(ocp, i));
   }
-  if (ocp.getCosts().empty())
-    throw InputError(p.file, 0, "no goal with mode 'cost': add one under [goals]");
-  return names;
+  addConstraintFunctions(
+      p, constraints, [&] { return dynamics.makeEvaluator(ocp, extras, true); }, q, accelerations,
+      ocp);
 }
 
 }  // namespace
@@ -142,9 +94,12 @@ std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
   model.geometry = m.geometry.get();
   c->dynamics =
       std::make_unique<MusculoskeletalProblem>(std::move(model), p.dynamicsMode == "implicit");
-  const MusculoskeletalVariables vars = makeVariables(p, m, *c->dynamics);
+  c->dynamics->addVariables(ocp, makeVariables(p, m, *c->dynamics));
+  const SolveConstraints constraints = addConstraintVariables(p, m, ocp);
+  std::vector<BodyMassParameter> masses = addParameters(p, m, ocp);
   if (p.finalTimeBounds) ocp.setFreeFinalTime(*p.finalTimeBounds);
-  c->dynamics->addTo(ocp, vars);
+  addDynamics(p, *c->dynamics, std::move(masses), constraints, ocp);
+  addPathConstraints(p, ocp);
 
   const std::vector<double> times =
       gridTimes(p.transcription, ocp.getInitialTime(), ocp.getFinalTime());

@@ -28,9 +28,15 @@ class TomlTable {
   std::optional<bool> getBoolean(const std::string& key);
   /// A string or an array of strings.
   std::vector<std::string> getStringList(const std::string& key);
+  /// `size` finite numbers, [a, b, …] (empty when the key is absent).
+  std::vector<double> getVector(const std::string& key, int size);
+  /// One such vector or an array of them ([[…], […]]).
+  std::vector<std::vector<double>> getVectorList(const std::string& key, int size);
   /// A number fixes the value ([v, v]); [lower, upper] with lower ≤ upper bounds it.
   std::optional<Bounds> getBounds(const std::string& key);
   std::optional<TomlTable> getTable(const std::string& key);
+  /// A table or an array of tables (inline or [[key]]), each named "prefix.key[i]".
+  std::vector<TomlTable> getTableList(const std::string& key);
   bool isTable(const std::string& key) const;
   /// The keys of this table, in the order of the file (each marked read).
   std::vector<std::string> keys();

@@ -12,7 +12,8 @@ namespace musco {
 
 KinematicsTrackingProblem::KinematicsTrackingProblem() = default;
 KinematicsTrackingProblem::~KinematicsTrackingProblem() = default;
-KinematicsTrackingProblem::KinematicsTrackingProblem(KinematicsTrackingProblem&&) noexcept = default;
+KinematicsTrackingProblem::KinematicsTrackingProblem(KinematicsTrackingProblem&&) noexcept =
+    default;
 
 KinematicsTrackingProblem buildKinematicsTracking(const InverseCase& c,
                                                   const Eigen::MatrixXd& inverse,
@@ -40,7 +41,8 @@ KinematicsTrackingProblem buildKinematicsTracking(const InverseCase& c,
 
   t.ocp = std::make_unique<OcpProblem>(times.front(), times.back());
   OcpProblem& ocp = *t.ocp;
-  d.addTo(ocp, vars);
+  d.addVariables(ocp, vars);
+  d.addDynamics(ocp);
   ocp.setGridTimes(times);
   const int nz = ocp.numPointVariables(), n = d.numCoordinates();
   const int M = static_cast<int>(ip.getMuscles().size());

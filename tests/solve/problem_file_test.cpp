@@ -63,7 +63,8 @@ TEST(SolveProblemFile, UnknownDynamicsModeIsRefused) {
 
 TEST(SolveProblemFile, OtherMistakesNameTheirKey) {
   expectRefused(replaced(swingUpProblem(), "\"control-effort\"", "\"effort\""),
-                {"key 'goals.effort.type'", "control-effort, final-time or state-tracking"});
+                {"key 'goals.effort.type'",
+                 "control-effort, final-time, state-tracking, periodicity", "got 'effort'"});
   expectRefused(replaced(swingUpProblem(), "num-intervals = 30", "num-intervals = 0"),
                 {"key 'transcription.num-intervals'"});
   expectRefused(replaced(swingUpProblem(), "hessian = \"exact\"", "hessian = \"bfgs\""),
@@ -117,6 +118,92 @@ TEST(SolveProblemFile, AnUnknownTendonChoiceIsRefused) {
                            "\"\ntendon = \"elastic\"\n[time]\nfinal = 1\n[goals.effort]\n"
                            "type = \"control-effort\"\n";
   expectRefused(text, {"tendon", "'model', 'rigid' or 'compliant'", "elastic"});
+}
+
+TEST(SolveProblemFile, BadGoalsOfTheCatalogueAreNamed) {
+  const std::string effort = "[goals.effort]\ntype = \"control-effort\"\n";
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"),
+                {"key 'goals.p.variables'", "needs variables"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"
+                                                     "variables = [\"/jointset/pin/phi/speed\"]\n"),
+                {"key 'goals.p.variables'", "'/jointset/pin/phi/speed' is no state or control",
+                 "/jointset/pin/theta/speed"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"
+                                                     "pairs = [{ final = \"/forceset/tau\" }]\n"),
+                {"key 'goals.p.pairs[0].initial'", "required"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.p]\ntype = \"periodicity\"\n"
+                                                     "variables = \"/forceset/tau\"\nweight = 2\n"),
+                {"key 'goals.p.weight'", "no weight"});
+  expectRefused(
+      swingUpProblem("final = 2", effort + "[goals.s]\ntype = \"average-speed\"\n"
+                                           "coordinate = \"/jointset/pin/phi\"\nspeed = 1\n"),
+      {"key 'goals.s'", "coordinate '/jointset/pin/phi' has no value state"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.s]\ntype = \"average-speed\"\n"
+                                                     "coordinate = \"/jointset/pin/theta\"\n"),
+                {"key 'goals.s.speed'", "required"});
+  expectRefused(swingUpProblem("final = 2", effort + "[goals.e]\ntype = \"control-effort\"\n"
+                                                     "mode = \"endpoint-constraint\"\n"),
+                {"key 'goals.e.mode'", "only final-time, periodicity and average-speed"});
+  expectRefused(swingUpProblem("final = 2",
+                               "[goals.q]\ntype = \"sum-squared-states\"\n"
+                               "weights = { \"/forceset/tau\" = 1 }\n"),
+                {"key 'goals.q.weights'", "'/forceset/tau' names no state"});
+  expectRefused(swingUpProblem("final = 2", "[goals.a]\ntype = \"implicit-accelerations\"\n"),
+                {"key 'goals.a'", "implicit mode only"});
+  expectRefused(swingUpProblem("final = 2", "[goals.l]\ntype = \"multiplier-penalty\"\n"),
+                {"key 'goals.l'", "no kinematic constraint"});
+}
+
+TEST(SolveProblemFile, BadParametersAreNamed) {
+  const std::string implicitMode = "\n[dynamics]\nmode = \"implicit\"\n";
+  expectRefused(swingUpProblem() + implicitMode +
+                    "\n[parameters]\n\"/bodyset/bob/length\" = { bounds = [0, 1] }\n",
+                {"key 'parameters.\"/bodyset/bob/length\"'", "expected a body mass"});
+  expectRefused(swingUpProblem() + implicitMode +
+                    "\n[parameters]\n\"/bodyset/rod/mass\" = { bounds = [0, 1] }\n",
+                {"key 'parameters.\"/bodyset/rod/mass\"'", "no body 'rod'"});
+  expectRefused(
+      swingUpProblem() + implicitMode + "\n[parameters]\n\"/bodyset/bob/mass\" = { guess = 1 }\n",
+      {"key 'parameters.\"/bodyset/bob/mass\".bounds'", "required"});
+  expectRefused(swingUpProblem() + implicitMode +
+                    "\n[parameters]\n\"/bodyset/bob/mass\" = { bounds = [0.5, 2], guess = 3 }\n",
+                {"key 'parameters.\"/bodyset/bob/mass\".guess'", "within"});
+  expectRefused(swingUpProblem() + implicitMode +
+                    "\n[parameters]\n\"/bodyset/bob/mass\" = { bounds = [-1, 2] }\n",
+                {"key 'parameters.\"/bodyset/bob/mass\"'", "must not be negative"});
+}
+
+TEST(SolveProblemFile, BadConstraintsAreNamed) {
+  const std::string implicitMode = "\n[dynamics]\nmode = \"implicit\"\n";
+  const std::string line =
+      "\n[constraints.tip]\ntype = \"point-on-line\"\nbody = \"bob\"\nnormals = [0, 1, 0]\n";
+  expectRefused(swingUpProblem() + line, {"key 'constraints.tip'", "dynamics.mode = 'implicit'"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "\"bob\"", "\"rod\""),
+                {"key 'constraints.tip'", "no body 'rod'"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "[0, 1, 0]", "[0, 2, 0]"),
+                {"key 'constraints.tip.normals'", "unit length"});
+  expectRefused(
+      swingUpProblem() + implicitMode + replaced(line, "[0, 1, 0]", "[[0, 1, 0], [0, 1, 0]]"),
+      {"key 'constraints.tip.normals'", "orthogonal"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "[0, 1, 0]", "[0, 1]"),
+                {"key 'constraints.tip.normals'", "3 finite numbers"});
+  expectRefused(swingUpProblem() + implicitMode + replaced(line, "point-on-line", "point-on-plane"),
+                {"key 'constraints.tip.type'", "point-on-line"});
+}
+
+TEST(SolveProblemFile, BadPathConstraintsAreNamed) {
+  const std::string path =
+      "\n[path-constraints.c]\ntype = \"linear\"\nterms = { \"/forceset/tau\" = 1 }\n"
+      "bounds = [-0.5, 0.5]\n";
+  expectRefused(swingUpProblem() + replaced(path, "/forceset/tau", "/forceset/tau2"),
+                {"key 'path-constraints.c.terms'", "'/forceset/tau2' is no variable",
+                 "/jointset/pin/theta/value"});
+  expectRefused(swingUpProblem() + replaced(path, "bounds = [-0.5, 0.5]\n", ""),
+                {"key 'path-constraints.c.bounds'", "required"});
+  expectRefused(swingUpProblem() + replaced(path, "\"linear\"", "\"nonlinear\""),
+                {"key 'path-constraints.c.type'", "expected 'linear'"});
+  expectRefused(swingUpProblem() + replaced(path, "= 1 }", "= \"one\" }"),
+                {"key 'path-constraints.c.terms.\"/forceset/tau\"'", "expected a number"});
 }
 
 }  // namespace
