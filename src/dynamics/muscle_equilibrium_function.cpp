@@ -117,22 +117,13 @@ void MuscleEquilibriumFunction::calcJacobian(const PointContext&, const double* 
   internal::centralDifferences(
       z, z_, differenced_, plus_, minus_,
       [&](const double* zz, Eigen::VectorXd& out) { evaluate(zz, out); }, block_);
-  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
-  const MuscleForces& muscles = *evaluator_.muscles();
   const size_t nd = differenced_.size();
-  double residual;
-  Eigen::Vector3d gradient;
-  Eigen::Matrix3d hessian;
-  for (size_t r = 0; r < rows_.size(); ++r) {
-    const Row& row = rows_[r];
-    const DeGrooteFregly2016Muscle& muscle = muscles.muscles()[row.muscle].muscle;
-    muscle.calcEquilibriumResidualWithPartials(
-        muscles.length(row.muscle), muscles.speed(row.muscle), z[row.cols[0]], z[row.cols[1]],
-        z[row.cols[2]], residual, gradient, hessian);
-    double* out = jacobian + r * (nd + 3);
-    for (size_t d = 0; d < nd; ++d) out[d] = block_(static_cast<Eigen::Index>(r), d);
-    for (int i = 0; i < 3; ++i) out[nd + i] = muscle.getMaxIsometricForce() * gradient[i];
-  }
+  forEachRowPartials(
+      z, [&](size_t r, double scale, const Eigen::Vector3d& gradient, const Eigen::Matrix3d&) {
+        double* out = jacobian + r * (nd + 3);
+        for (size_t d = 0; d < nd; ++d) out[d] = block_(static_cast<Eigen::Index>(r), d);
+        for (int i = 0; i < 3; ++i) out[nd + i] = scale * gradient[i];
+      });
 }
 
 void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z,
@@ -148,23 +139,30 @@ void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z
         return w.dot(plus_);
       },
       hessian);
+  forEachRowPartials(
+      z, [&](size_t r, double scale, const Eigen::Vector3d&, const Eigen::Matrix3d& block) {
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j <= i; ++j) {
+            const int e = exactEntries_[r][lowerIndex(i, j)];
+            if (e >= 0) hessian[e] += weights[r] * scale * block(i, j);
+          }
+      });
+}
+
+template <typename Visit>
+void MuscleEquilibriumFunction::forEachRowPartials(const double* z, Visit&& visit) const {
   evaluator_.setState(0.0, z, /*withMomentArms=*/false);
   const MuscleForces& muscles = *evaluator_.muscles();
   double residual;
   Eigen::Vector3d gradient;
-  Eigen::Matrix3d block;
+  Eigen::Matrix3d hessian;
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     const DeGrooteFregly2016Muscle& muscle = muscles.muscles()[row.muscle].muscle;
     muscle.calcEquilibriumResidualWithPartials(
         muscles.length(row.muscle), muscles.speed(row.muscle), z[row.cols[0]], z[row.cols[1]],
-        z[row.cols[2]], residual, gradient, block);
-    const double scale = weights[r] * muscle.getMaxIsometricForce();
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j <= i; ++j) {
-        const int e = exactEntries_[r][lowerIndex(i, j)];
-        if (e >= 0) hessian[e] += scale * block(i, j);
-      }
+        z[row.cols[2]], residual, gradient, hessian);
+    visit(r, muscle.getMaxIsometricForce(), gradient, hessian);
   }
 }
 

@@ -38,6 +38,9 @@ class MuscleEquilibriumFunction : public OcpFunction {
     int cols[3];  ///< a, F̃T, ζ
   };
   void evaluate(const double* z, Eigen::VectorXd& c) const;
+  /// visit(row, Fmax, ∂R/∂(a, F̃T, ζ), its 3×3 Hessian) per row at z (the lock is held).
+  template <typename Visit>
+  void forEachRowPartials(const double* z, Visit&& visit) const;
 
   std::vector<Row> rows_;
   std::vector<int> differenced_;  ///< q then u

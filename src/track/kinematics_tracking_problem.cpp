@@ -4,6 +4,7 @@
 #include "inverse/muscle_redundancy_problem.hpp"
 #include "model/kinematics_prescription.hpp"
 #include "model/simbody_model.hpp"
+#include "ocp/constraints/state_deviation_constraint.hpp"
 #include "ocp/goals/state_tracking_goal.hpp"
 #include "ocp/linear_function.hpp"
 #include "ocp/sum_of_squares.hpp"
@@ -102,6 +103,14 @@ KinematicsTrackingProblem buildKinematicsTracking(const InverseCase& c,
     ocp.addCost(std::make_shared<StateTrackingGoal>("speed_tracking", nz, uColumns,
                                                     std::vector<double>(n, 1.0), speeds),
                 options.speedWeight);
+  if (options.valueTolerance >= 0) {
+    std::vector<std::string> names;
+    for (int i = 0; i < n; ++i) names.push_back(vars.states[d.qColumn(i)].name);
+    ocp.addPathConstraint(std::make_shared<StateDeviationConstraint>("kinematics", nz, qColumns,
+                                                                     values, std::move(names)),
+                          std::vector<double>(n, -options.valueTolerance),
+                          std::vector<double>(n, options.valueTolerance), /*atMidpoints=*/true);
+  }
   ocp.validate();
   t.transcription = createTranscription(ocp, c.transcriptionOptions);
 

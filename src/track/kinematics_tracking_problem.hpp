@@ -6,7 +6,8 @@
 // prescribed kinematics q_ref(t), u_ref(t) (the inverse case's splines) are tracked:
 //   min  Σ_m w_e e_m² + Σ_a w_a x_a² + w_ζ Σ_m ζ_m²                   (the inverse's costs)
 //        + W_q Σ_i (q_i − q_ref,i(t))² + W_u Σ_i (u_i − u_ref,i(t))²   (tracking)
-//   s.t. the full dynamics, a_m(t0) = e_m(t0) (as the inverse), bounds.
+//   s.t. the full dynamics, a_m(t0) = e_m(t0) (as the inverse), bounds, and optionally
+//        |q_i − q_ref,i(t_k)| ≤ ε at every grid point (ocp/constraints/state_deviation_constraint).
 // Every term is integrated with the transcription's quadrature weights. With W_q, W_u → ∞ the
 // solution tends to the prescribed-kinematics one (the multibody equations with q, u, u̇ of
 // the splines are the inverse's force balance); the difference left at finite weights is the
@@ -27,6 +28,9 @@ struct KinematicsTrackingOptions {
   bool implicit = false;
   double valueWeight = 1e4;  ///< W_q (per rad² or m²)
   double speedWeight = 1e2;  ///< W_u (per (rad/s)² or (m/s)²)
+  /// ≥ 0: also |q_i − q_ref,i(t_k)| ≤ this at every grid point (rad or m), a path constraint:
+  /// the tracking's tight limit, W_q → ∞ (problem.md §2).
+  double valueTolerance = -1;
 };
 
 struct KinematicsTrackingProblem {

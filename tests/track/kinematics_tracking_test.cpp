@@ -24,15 +24,56 @@ TEST(KinematicsTracking, DISABLED_Rajagopal18FullDynamicsGivesThePrescribedKinem
   ASSERT_TRUE(inverse.result.success);
 
   const auto start = std::chrono::steady_clock::now();
-  const KinematicsTrackingProblem t = buildKinematicsTracking(*c, inverse.trajectory);
+  KinematicsTrackingOptions options;
+  options.implicit = true;
+  if (const char* w = std::getenv("MUSCO_TRACK_WQ")) options.valueWeight = std::atof(w);
+  if (const char* w = std::getenv("MUSCO_TRACK_WU")) options.speedWeight = std::atof(w);
+  if (const char* w = std::getenv("MUSCO_TRACK_EXPLICIT")) options.implicit = false;
+  if (const char* w = std::getenv("MUSCO_TRACK_TOL")) options.valueTolerance = std::atof(w);
+  const KinematicsTrackingProblem t = buildKinematicsTracking(*c, inverse.trajectory, options);
   if (std::getenv("MUSCO_GUESS_VIOLATIONS"))
     for (const ConstraintViolation& v : findConstraintViolations(
              *t.transcription, t.transcription->packTrajectory(t.guess), 1e-4, 12))
       std::printf("guess violates %s by %.3e (%d rows, %.3f-%.3f s)\n", v.what.c_str(), v.worst,
                   v.rows, v.t0, v.t1);
+  if (std::getenv("MUSCO_GUESS_VIOLATIONS")) {
+    int offset = 0;
+    for (VariableKind kind :
+         {VariableKind::State, VariableKind::Control, VariableKind::Algebraic}) {
+      const auto& vars = t.ocp->getVariables(kind);
+      for (size_t i = 0; i < vars.size(); ++i) {
+        const Eigen::VectorXd col = t.guess.col(offset + static_cast<int>(i));
+        if (col.minCoeff() < vars[i].bounds.lower || col.maxCoeff() > vars[i].bounds.upper)
+          std::printf("guess outside bounds: %s [%g, %g] vs [%g, %g]\n", vars[i].name.c_str(),
+                      col.minCoeff(), col.maxCoeff(), vars[i].bounds.lower, vars[i].bounds.upper);
+      }
+      offset += static_cast<int>(vars.size());
+    }
+  }
+  if (std::getenv("MUSCO_GUESS_VIOLATIONS")) {
+    const Transcription& tr = *t.transcription;
+    Transcription::Workspace ws = tr.createWorkspace();
+    const Eigen::VectorXd x = tr.packTrajectory(t.guess);
+    std::vector<double> g(tr.numConstraints()), lo(g.size()), hi(g.size());
+    tr.calcConstraints(ws, x.data(), g.data());
+    tr.getConstraintBounds(lo.data(), hi.data());
+    int worst = 0;
+    double w = 0;
+    for (size_t r = 0; r < g.size(); ++r) {
+      const double o = std::max(lo[r] - g[r], g[r] - hi[r]);
+      if (o > w) {
+        w = o;
+        worst = static_cast<int>(r);
+      }
+    }
+    std::printf("guess: worst row %d (%s) outside by %.3e of %zu rows\n", worst,
+                tr.getLayout().describeConstraintRow(worst).what.c_str(), w, g.size());
+  }
   IpoptOptions ipopt;
   ipopt.tolerance = o.tolerance;
   ipopt.constraintTolerance = o.constraintTolerance;
+  if (const char* v = std::getenv("MUSCO_TRACK_IPOPT_TOL")) ipopt.tolerance = std::atof(v);
+  if (const char* v = std::getenv("MUSCO_TRACK_MAXITER")) ipopt.maxIterations = std::atoi(v);
   ipopt.progress = std::getenv("MUSCO_PROGRESS") != nullptr;
   ipopt.hessianApproximation =
       "limited-memory";  // Moco's default; the FD Hessian costs minutes here
@@ -40,7 +81,8 @@ TEST(KinematicsTracking, DISABLED_Rajagopal18FullDynamicsGivesThePrescribedKinem
       solveWithIpopt(*t.transcription, t.transcription->packTrajectory(t.guess), ipopt);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ASSERT_TRUE(r.success) << r.statusText;
+  std::printf("ipopt: %s after %d iterations\n", r.statusText.c_str(), r.iterations);
+  if (!std::getenv("MUSCO_TRACK_MAXITER")) ASSERT_TRUE(r.success) << r.statusText;
   const Eigen::MatrixXd Z = t.transcription->unpackTrajectory(r.x.data());
 
   // Muscle states (activations, normalized tendon forces) against the inverse solution.
