@@ -39,16 +39,17 @@ void centralDifferences(const double* z, std::vector<double>& zWork,
   }
 }
 
-/// hessian[e] = ∂²F/∂z_a∂z_b for each pair (a, b) in `pairs`, F(z) = weighted(zWork) a scalar.
+/// hessian[e] = ∂²F/∂z_a∂z_b for each pair (a, b) in `pairs`, F(z) = weighted(zWork) a scalar;
+/// `relativeStep` δ of h = δ·max(1, |z|).
 template <typename Weighted>
 void secondDifferences(const double* z, std::vector<double>& zWork,
                        const std::vector<std::pair<int, int>>& pairs, Weighted&& weighted,
-                       double* hessian) {
+                       double* hessian, double relativeStep = kSecondDerivativeStep) {
   const double f0 = weighted(zWork.data());
   for (size_t e = 0; e < pairs.size(); ++e) {
     const auto [a, b] = pairs[e];
-    const double ha = differenceStep(z[a], kSecondDerivativeStep);
-    const double hb = differenceStep(z[b], kSecondDerivativeStep);
+    const double ha = differenceStep(z[a], relativeStep);
+    const double hb = differenceStep(z[b], relativeStep);
     auto at = [&](double da, double db) {
       zWork[a] += da;
       zWork[b] += db;

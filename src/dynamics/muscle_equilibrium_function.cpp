@@ -12,6 +12,11 @@
 namespace musco {
 namespace {
 
+// The q/u–q/u second differences' relative step: the equilibrium's curvature length in q is
+// ~1 cm where the tendon stiffens, so the dynamics' default 1e-4 leaves a truncation error of
+// 1e-3 relative there; c is a force of at most ~Fmax, so rounding at 1e-5 stays ~1e-6.
+constexpr double kSecondDifferenceStep = 1e-5;
+
 // Position of (i, j), i ≥ j, of a 3×3 lower triangle in row-major order.
 constexpr int lowerIndex(int i, int j) { return i * (i + 1) / 2 + j; }
 
@@ -46,23 +51,30 @@ MuscleEquilibriumFunction::MuscleEquilibriumFunction(MultibodyEvaluator evaluato
     for (int c : differenced_) jacobian.push_back({static_cast<int>(r), c});
     for (int c : rows_[r].cols) jacobian.push_back({static_cast<int>(r), c});
   }
-  // Differenced pairs: q/u × q/u, and q/u × every muscle variable.
-  std::vector<int> muscleCols;
-  for (const Row& row : rows_) muscleCols.insert(muscleCols.end(), row.cols, row.cols + 3);
-  std::sort(muscleCols.begin(), muscleCols.end());
-  muscleCols.erase(std::unique(muscleCols.begin(), muscleCols.end()), muscleCols.end());
-  std::vector<int> dense = differenced_;
-  dense.insert(dense.end(), muscleCols.begin(), muscleCols.end());
-  auto isDifferenced = [&](int c) {
-    return std::find(differenced_.begin(), differenced_.end(), c) != differenced_.end();
-  };
+  // Pairs q/u × q/u: second differences of wᵀc (first in the pattern).
   std::map<std::pair<int, int>, int> entry;  // (row ≥ col) → hessian entry
-  for (const SparsityEntry& e : denseLowerTriangle(dense)) {
-    if (!isDifferenced(e.row) && !isDifferenced(e.col)) continue;
+  for (const SparsityEntry& e : denseLowerTriangle(differenced_)) {
     entry[{e.row, e.col}] = static_cast<int>(hessian.size());
     hessian.push_back(e);
     differencedPairs_.push_back({e.row, e.col});
   }
+  // Pairs q/u × a muscle variable: central differences along q/u of the exact gradient.
+  mixedEntries_.resize(differenced_.size());
+  for (size_t d = 0; d < differenced_.size(); ++d)
+    for (const Row& row : rows_) {
+      std::array<int, 3> slots;
+      for (int i = 0; i < 3; ++i) {
+        const int a = std::max(differenced_[d], row.cols[i]);
+        const int b = std::min(differenced_[d], row.cols[i]);
+        auto it = entry.find({a, b});
+        if (it == entry.end()) {
+          it = entry.emplace(std::make_pair(a, b), static_cast<int>(hessian.size())).first;
+          hessian.push_back({a, b});
+        }
+        slots[i] = it->second;
+      }
+      mixedEntries_[d].push_back(slots);
+    }
   for (const Row& row : rows_) {
     std::array<int, 6> slots;
     slots.fill(-1);
@@ -138,7 +150,21 @@ void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z
         evaluate(zz, plus_);
         return w.dot(plus_);
       },
-      hessian);
+      hessian, kSecondDifferenceStep);
+  // Mixed pairs: (g(z + h e_d) − g(z − h e_d)) / 2h of each row's exact gradient g in (a, F̃T, ζ).
+  for (size_t d = 0; d < differenced_.size(); ++d) {
+    const int col = differenced_[d];
+    const double h = internal::differenceStep(z[col], internal::kFirstDerivativeStep);
+    for (const double sign : {1.0, -1.0}) {
+      z_[col] = z[col] + sign * h;
+      forEachRowPartials(z_.data(), [&](size_t r, double scale, const Eigen::Vector3d& gradient,
+                                        const Eigen::Matrix3d&) {
+        for (int i = 0; i < 3; ++i)
+          hessian[mixedEntries_[d][r][i]] += sign * weights[r] * scale * gradient[i] / (2 * h);
+      });
+    }
+    z_[col] = z[col];
+  }
   forEachRowPartials(
       z, [&](size_t r, double scale, const Eigen::Vector3d&, const Eigen::Matrix3d& block) {
         for (int i = 0; i < 3; ++i)

@@ -8,9 +8,11 @@
 // variable. The prescribed-kinematics version is the same R with lMT, vMT constants.
 // Derivatives: ∂c/∂(a, F̃T, ζ) exact (Fmax times R's gradient, forward-mode duals); ∂c/∂q and
 // ∂c/∂u by central differences through Simbody and the path (dynamics/finite_differences.hpp).
-// Hessian (the exact-Hessian option): the 3×3 (a, F̃T, ζ) block of each row exact; every pair
-// with q or u by second differences of wᵀc; pairs of two muscles' variables vanish.
+// Hessian (the exact-Hessian option): the 3×3 (a, F̃T, ζ) block of each row exact; q/u–(a, F̃T,
+// ζ) pairs by central differences (step 1e-6) of that exact gradient; q/u–q/u pairs by second
+// differences of wᵀc (step 1e-5); pairs of two muscles' variables vanish.
 // Evaluation is serialised by a mutex (one Simbody workspace).
+#include <array>
 #include <mutex>
 
 #include "dynamics/multibody_evaluator.hpp"
@@ -47,6 +49,8 @@ class MuscleEquilibriumFunction : public OcpFunction {
   /// Hessian entries: differenced pairs (in order), then per row its exact 3×3 lower block.
   std::vector<std::pair<int, int>> differencedPairs_;
   std::vector<std::array<int, 6>> exactEntries_;  ///< per row: entry of (i, j), i ≥ j, or −1
+  /// Per differenced column, per row: the entries of (that column, a/F̃T/ζ of the row).
+  std::vector<std::vector<std::array<int, 3>>> mixedEntries_;
   mutable std::mutex mutex_;
   mutable MultibodyEvaluator evaluator_;
   mutable Eigen::VectorXd c_, plus_, minus_;

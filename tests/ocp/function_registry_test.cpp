@@ -11,8 +11,12 @@
 #include "dynamics/kinematic_constraint_function.hpp"
 #include "dynamics/multibody_explicit_dynamics.hpp"
 #include "dynamics/multibody_implicit_residual.hpp"
+#include "dynamics/musculoskeletal_problem.hpp"
 #include "io/osim_reader.hpp"
+#include "model/geometry_batch.hpp"
 #include "model/simbody_model.hpp"
+#include "muscle/muscle_conversion.hpp"
+#include "ocp/constraints/state_deviation_constraint.hpp"
 #include "ocp/function_check.hpp"
 #include "ocp/goals/average_speed_goal.hpp"
 #include "ocp/goals/periodicity_goal.hpp"
@@ -48,6 +52,8 @@ std::vector<std::shared_ptr<const OcpFunction>> registry() {
   reference << 0.1, -0.3, 0.2, 0.4, -0.5, 0.0, 1.0, -1.0, 0.7, 0.25;
   all.push_back(std::make_shared<StateTrackingGoal>("state tracking", 4, std::vector<int>{3, 1},
                                                     std::vector<double>{2.0, 0.5}, reference));
+  all.push_back(std::make_shared<StateDeviationConstraint>(
+      "state deviation", 4, std::vector<int>{3, 1}, reference, std::vector<std::string>{"a", "b"}));
   // Endpoint goals over [z_0 | z_N] with n_z = 5 (column 4 the final time when free).
   const auto periodicity = makePeriodicityResidual(
       "periodicity", 5, {{0, 0, false}, {1, 2, true}, {2, 1, false}, {3, 3, true}});
@@ -101,9 +107,15 @@ TEST(FunctionRegistry, EveryFunctionHasExactDerivativesAndDeclaresItsSparsity) {
 // within ±3 rad/s, controls within ±1, accelerations within ±8 rad/s², λ within ±10 N, masses
 // within [0.5, 3] kg.
 
+constexpr double kMuscleHessianStep = 1e-5;
+
 struct SimbodyCase {
   std::shared_ptr<const OcpFunction> function;
   std::vector<std::pair<double, double>> ranges;  // per input
+  /// The Hessian reference's step: 1e-3, or kMuscleHessianStep for the muscle functions, whose
+  /// curvature length in q is ~2 cm (the tendon's exponential curve): at 1e-3 the reference's own
+  /// truncation error reaches 1e-2 there.
+  double hessianStep = 1e-3;
 };
 
 std::vector<double> operatingPoint(const SimbodyCase& c, std::mt19937& rng) {
@@ -201,6 +213,58 @@ TEST(FunctionRegistry, SimbodyFunctionsAgreeWithIndependentCentralDifferences) {
       {std::make_shared<VelocityCorrectionFunction>(evaluator(), 12, std::vector<int>{9}),
        armRanges});
 
+  // The hanging mass lifted by its DeGrooteFregly2016 muscle (models/hanging_mass), as
+  // dynamics/musculoskeletal_problem lays it out, rigid and compliant tendon, both modes: the
+  // stacked multibody + muscle dynamics, the implicit residual with the muscle's force column,
+  // the tendon equilibrium at (q, u). Ranges: height 0.13–0.17 m (the muscle near l_opt),
+  // speed ±0.3 m/s, activations and excitations 0.05–1, F̃T 0.05–0.5, ζ ±5 /s, υ ±8 m/s².
+  const ModelSpec hanging =
+      readOsim(std::string(MUSCO_SOURCE_DIR) + "/models/hanging_mass/hanging_mass.osim");
+  const SimbodyModel hangingModel(hanging);
+  const MuscleGeometry hangingGeometry(hanging);
+  std::vector<std::unique_ptr<MusculoskeletalProblem>> problems;
+  std::vector<std::unique_ptr<OcpProblem>> ocps;
+  for (bool implicit : {false, true})
+    for (bool rigid : {false, true}) {
+      DeGrooteFregly2016Overrides overrides;
+      overrides.ignoreTendonCompliance = rigid;
+      overrides.tendonDynamicsMode = TendonDynamicsMode::Implicit;
+      MusculoskeletalModel m;
+      m.spec = &hanging;
+      m.model = &hangingModel;
+      m.coordinates = {0};
+      m.muscles = {
+          DeGrooteFregly2016Muscle(convertToDeGrooteFregly2016(hanging.muscles[0], overrides))};
+      m.muscleIndices = {0};
+      m.geometry = &hangingGeometry;
+      problems.push_back(std::make_unique<MusculoskeletalProblem>(std::move(m), implicit));
+      ocps.push_back(std::make_unique<OcpProblem>(0.0, 1.0));
+      problems.back()->addVariables(*ocps.back(), problems.back()->defaultVariables());
+      problems.back()->addDynamics(*ocps.back());
+      std::vector<std::pair<double, double>> ranges;
+      for (VariableKind kind :
+           {VariableKind::State, VariableKind::Control, VariableKind::Algebraic})
+        for (const VariableInfo& v : ocps.back()->getVariables(kind)) {
+          const std::string& n = v.name;
+          auto ends = [&](const std::string& s) {
+            return n.size() >= s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0;
+          };
+          ranges.push_back(ends("/value")   ? std::make_pair(0.13, 0.17)
+                           : ends("/speed") ? std::make_pair(-0.3, 0.3)
+                           : ends("/accel") ? kAcceleration
+                           : ends("normalized_tendon_force") &&
+                                   n.find("implicitderiv") != std::string::npos
+                               ? std::make_pair(-5.0, 5.0)
+                           : ends("normalized_tendon_force") ? std::make_pair(0.05, 0.5)
+                                                             : std::make_pair(0.05, 1.0));
+        }
+      const OcpProblem& ocp = *ocps.back();
+      cases.push_back({std::shared_ptr<const OcpFunction>(ocp.getDynamics(), [](auto*) {}), ranges,
+                       kMuscleHessianStep});
+      for (const PathConstraint& pc : ocp.getPathConstraints())
+        cases.push_back({pc.function, ranges, kMuscleHessianStep});
+    }
+
   std::mt19937 rng(11);
   for (const SimbodyCase& c : cases) {
     const OcpFunction& f = *c.function;
@@ -210,12 +274,13 @@ TEST(FunctionRegistry, SimbodyFunctionsAgreeWithIndependentCentralDifferences) {
       std::vector<double> w(f.numOutputs());
       for (double& v : w) v = std::uniform_real_distribution<>(-1.5, 1.5)(rng);
       const FunctionCheck j = checkFunction(f, {0, 0.0, false}, z, w, 1e-5, 1e-6);
-      const FunctionCheck h = checkFunction(f, {0, 0.0, false}, z, w, 1e-3, 1e-6);
+      const FunctionCheck h = checkFunction(f, {0, 0.0, false}, z, w, c.hessianStep, 1e-6);
       EXPECT_TRUE(j.finite && h.finite) << f.getName();
       EXPECT_EQ(j.undeclaredJacobian, 0) << j.describe();
       EXPECT_EQ(j.undeclaredHessian, 0) << j.describe();
       jacobian = std::max(jacobian, j.jacobianError);
       hessian = std::max(hessian, h.hessianError);
+      if (h.hessianError > 1e-3) std::printf("  %s\n", h.describe().c_str());
     }
     std::printf(
         "%-28s %2d inputs: Jacobian %.2e, Hessian %.2e (relative, vs central "

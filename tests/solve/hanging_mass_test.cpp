@@ -173,12 +173,11 @@ TEST(HangingMass, MuscleDrivenFunctionsMatchCentralDifferencesAtTheSolution) {
           EXPECT_TRUE(c.finite) << f->getName();
           EXPECT_LT(c.jacobianError, 1e-6)
               << mode << " " << tendon << " " << f->getName() << ": " << c.describe();
-          // The Hessian's q, u pairs are second differences with step 1e-4·max(1, |z|)
-          // (dynamics/finite_differences.hpp): their truncation error h²f⁗/12 is what shows
-          // here, largest on the tendon equilibrium (its q-curvature length ~2 cm: ∂c/∂q ≈
-          // −124 N/m, ∂²c/∂q² ≈ −5300 N/m²), measured 1.8e-4 relative; the reference is stable
-          // between checker steps 1e-5 and 1e-4. The limited-memory default does not use it.
-          EXPECT_LT(c.hessianError, 5e-4)
+          // The Hessian's q, u pairs are second differences (step 1e-4·max(1, |z|) for the
+          // multibody functions, 1e-5 for the tendon equilibrium, whose q-curvature length is
+          // ~2 cm: ∂c/∂q ≈ −124 N/m, ∂²c/∂q² ≈ −5300 N/m²); their truncation error is what
+          // shows here, measured 5.2e-5 relative at most (the rigid tendon's dynamics).
+          EXPECT_LT(c.hessianError, 2e-4)
               << mode << " " << tendon << " " << f->getName() << ": " << c.describe();
           EXPECT_EQ(c.undeclaredJacobian, 0) << f->getName() << ": " << c.describe();
           EXPECT_EQ(c.undeclaredHessian, 0) << f->getName() << ": " << c.describe();
