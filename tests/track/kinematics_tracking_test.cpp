@@ -1,6 +1,14 @@
 // The inverse problem as a full-dynamics problem (issue 12 acceptance): the rajagopal18 preset
 // (examples/rajagopal18_inverse.toml) with q, u as states tracking the prescribed kinematics
 // tightly gives the prescribed-kinematics solution back (muscle-state RMS < 1e-2).
+// DISABLED: not met yet. Implicit mode with q pinned within 1e-6 rad of the splines at every grid
+// point (W_q = 1e2, W_u = 0): after 60 limited-memory iterations (135 s on this machine, not
+// converged) the muscle-state RMS is 6.9e-3 and the objective 0.8894 (inverse 0.8764), but Ipopt
+// does not converge (130 iterations: objective 0.88876, dual infeasibility ~1e3 at tolerances 1e-4
+// and 1e-3); with tracking costs only (W_q = 1e4) the kinematics leave the splines and the
+// effort drops to 0.77. The exact Hessian costs ~1 min per iteration here (serial Simbody finite
+// differences). Run: test_track --gtest_also_run_disabled_tests; MUSCO_TRACK_WQ, _WU, _TOL (the
+// pinning tolerance), _EXPLICIT, _IPOPT_TOL, _MAXITER and MUSCO_PROGRESS change the settings.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -26,6 +34,9 @@ TEST(KinematicsTracking, DISABLED_Rajagopal18FullDynamicsGivesThePrescribedKinem
   const auto start = std::chrono::steady_clock::now();
   KinematicsTrackingOptions options;
   options.implicit = true;
+  options.valueWeight = 1e2;
+  options.speedWeight = 0;
+  options.valueTolerance = 1e-6;
   if (const char* w = std::getenv("MUSCO_TRACK_WQ")) options.valueWeight = std::atof(w);
   if (const char* w = std::getenv("MUSCO_TRACK_WU")) options.speedWeight = std::atof(w);
   if (const char* w = std::getenv("MUSCO_TRACK_EXPLICIT")) options.implicit = false;
