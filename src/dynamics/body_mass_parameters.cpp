@@ -30,11 +30,16 @@ BodyMassParameters::BodyMassParameters(const SimbodyModel& model,
     doubled.bodies[b].mass = 2 * m0;
     for (double& i : doubled.bodies[b].inertia) i *= 2;  // about the mass centre: ∝ mass
     reference_.push_back(m0);
-    models_.push_back(std::make_unique<SimbodyModel>(doubled));
+    models_.push_back(std::make_shared<const SimbodyModel>(doubled));
     dynamics_.push_back(
         std::make_unique<ForwardDynamics>(*models_.back(), loads, independent, lockedValues));
   }
-  const Eigen::Index n = static_cast<Eigen::Index>(independent.size());
+  resizeBuffers(static_cast<Eigen::Index>(independent.size()));
+}
+
+BodyMassParameters::~BodyMassParameters() = default;
+
+void BodyMassParameters::resizeBuffers(Eigen::Index n) {
   direction_.resize(n);
   zero_ = Eigen::VectorXd::Zero(n);
   bias0_.resize(n);
@@ -42,7 +47,17 @@ BodyMassParameters::BodyMassParameters(const SimbodyModel& model,
   scratch_.resize(n);
 }
 
-BodyMassParameters::~BodyMassParameters() = default;
+std::shared_ptr<BodyMassParameters> BodyMassParameters::clone() const {
+  std::shared_ptr<BodyMassParameters> c(new BodyMassParameters());
+  c->parameters_ = parameters_;
+  c->reference_ = reference_;
+  c->models_ = models_;
+  for (const auto& fd : dynamics_)
+    c->dynamics_.push_back(std::make_unique<ForwardDynamics>(
+        fd->model(), fd->loads(), fd->independentCoordinates(), fd->lockedValues()));
+  c->resizeBuffers(zero_.size());
+  return c;
+}
 
 void BodyMassParameters::setState(double t, const Eigen::VectorXd& qI, const Eigen::VectorXd& uI) {
   for (auto& fd : dynamics_) fd->setState(t, qI, uI);

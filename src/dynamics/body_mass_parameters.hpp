@@ -19,7 +19,8 @@
 // (M_r,p, b_p: the doubled model's; the column exact, by the implicit function theorem on the
 // affine residual). Cost: one inverse dynamics per parameter per implicit evaluation, n_I + 2
 // per explicit one.
-// Not thread safe (owned by a MultibodyEvaluator).
+// Not thread safe (owned by a MultibodyEvaluator); clone() gives another thread its own, sharing
+// the doubled models (immutable once built).
 #include <Eigen/Dense>
 #include <memory>
 #include <vector>
@@ -41,6 +42,8 @@ class BodyMassParameters {
                      const Eigen::VectorXd& lockedValues, const AppliedLoads* loads,
                      std::vector<BodyMassParameter> parameters);
   ~BodyMassParameters();
+  /// The same parameters on workspaces of their own (the doubled models shared).
+  std::shared_ptr<BodyMassParameters> clone() const;
 
   const std::vector<BodyMassParameter>& parameters() const { return parameters_; }
   /// m_p⁰, the model's mass of parameter p's body (kg).
@@ -62,7 +65,10 @@ class BodyMassParameters {
  private:
   std::vector<BodyMassParameter> parameters_;
   std::vector<double> reference_;
-  std::vector<std::unique_ptr<SimbodyModel>> models_;  // body b_p at twice its mass
+  BodyMassParameters() = default;
+  void resizeBuffers(Eigen::Index n);
+
+  std::vector<std::shared_ptr<const SimbodyModel>> models_;  // body b_p at twice its mass
   std::vector<std::unique_ptr<ForwardDynamics>> dynamics_;
   Eigen::VectorXd direction_, zero_, bias0_, bias_, scratch_;
   Eigen::MatrixXd mass_;

@@ -56,33 +56,35 @@ KinematicConstraintFunction::KinematicConstraintFunction(MultibodyEvaluator&& ev
   if (this->evaluator().numConstraintRows() == 0)
     throw Error(fmt::format("{}: the model has no kinematic constraints", getName()));
   declareSparsity([](int, int) { return false; });
-  v_.resize(n);
+  declareScratch({n});  // the speeds or accelerations G multiplies
 }
 
-void KinematicConstraintFunction::evaluate(double t, const double* z, Eigen::VectorXd& y) const {
-  MultibodyEvaluator& e = evaluator();
+void KinematicConstraintFunction::evaluate(Workspace& ws, double t, const double* z,
+                                           Eigen::VectorXd& y) const {
+  MultibodyEvaluator& e = ws.evaluator;
+  Eigen::VectorXd& v = ws.scratch[0];
   e.setState(t, z);
   switch (level_) {
     case ConstraintLevel::Position:
       y = e.calcConstraintErrors();
       return;
     case ConstraintLevel::Velocity:
-      for (int i = 0; i < v_.size(); ++i) v_[i] = z[e.columns().u[i]];
-      y.noalias() = e.calcConstraintJacobian() * v_;
+      for (int i = 0; i < v.size(); ++i) v[i] = z[e.columns().u[i]];
+      y.noalias() = e.calcConstraintJacobian() * v;
       return;
     case ConstraintLevel::Acceleration:
-      for (int i = 0; i < v_.size(); ++i) v_[i] = z[accelerations_[i]];
+      for (int i = 0; i < v.size(); ++i) v[i] = z[accelerations_[i]];
       y = e.calcConstraintBias();
-      y.noalias() += e.calcConstraintJacobian() * v_;
+      y.noalias() += e.calcConstraintJacobian() * v;
       return;
   }
 }
 
-void KinematicConstraintFunction::evaluateLinearColumns(double t, const double* z,
+void KinematicConstraintFunction::evaluateLinearColumns(Workspace& ws, double t, const double* z,
                                                         Eigen::MatrixXd& out) const {
   if (level_ == ConstraintLevel::Position) return;
-  evaluator().setState(t, z);
-  out = evaluator().calcConstraintJacobian();
+  ws.evaluator.setState(t, z);
+  out = ws.evaluator.calcConstraintJacobian();
 }
 
 VelocityCorrectionFunction::VelocityCorrectionFunction(MultibodyEvaluator evaluator, int numInputs,
@@ -101,19 +103,21 @@ VelocityCorrectionFunction::VelocityCorrectionFunction(MultibodyEvaluator&& eval
     throw Error(fmt::format("velocity correction: {} constraint rows but {} γ columns",
                             this->evaluator().numConstraintRows(), corrections_.size()));
   declareSparsity([](int, int) { return false; });
-  gamma_.resize(static_cast<Eigen::Index>(corrections_.size()));
+  declareScratch({static_cast<Eigen::Index>(corrections_.size())});  // γ
 }
 
-void VelocityCorrectionFunction::evaluate(double t, const double* z, Eigen::VectorXd& y) const {
-  evaluator().setState(t, z);
-  for (size_t k = 0; k < corrections_.size(); ++k) gamma_[k] = z[corrections_[k]];
-  y.noalias() = evaluator().calcConstraintJacobian().transpose() * gamma_;
+void VelocityCorrectionFunction::evaluate(Workspace& ws, double t, const double* z,
+                                          Eigen::VectorXd& y) const {
+  Eigen::VectorXd& gamma = ws.scratch[0];
+  ws.evaluator.setState(t, z);
+  for (size_t k = 0; k < corrections_.size(); ++k) gamma[k] = z[corrections_[k]];
+  y.noalias() = ws.evaluator.calcConstraintJacobian().transpose() * gamma;
 }
 
-void VelocityCorrectionFunction::evaluateLinearColumns(double t, const double* z,
+void VelocityCorrectionFunction::evaluateLinearColumns(Workspace& ws, double t, const double* z,
                                                        Eigen::MatrixXd& out) const {
-  evaluator().setState(t, z);
-  out = evaluator().calcConstraintJacobian().transpose();
+  ws.evaluator.setState(t, z);
+  out = ws.evaluator.calcConstraintJacobian().transpose();
 }
 
 }  // namespace musco

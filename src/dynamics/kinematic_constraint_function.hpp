@@ -21,8 +21,9 @@ class KinematicConstraintFunction : public SimbodyFunction {
                               std::vector<int> accelerations = {});
 
  protected:
-  void evaluate(double t, const double* z, Eigen::VectorXd& y) const override;
-  void evaluateLinearColumns(double t, const double* z, Eigen::MatrixXd& out) const override;
+  void evaluate(Workspace& ws, double t, const double* z, Eigen::VectorXd& y) const override;
+  void evaluateLinearColumns(Workspace& ws, double t, const double* z,
+                             Eigen::MatrixXd& out) const override;
 
  private:
   static Columns columnsOf(const MultibodyEvaluator& e, ConstraintLevel level,
@@ -32,7 +33,6 @@ class KinematicConstraintFunction : public SimbodyFunction {
 
   ConstraintLevel level_;
   std::vector<int> accelerations_;
-  mutable Eigen::VectorXd v_;
 };
 
 /// The Hermite–Simpson velocity correction at a midpoint (theory guide: q̄ = hermite(q, u) +
@@ -45,14 +45,14 @@ class VelocityCorrectionFunction : public SimbodyFunction {
                              std::vector<int> corrections);
 
  protected:
-  void evaluate(double t, const double* z, Eigen::VectorXd& y) const override;
-  void evaluateLinearColumns(double t, const double* z, Eigen::MatrixXd& out) const override;
+  void evaluate(Workspace& ws, double t, const double* z, Eigen::VectorXd& y) const override;
+  void evaluateLinearColumns(Workspace& ws, double t, const double* z,
+                             Eigen::MatrixXd& out) const override;
 
  private:
   VelocityCorrectionFunction(MultibodyEvaluator&& evaluator, int numInputs,
                              const std::vector<int>& corrections, std::vector<int> q);
   std::vector<int> corrections_;
-  mutable Eigen::VectorXd gamma_;
 };
 
 }  // namespace musco

@@ -64,8 +64,17 @@ const std::string& MultibodyEvaluator::coordinateName(int j) const {
   return model_.spec().coordinates[fd_->independentCoordinates()[j]].name;
 }
 
+MultibodyEvaluator MultibodyEvaluator::clone() const {
+  MultibodyEvaluator e(model_, fd_->independentCoordinates(), fd_->lockedValues(), numInputs_,
+                       columns_, actuators_, fd_->loads(), constraints_);
+  if (muscles_) e.setMuscles(*geometry_, muscles_->muscles());
+  if (masses_) e.setBodyMasses(masses_->clone());
+  return e;
+}
+
 void MultibodyEvaluator::setMuscles(const MuscleGeometry& geometry,
                                     std::vector<MuscleActuation> muscles) {
+  geometry_ = &geometry;
   muscles_ = std::make_unique<MuscleForces>(geometry, std::move(muscles), numInputs_);
   forceColumns_.resize(actuators_.size());
   for (int m = 0; m < muscles_->numMuscles(); ++m)

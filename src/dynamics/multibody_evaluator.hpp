@@ -7,8 +7,8 @@
 // set, the DeGrooteFregly2016 muscles' Σ_m r_{I,m} F_T,m (dynamics/muscle_forces.hpp), and the
 // model's holonomic constraints φ, G, Ġu (dynamics/point_on_line.hpp). Q is affine in the
 // "force columns": the actuator controls x_a, then each muscle's linear variable (F̃T compliant,
-// a rigid), with exact directions ∂Q/∂z_c (calcForceDirection). Not thread safe: each owner
-// serialises its calls.
+// a rigid), with exact directions ∂Q/∂z_c (calcForceDirection). Not thread safe: an owner
+// evaluating on several threads gives each its own clone() (common/workspace_pool.hpp).
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -43,6 +43,11 @@ class MultibodyEvaluator {
                      const Eigen::VectorXd& lockedValues, int numInputs, MultibodyColumns columns,
                      std::vector<CoordinateActuation> actuators, const AppliedLoads* loads,
                      std::vector<PointOnLine> constraints = {});
+
+  MultibodyEvaluator(MultibodyEvaluator&&) = default;
+  /// The same evaluator on workspaces of its own (muscles and body masses included): equal
+  /// results at equal inputs, whatever either has evaluated before.
+  MultibodyEvaluator clone() const;
 
   int numIndependent() const { return n_; }
   /// External loads make the functions depend on time.
@@ -84,6 +89,7 @@ class MultibodyEvaluator {
   const SimbodyModel& model_;
   MultibodyColumns columns_;
   std::vector<CoordinateActuation> actuators_;
+  const MuscleGeometry* geometry_ = nullptr;  // of muscles_, for clone()
   std::unique_ptr<MuscleForces> muscles_;
   std::vector<int> forceColumns_;
   int numInputs_;

@@ -28,7 +28,10 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(MultibodyEvaluator evaluato
     : OcpFunction("multibody dynamics", numInputs, 2 * evaluator.numIndependent()),
       dependsOnTime_(evaluator.dependsOnTime()),
       n_(evaluator.numIndependent()),
-      evaluator_(std::move(evaluator)) {
+      evaluator_(std::move(evaluator)),
+      pool_([this] {
+        return makeEvaluatorWorkspace(evaluator_, this->numInputs(), n_, 2 * n_, 0, {n_});
+      }) {
   const MultibodyColumns& c = evaluator_.columns();
   qdotRow_ = c.qdotRows;
   udotRow_ = c.udotRows;
@@ -65,12 +68,6 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(MultibodyEvaluator evaluato
     hessianPairs_.push_back({e.row, e.col});
   }
   setSparsity(std::move(jacobian), std::move(hessian));
-  udot_.resize(n_);
-  weights_.resize(n_);
-  plus_.resize(n_);
-  minus_.resize(n_);
-  block_.resize(n_, 2 * n_);
-  z_.resize(numInputs);
 }
 
 std::string MultibodyExplicitDynamics::getOutputName(int i) const {
@@ -81,68 +78,70 @@ std::string MultibodyExplicitDynamics::getOutputName(int i) const {
   return OcpFunction::getOutputName(i);
 }
 
-void MultibodyExplicitDynamics::calcAccelerations(double t, const double* z,
+void MultibodyExplicitDynamics::calcAccelerations(MultibodyEvaluator& e, double t, const double* z,
                                                   Eigen::VectorXd& udot) const {
-  evaluator_.setState(t, z);
-  if (BodyMassParameters* m = evaluator_.bodyMasses())
-    m->calcAccelerations(evaluator_.forwardDynamics(), z, evaluator_.calcAppliedForces(z), udot);
+  e.setState(t, z);
+  if (BodyMassParameters* m = e.bodyMasses())
+    m->calcAccelerations(e.forwardDynamics(), z, e.calcAppliedForces(z), udot);
   else
-    evaluator_.forwardDynamics().calcAccelerations(evaluator_.calcAppliedForces(z), udot);
+    e.forwardDynamics().calcAccelerations(e.calcAppliedForces(z), udot);
 }
 
 void MultibodyExplicitDynamics::calc(const PointContext& ctx, const double* z,
                                      double* values) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  auto ws = pool_.acquire();
   for (int i = 0; i < n_; ++i) values[qdotRow_[i]] = z[evaluator_.columns().u[i]];
-  calcAccelerations(ctx.time, z, udot_);
-  for (int i = 0; i < n_; ++i) values[udotRow_[i]] = udot_[i];
+  calcAccelerations(ws->evaluator, ctx.time, z, ws->y);
+  for (int i = 0; i < n_; ++i) values[udotRow_[i]] = ws->y[i];
 }
 
 void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const double* z,
                                              double* jacobian) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  BodyMassParameters* masses = evaluator_.bodyMasses();
-  const int nf = static_cast<int>(evaluator_.forceColumns().size());
+  auto ws = pool_.acquire();
+  MultibodyEvaluator& e = ws->evaluator;
+  Eigen::VectorXd &udot = ws->y, &plus = ws->plus, &minus = ws->minus;
+  BodyMassParameters* masses = e.bodyMasses();
+  const int nf = static_cast<int>(e.forceColumns().size());
   const int nd = 2 * n_ + nf + (masses ? static_cast<int>(masses->parameters().size()) : 0);
   for (int i = 0; i < n_; ++i) jacobian[i] = 1.0;
   double* rows = jacobian + n_;  // u̇ row r, dense column d at rows[r·nd + d]
-  std::copy(z, z + numInputs(), z_.begin());
+  std::copy(z, z + numInputs(), ws->z.begin());
   internal::centralDifferences(
-      z, z_, differenced_, plus_, minus_,
-      [&](const double* zz, Eigen::VectorXd& out) { calcAccelerations(ctx.time, zz, out); },
-      block_);
+      z, ws->z, differenced_, plus, minus,
+      [&](const double* zz, Eigen::VectorXd& out) { calcAccelerations(e, ctx.time, zz, out); },
+      ws->block);
   for (int r = 0; r < n_; ++r)
-    for (int d = 0; d < 2 * n_; ++d) rows[r * nd + d] = block_(r, d);
+    for (int d = 0; d < 2 * n_; ++d) rows[r * nd + d] = ws->block(r, d);
   // Exact force columns: M_r⁻¹ ∂Q/∂z_c, at the unperturbed state.
-  calcAccelerations(ctx.time, z, udot_);
+  calcAccelerations(e, ctx.time, z, udot);
   for (int k = 0; k < nf; ++k) {
-    const Eigen::VectorXd& direction = evaluator_.calcForceDirection(k);
+    const Eigen::VectorXd& direction = e.calcForceDirection(k);
     if (masses)
-      masses->solveMass(direction, minus_);
+      masses->solveMass(direction, minus);
     else
-      evaluator_.forwardDynamics().solveMass(direction, minus_);
-    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + k] = minus_[r];
+      e.forwardDynamics().solveMass(direction, minus);
+    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + k] = minus[r];
   }
   if (!masses) return;
   // Mass columns: −M_r(m)⁻¹ d_p(u̇) at the point's accelerations.
-  evaluator_.forwardDynamics().calcReducedInverseDynamics(udot_, plus_);
+  e.forwardDynamics().calcReducedInverseDynamics(udot, plus);
   for (size_t p = 0; p < masses->parameters().size(); ++p) {
-    masses->solveMass(masses->calcDirection(static_cast<int>(p), udot_, plus_), minus_);
-    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + nf + static_cast<int>(p)] = -minus_[r];
+    masses->solveMass(masses->calcDirection(static_cast<int>(p), udot, plus), minus);
+    for (int r = 0; r < n_; ++r) rows[r * nd + 2 * n_ + nf + static_cast<int>(p)] = -minus[r];
   }
 }
 
 void MultibodyExplicitDynamics::calcHessian(const PointContext& ctx, const double* z,
                                             const double* weights, double* hessian) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::copy(z, z + numInputs(), z_.begin());
-  for (int i = 0; i < n_; ++i) weights_[i] = weights[udotRow_[i]];  // q̇ = u is linear
-  const Eigen::VectorXd& w = weights_;
+  auto ws = pool_.acquire();
+  std::copy(z, z + numInputs(), ws->z.begin());
+  Eigen::VectorXd& w = ws->scratch[0];
+  for (int i = 0; i < n_; ++i) w[i] = weights[udotRow_[i]];  // q̇ = u is linear
   internal::secondDifferences(
-      z, z_, hessianPairs_,
+      z, ws->z, hessianPairs_,
       [&](const double* zz) {
-        calcAccelerations(ctx.time, zz, plus_);
-        return w.dot(plus_);
+        calcAccelerations(ws->evaluator, ctx.time, zz, ws->plus);
+        return w.dot(ws->plus);
       },
       hessian);
 }

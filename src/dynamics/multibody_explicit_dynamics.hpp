@@ -14,14 +14,14 @@
 //   ∂u̇/∂z_m = M_r⁻¹ r_{I,m} ∂F_T,m/∂z_m  (exact: u̇ is affine in these force columns);
 //   ∂u̇/∂q, ∂u̇/∂u by central differences through Simbody (dynamics/finite_differences.hpp);
 //   the Hessian (dense over q, u, x; x–x blocks are exactly 0) by second-order central
-//   differences of u̇, for the exact-Hessian option. Evaluation is serialised by a mutex.
+//   differences of u̇, for the exact-Hessian option. Each call evaluates on a workspace of its own
+// from a pool (dynamics/evaluator_workspace.hpp), so grid points evaluate in parallel.
 // Body masses as parameters (dynamics/body_mass_parameters.hpp): u̇ = M_r(m)⁻¹(Q − b(m)), the
 // control columns M_r(m)⁻¹ F_a C_Iᵀ e_c and the mass columns −M_r(m)⁻¹ d_p(u̇), both exact; the
 // Hessian over q, u, x and m (x–x blocks 0) by second differences.
-#include <mutex>
-
+#include "common/workspace_pool.hpp"
 #include "dynamics/body_mass_parameters.hpp"
-#include "dynamics/multibody_evaluator.hpp"
+#include "dynamics/evaluator_workspace.hpp"
 #include "ocp/ocp_function.hpp"
 
 namespace musco {
@@ -46,18 +46,17 @@ class MultibodyExplicitDynamics : public OcpFunction {
                    double* hessian) const override;
 
  private:
-  void calcAccelerations(double t, const double* z, Eigen::VectorXd& udot) const;
+  void calcAccelerations(MultibodyEvaluator& e, double t, const double* z,
+                         Eigen::VectorXd& udot) const;
 
   bool dependsOnTime_;
   int n_;
   std::vector<int> qdotRow_, udotRow_;  ///< output row of q̇_i, u̇_i
   std::vector<int> differenced_;        ///< q then u columns
   std::vector<std::pair<int, int>> hessianPairs_;
-  mutable std::mutex mutex_;
-  mutable MultibodyEvaluator evaluator_;
-  mutable Eigen::VectorXd udot_, plus_, minus_, weights_;
-  mutable Eigen::MatrixXd block_;
-  mutable std::vector<double> z_;
+  MultibodyEvaluator evaluator_;  ///< the prototype of the workspaces' clones, never evaluated
+  /// y: u̇, block: n × 2n (q, u columns), scratch[0]: the u̇ rows' weights.
+  WorkspacePool<EvaluatorWorkspace> pool_;
 };
 
 }  // namespace musco

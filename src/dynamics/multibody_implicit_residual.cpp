@@ -77,10 +77,7 @@ MultibodyImplicitResidual::MultibodyImplicitResidual(MultibodyEvaluator&& evalua
                     return (in(masses_, a) && in(accelerations_, b)) ||
                            (in(masses_, b) && in(accelerations_, a));
                   });
-  upsilon_.resize(n_);
-  reduced_.resize(n_);
-  base_.resize(n_);
-  column_.resize(n_);
+  declareScratch({n_, n_, n_, n_});
 }
 
 MultibodyImplicitResidual::MultibodyImplicitResidual(
@@ -92,12 +89,14 @@ MultibodyImplicitResidual::MultibodyImplicitResidual(
                              std::move(columns), std::move(actuators), loads),
           numInputs, std::move(accelerations)) {}
 
-void MultibodyImplicitResidual::evaluate(double t, const double* z, Eigen::VectorXd& r) const {
-  MultibodyEvaluator& e = evaluator();
+void MultibodyImplicitResidual::evaluate(Workspace& ws, double t, const double* z,
+                                         Eigen::VectorXd& r) const {
+  MultibodyEvaluator& e = ws.evaluator;
+  Eigen::VectorXd& upsilon = ws.scratch[kUpsilon];
   e.setState(t, z);
-  for (int i = 0; i < n_; ++i) upsilon_[i] = z[accelerations_[i]];
-  e.forwardDynamics().calcReducedInverseDynamics(upsilon_, r);
-  addMassTerms(z, r);
+  for (int i = 0; i < n_; ++i) upsilon[i] = z[accelerations_[i]];
+  e.forwardDynamics().calcReducedInverseDynamics(upsilon, r);
+  addMassTerms(ws, z, r);
   r -= e.calcAppliedForces(z);
   if (!multipliers_.empty()) {
     const Eigen::MatrixXd& G = e.calcConstraintJacobian();
@@ -105,23 +104,27 @@ void MultibodyImplicitResidual::evaluate(double t, const double* z, Eigen::Vecto
   }
 }
 
-void MultibodyImplicitResidual::evaluateLinearColumns(double t, const double* z,
+void MultibodyImplicitResidual::evaluateLinearColumns(Workspace& ws, double t, const double* z,
                                                       Eigen::MatrixXd& out) const {
-  MultibodyEvaluator& e = evaluator();
+  MultibodyEvaluator& e = ws.evaluator;
+  Eigen::VectorXd& upsilon = ws.scratch[kUpsilon];
+  Eigen::VectorXd& base = ws.scratch[kBase];
+  Eigen::VectorXd& column = ws.scratch[kColumn];
+  Eigen::VectorXd& reduced = ws.scratch[kReduced];
   e.setState(t, z);
   ForwardDynamics& fd = e.forwardDynamics();
   // ∂r/∂υ_j = M_r e_j = r(υ = e_j) − r(υ = 0) of the affine inverse dynamics.
   // With body masses as parameters, M_r(m) = M_r(m⁰) + Σ_p (m_p − m_p⁰) ∂d_p/∂υ: the mass terms
   // are in both evaluations.
-  upsilon_.setZero();
-  fd.calcReducedInverseDynamics(upsilon_, base_);
-  addMassTerms(z, base_);
+  upsilon.setZero();
+  fd.calcReducedInverseDynamics(upsilon, base);
+  addMassTerms(ws, z, base);
   for (int j = 0; j < n_; ++j) {
-    upsilon_.setZero();
-    upsilon_[j] = 1.0;
-    fd.calcReducedInverseDynamics(upsilon_, column_);
-    addMassTerms(z, column_);
-    out.col(j) = column_ - base_;
+    upsilon.setZero();
+    upsilon[j] = 1.0;
+    fd.calcReducedInverseDynamics(upsilon, column);
+    addMassTerms(ws, z, column);
+    out.col(j) = column - base;
   }
   int col = n_;
   if (!multipliers_.empty()) {
@@ -131,20 +134,22 @@ void MultibodyImplicitResidual::evaluateLinearColumns(double t, const double* z,
   for (size_t k = 0; k < e.forceColumns().size(); ++k)
     out.col(col++) = -e.calcForceDirection(static_cast<int>(k));
   if (BodyMassParameters* m = e.bodyMasses()) {  // ∂r/∂m_p = d_p at the point's υ
-    for (int i = 0; i < n_; ++i) upsilon_[i] = z[accelerations_[i]];
-    fd.calcReducedInverseDynamics(upsilon_, reduced_);
+    for (int i = 0; i < n_; ++i) upsilon[i] = z[accelerations_[i]];
+    fd.calcReducedInverseDynamics(upsilon, reduced);
     for (size_t p = 0; p < masses_.size(); ++p)
-      out.col(col++) = m->calcDirection(static_cast<int>(p), upsilon_, reduced_);
+      out.col(col++) = m->calcDirection(static_cast<int>(p), upsilon, reduced);
   }
 }
 
-void MultibodyImplicitResidual::addMassTerms(const double* z, Eigen::VectorXd& r) const {
-  BodyMassParameters* m = evaluator().bodyMasses();
+void MultibodyImplicitResidual::addMassTerms(Workspace& ws, const double* z,
+                                             Eigen::VectorXd& r) const {
+  BodyMassParameters* m = ws.evaluator.bodyMasses();
   if (!m) return;
-  reduced_ = r;
+  Eigen::VectorXd& reduced = ws.scratch[kReduced];
+  reduced = r;
   for (size_t p = 0; p < masses_.size(); ++p)
     r += (z[masses_[p]] - m->referenceMass(static_cast<int>(p))) *
-         m->calcDirection(static_cast<int>(p), upsilon_, reduced_);
+         m->calcDirection(static_cast<int>(p), ws.scratch[kUpsilon], reduced);
 }
 
 }  // namespace musco

@@ -34,8 +34,9 @@ class MultibodyImplicitResidual : public SimbodyFunction {
   std::string getOutputName(int i) const override { return evaluator().coordinateName(i); }
 
  protected:
-  void evaluate(double t, const double* z, Eigen::VectorXd& r) const override;
-  void evaluateLinearColumns(double t, const double* z, Eigen::MatrixXd& out) const override;
+  void evaluate(Workspace& ws, double t, const double* z, Eigen::VectorXd& r) const override;
+  void evaluateLinearColumns(Workspace& ws, double t, const double* z,
+                             Eigen::MatrixXd& out) const override;
 
  private:
   static Columns columnsOf(const MultibodyEvaluator& e, const std::vector<int>& accelerations,
@@ -46,12 +47,14 @@ class MultibodyImplicitResidual : public SimbodyFunction {
                             const std::vector<int>& accelerations,
                             const std::vector<int>& multipliers, Columns columns);
 
-  /// r holds C_Iᵀ τ_ID(q, u, υ; m⁰) at υ = upsilon_ (the state set): adds Σ_p (m_p − m_p⁰) d_p.
-  void addMassTerms(const double* z, Eigen::VectorXd& r) const;
+  /// Workspace::scratch: υ, then the base, column and reduced buffers (n_I each).
+  enum Scratch { kUpsilon, kBase, kColumn, kReduced };
+  /// r holds C_Iᵀ τ_ID(q, u, υ; m⁰) at υ = ws's kUpsilon (the state set): adds
+  /// Σ_p (m_p − m_p⁰) d_p.
+  void addMassTerms(Workspace& ws, const double* z, Eigen::VectorXd& r) const;
 
   int n_;
   std::vector<int> accelerations_, multipliers_, masses_;
-  mutable Eigen::VectorXd upsilon_, base_, column_, reduced_;
 };
 
 }  // namespace musco

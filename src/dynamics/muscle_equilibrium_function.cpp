@@ -21,7 +21,11 @@ MuscleEquilibriumFunction::MuscleEquilibriumFunction(MultibodyEvaluator evaluato
                                                      std::vector<int> tendonForceDerivatives)
     : OcpFunction("muscle-tendon equilibrium", numInputs,
                   static_cast<int>(tendonForceDerivatives.size())),
-      evaluator_(std::move(evaluator)) {
+      evaluator_(std::move(evaluator)),
+      pool_([this] {
+        return makeEvaluatorWorkspace(evaluator_, this->numInputs(), this->numOutputs(),
+                                      static_cast<int>(differenced_.size()));
+      }) {
   const MuscleForces* muscles = evaluator_.muscles();
   if (!muscles) throw Error("muscle-tendon equilibrium: the evaluator has no muscles");
   for (int m = 0; m < muscles->numMuscles(); ++m) {
@@ -80,20 +84,16 @@ MuscleEquilibriumFunction::MuscleEquilibriumFunction(MultibodyEvaluator evaluato
     exactEntries_.push_back(slots);
   }
   setSparsity(std::move(jacobian), std::move(hessian));
-  c_.resize(numOutputs());
-  plus_.resize(numOutputs());
-  minus_.resize(numOutputs());
-  block_.resize(numOutputs(), static_cast<Eigen::Index>(differenced_.size()));
-  z_.resize(numInputs);
 }
 
 std::string MuscleEquilibriumFunction::getOutputName(int i) const {
   return evaluator_.muscles()->muscles()[rows_[i].muscle].muscle.getName();
 }
 
-void MuscleEquilibriumFunction::evaluate(const double* z, Eigen::VectorXd& c) const {
-  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
-  const MuscleForces& muscles = *evaluator_.muscles();
+void MuscleEquilibriumFunction::evaluate(MultibodyEvaluator& e, const double* z,
+                                         Eigen::VectorXd& c) const {
+  e.setState(0.0, z, /*withMomentArms=*/false);
+  const MuscleForces& muscles = *e.muscles();
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     const DeGrooteFregly2016Muscle& muscle = muscles.muscles()[row.muscle].muscle;
@@ -105,20 +105,21 @@ void MuscleEquilibriumFunction::evaluate(const double* z, Eigen::VectorXd& c) co
 }
 
 void MuscleEquilibriumFunction::calc(const PointContext&, const double* z, double* values) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  evaluate(z, c_);
-  std::copy(c_.data(), c_.data() + numOutputs(), values);
+  auto ws = pool_.acquire();
+  evaluate(ws->evaluator, z, ws->y);
+  std::copy(ws->y.data(), ws->y.data() + numOutputs(), values);
 }
 
 void MuscleEquilibriumFunction::calcJacobian(const PointContext&, const double* z,
                                              double* jacobian) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::copy(z, z + numInputs(), z_.begin());
+  auto ws = pool_.acquire();
+  MultibodyEvaluator& e = ws->evaluator;
+  std::copy(z, z + numInputs(), ws->z.begin());
   internal::centralDifferences(
-      z, z_, differenced_, plus_, minus_,
-      [&](const double* zz, Eigen::VectorXd& out) { evaluate(zz, out); }, block_);
-  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
-  const MuscleForces& muscles = *evaluator_.muscles();
+      z, ws->z, differenced_, ws->plus, ws->minus,
+      [&](const double* zz, Eigen::VectorXd& out) { evaluate(e, zz, out); }, ws->block);
+  e.setState(0.0, z, /*withMomentArms=*/false);
+  const MuscleForces& muscles = *e.muscles();
   const size_t nd = differenced_.size();
   double residual;
   Eigen::Vector3d gradient;
@@ -130,26 +131,27 @@ void MuscleEquilibriumFunction::calcJacobian(const PointContext&, const double* 
         muscles.length(row.muscle), muscles.speed(row.muscle), z[row.cols[0]], z[row.cols[1]],
         z[row.cols[2]], residual, gradient, hessian);
     double* out = jacobian + r * (nd + 3);
-    for (size_t d = 0; d < nd; ++d) out[d] = block_(static_cast<Eigen::Index>(r), d);
+    for (size_t d = 0; d < nd; ++d) out[d] = ws->block(static_cast<Eigen::Index>(r), d);
     for (int i = 0; i < 3; ++i) out[nd + i] = muscle.getMaxIsometricForce() * gradient[i];
   }
 }
 
 void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z,
                                             const double* weights, double* hessian) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  auto ws = pool_.acquire();
+  MultibodyEvaluator& e = ws->evaluator;
   std::fill(hessian, hessian + getHessianPattern().size(), 0.0);
-  std::copy(z, z + numInputs(), z_.begin());
+  std::copy(z, z + numInputs(), ws->z.begin());
   const Eigen::Map<const Eigen::VectorXd> w(weights, numOutputs());
   internal::secondDifferences(
-      z, z_, differencedPairs_,
+      z, ws->z, differencedPairs_,
       [&](const double* zz) {
-        evaluate(zz, plus_);
-        return w.dot(plus_);
+        evaluate(e, zz, ws->plus);
+        return w.dot(ws->plus);
       },
       hessian);
-  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
-  const MuscleForces& muscles = *evaluator_.muscles();
+  e.setState(0.0, z, /*withMomentArms=*/false);
+  const MuscleForces& muscles = *e.muscles();
   double residual;
   Eigen::Vector3d gradient;
   Eigen::Matrix3d block;

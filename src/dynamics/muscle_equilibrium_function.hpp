@@ -10,10 +10,10 @@
 // ∂c/∂u by central differences through Simbody and the path (dynamics/finite_differences.hpp).
 // Hessian (the exact-Hessian option): the 3×3 (a, F̃T, ζ) block of each row exact; every pair
 // with q or u by second differences of wᵀc; pairs of two muscles' variables vanish.
-// Evaluation is serialised by a mutex (one Simbody workspace).
-#include <mutex>
-
-#include "dynamics/multibody_evaluator.hpp"
+// Each call evaluates on a workspace of its own from a pool (dynamics/evaluator_workspace.hpp),
+// so grid points evaluate in parallel.
+#include "common/workspace_pool.hpp"
+#include "dynamics/evaluator_workspace.hpp"
 #include "ocp/ocp_function.hpp"
 
 namespace musco {
@@ -37,18 +37,15 @@ class MuscleEquilibriumFunction : public OcpFunction {
     int muscle;   ///< in the evaluator's muscles
     int cols[3];  ///< a, F̃T, ζ
   };
-  void evaluate(const double* z, Eigen::VectorXd& c) const;
+  void evaluate(MultibodyEvaluator& e, const double* z, Eigen::VectorXd& c) const;
 
   std::vector<Row> rows_;
   std::vector<int> differenced_;  ///< q then u
   /// Hessian entries: differenced pairs (in order), then per row its exact 3×3 lower block.
   std::vector<std::pair<int, int>> differencedPairs_;
   std::vector<std::array<int, 6>> exactEntries_;  ///< per row: entry of (i, j), i ≥ j, or −1
-  mutable std::mutex mutex_;
-  mutable MultibodyEvaluator evaluator_;
-  mutable Eigen::VectorXd c_, plus_, minus_;
-  mutable Eigen::MatrixXd block_;
-  mutable std::vector<double> z_;
+  MultibodyEvaluator evaluator_;  ///< the prototype of the workspaces' clones, never evaluated
+  WorkspacePool<EvaluatorWorkspace> pool_;  ///< y: c; block: rows × (q, u)
 };
 
 }  // namespace musco

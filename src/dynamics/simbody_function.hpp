@@ -8,13 +8,14 @@
 //     jointly affine except for the L–L pairs the derived class keeps (a mass times υ);
 // and a Hessian over the pairs of D ∪ L that can be nonzero (L–L pairs vanish, and the derived
 // class may exclude more), by second-order central differences of wᵀy. Jacobian values in
-// pattern order: row r, then D (in order), then L (in order). One MultibodyEvaluator behind a
-// mutex: calls are serialised.
-#include <mutex>
+// pattern order: row r, then D (in order), then L (in order). Each call evaluates on a
+// Workspace of its own from a pool (one per thread calling at once, each with a clone of the
+// evaluator), so grid points evaluate in parallel with the same bits as in series.
 #include <string>
 #include <vector>
 
-#include "dynamics/multibody_evaluator.hpp"
+#include "common/workspace_pool.hpp"
+#include "dynamics/evaluator_workspace.hpp"
 #include "ocp/ocp_function.hpp"
 
 namespace musco {
@@ -25,6 +26,8 @@ class SimbodyFunction : public OcpFunction {
   struct Columns {
     std::vector<int> differenced, linear;
   };
+  /// scratch: the derived class's vectors (sizes from declareScratch).
+  using Workspace = EvaluatorWorkspace;
 
   bool dependsOnTime() const override { return dependsOnTime_; }
   void calc(const PointContext& ctx, const double* z, double* values) const override;
@@ -46,23 +49,27 @@ class SimbodyFunction : public OcpFunction {
     declareSparsity(vanishes, [](int, int) { return false; });
   }
 
-  /// y at z (the lock is held; set the evaluator's state from z first).
-  virtual void evaluate(double t, const double* z, Eigen::VectorXd& y) const = 0;
-  /// ∂y/∂z_L (numOutputs × |L|) at z (the lock is held).
-  virtual void evaluateLinearColumns(double t, const double* z, Eigen::MatrixXd& out) const = 0;
+  /// Sizes of the derived class's Workspace::scratch vectors (call from its constructor).
+  void declareScratch(std::vector<Eigen::Index> sizes) { scratchSizes_ = std::move(sizes); }
 
-  MultibodyEvaluator& evaluator() const { return evaluator_; }
+  /// y at z (set ws.evaluator's state from z first).
+  virtual void evaluate(Workspace& ws, double t, const double* z, Eigen::VectorXd& y) const = 0;
+  /// ∂y/∂z_L (numOutputs × |L|) at z.
+  virtual void evaluateLinearColumns(Workspace& ws, double t, const double* z,
+                                     Eigen::MatrixXd& out) const = 0;
+
+  /// The prototype every workspace's evaluator is cloned from: for what they share (columns,
+  /// sizes, muscles), never evaluated.
+  const MultibodyEvaluator& evaluator() const { return prototype_; }
   const std::vector<int>& linearColumns() const { return linear_; }
 
  private:
   bool dependsOnTime_;
   std::vector<int> differenced_, linear_;
   std::vector<std::pair<int, int>> hessianPairs_;
-  mutable std::mutex mutex_;
-  mutable MultibodyEvaluator evaluator_;
-  mutable Eigen::VectorXd y_, plus_, minus_;
-  mutable Eigen::MatrixXd differencedBlock_, linearBlock_;
-  mutable std::vector<double> z_;
+  std::vector<Eigen::Index> scratchSizes_;
+  MultibodyEvaluator prototype_;
+  WorkspacePool<Workspace> pool_;
 };
 
 template <typename Vanishes, typename KeepsLinearPair>

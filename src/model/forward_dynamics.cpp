@@ -75,12 +75,17 @@ void ForwardDynamics::calcAccelerations(const Eigen::Ref<const Eigen::VectorXd>&
                                         Eigen::Ref<Eigen::VectorXd> udotI) {
   const int nI = numIndependent();
   MUSCO_ASSERT(appliedForces.size() == nI && udotI.size() == nI);
-  tau0_ = model_.calcInverseDynamics(ws_, t_, q_, u_, bias_, loads_);
   if (massQ_.size() != q_.size() || massQ_ != q_) {
+    // At u = 0, without loads and at t = 0: M_r is then a function of q alone down to the last
+    // bit. Built at the state's u, t and loads (which cancel only up to rounding), a cached M_r
+    // would carry the bits of whichever state built it, and a workspace's history (which grid
+    // points a thread evaluated before) would change the results.
     massReduced_.resize(nI, nI);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q_.size());
+    tau0_ = model_.calcInverseDynamics(ws_, 0.0, q_, zero, zero, nullptr);
     for (int j = 0; j < nI; ++j) {
-      udot_ = bias_ + couplingI_.col(j);
-      tau_ = model_.calcInverseDynamics(ws_, t_, q_, u_, udot_, loads_);
+      udot_ = couplingI_.col(j);
+      tau_ = model_.calcInverseDynamics(ws_, 0.0, q_, zero, udot_, nullptr);
       massReduced_.col(j) = couplingI_.transpose() * (tau_ - tau0_);
     }
     // Symmetric in exact arithmetic; symmetrize the round-off.
@@ -90,6 +95,8 @@ void ForwardDynamics::calcAccelerations(const Eigen::Ref<const Eigen::VectorXd>&
     if (ldlt_.info() != Eigen::Success) throw Error("forward dynamics: singular mass matrix");
     massQ_ = q_;
   }
+  // Last, so that the workspace is realized at the state again (kinematics() stays valid).
+  tau0_ = model_.calcInverseDynamics(ws_, t_, q_, u_, bias_, loads_);
   udotI = ldlt_.solve(appliedForces - couplingI_.transpose() * tau0_);
 }
 

@@ -16,7 +16,8 @@
 // Constraint forces are orthogonal to the columns of C, so projecting eliminates them exactly,
 // as the inverse problem's force balance does (inverse/muscle_redundancy_data.hpp).
 // M_r is built from n_I + 1 inverse-dynamics calls (τ_ID is affine in u̇: column j is
-// C_Iᵀ(τ_ID(ċ + C_I e_j) − τ_ID(ċ))) and solved by Cholesky (LDLᵀ). q̇_I = u_I: models whose
+// C_Iᵀ(τ_ID(q, 0, C_I e_j) − τ_ID(q, 0, 0)), at u = 0 and without loads) and solved by Cholesky
+// (LDLᵀ). q̇_I = u_I: models whose
 // independent coordinates belong to Ball or Free joints (u = angular velocity) are refused.
 // Cost: (n_I + 1) inverse dynamics (about 8 µs each for 10 bodies) per evaluation.
 #include <Eigen/Dense>
@@ -41,6 +42,8 @@ class ForwardDynamics {
   int numIndependent() const { return static_cast<int>(independent_.size()); }
   const std::vector<int>& independentCoordinates() const { return independent_; }
   const SimbodyModel& model() const { return model_; }
+  const AppliedLoads* loads() const { return loads_; }
+  const Eigen::VectorXd& lockedValues() const { return locked_; }
 
   /// Completes and sets the full state; kinematics() and the coupling are valid afterwards.
   void setState(double t, const Eigen::Ref<const Eigen::VectorXd>& qI,
@@ -55,7 +58,8 @@ class ForwardDynamics {
   /// u̇_I (size n_I) under projected applied forces Q_I, at the state last set. Changes the
   /// workspace's realized velocities (kinematics() stays valid: same q, u). M_r depends on q
   /// only: it is rebuilt only when q differs from the last call's (a u-only change costs one
-  /// inverse dynamics).
+  /// inverse dynamics), at u = 0 without loads, so its bits do not depend on which state
+  /// built it.
   void calcAccelerations(const Eigen::Ref<const Eigen::VectorXd>& appliedForces,
                          Eigen::Ref<Eigen::VectorXd> udotI);
   /// C_Iᵀ τ_ID(q, u, C_I u̇_I + ċ) = M_r u̇_I + C_Iᵀ τ_ID(q, u, ċ): the projected generalized force

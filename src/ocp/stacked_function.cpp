@@ -11,7 +11,8 @@ namespace musco {
 
 StackedFunction::StackedFunction(std::string name, int numOutputs, std::vector<Part> parts)
     : OcpFunction(name, parts.empty() ? 0 : parts.front().function->numInputs(), numOutputs),
-      parts_(std::move(parts)) {
+      parts_(std::move(parts)),
+      pool_([this] { return createBuffers(); }) {
   if (parts_.empty()) throw Error(fmt::format("{}: no function to stack", name));
   owner_.assign(numOutputs, {-1, -1});
   SparsityPattern jacobian, hessian;
@@ -50,13 +51,20 @@ StackedFunction::StackedFunction(std::string name, int numOutputs, std::vector<P
     }
     hessianSlot_.push_back(std::move(slots));
     dependsOnTime_ = dependsOnTime_ || f.dependsOnTime();
-    values_.emplace_back(f.numOutputs());
-    weights_.emplace_back(f.numOutputs());
-    hessians_.emplace_back(f.getHessianPattern().size());
   }
   for (int r = 0; r < numOutputs; ++r)
     if (owner_[r].first < 0) throw Error(fmt::format("{}: no function gives row {}", name, r));
   setSparsity(std::move(jacobian), std::move(hessian));
+}
+
+std::unique_ptr<StackedFunction::Buffers> StackedFunction::createBuffers() const {
+  auto b = std::make_unique<Buffers>();
+  for (const Part& part : parts_) {
+    b->values.emplace_back(part.function->numOutputs());
+    b->weights.emplace_back(part.function->numOutputs());
+    b->hessians.emplace_back(part.function->getHessianPattern().size());
+  }
+  return b;
 }
 
 std::string StackedFunction::getOutputName(int i) const {
@@ -65,9 +73,9 @@ std::string StackedFunction::getOutputName(int i) const {
 }
 
 void StackedFunction::calc(const PointContext& ctx, const double* z, double* values) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  for (size_t p = 0; p < parts_.size(); ++p) parts_[p].function->calc(ctx, z, values_[p].data());
-  for (int i = 0; i < numOutputs(); ++i) values[i] = values_[owner_[i].first][owner_[i].second];
+  auto b = pool_.acquire();
+  for (size_t p = 0; p < parts_.size(); ++p) parts_[p].function->calc(ctx, z, b->values[p].data());
+  for (int i = 0; i < numOutputs(); ++i) values[i] = b->values[owner_[i].first][owner_[i].second];
 }
 
 void StackedFunction::calcJacobian(const PointContext& ctx, const double* z,
@@ -78,14 +86,15 @@ void StackedFunction::calcJacobian(const PointContext& ctx, const double* z,
 
 void StackedFunction::calcHessian(const PointContext& ctx, const double* z, const double* weights,
                                   double* hessian) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  auto b = pool_.acquire();
   std::fill(hessian, hessian + getHessianPattern().size(), 0.0);
   for (size_t p = 0; p < parts_.size(); ++p) {
     const std::vector<int>& rows = parts_[p].rows;
-    for (size_t r = 0; r < rows.size(); ++r) weights_[p][r] = rows[r] >= 0 ? weights[rows[r]] : 0;
-    parts_[p].function->calcHessian(ctx, z, weights_[p].data(), hessians_[p].data());
+    std::vector<double>& w = b->weights[p];
+    for (size_t r = 0; r < rows.size(); ++r) w[r] = rows[r] >= 0 ? weights[rows[r]] : 0;
+    parts_[p].function->calcHessian(ctx, z, w.data(), b->hessians[p].data());
     for (size_t e = 0; e < hessianSlot_[p].size(); ++e)
-      hessian[hessianSlot_[p][e]] += hessians_[p][e];
+      hessian[hessianSlot_[p][e]] += b->hessians[p][e];
   }
 }
 

@@ -8,12 +8,12 @@
 // (so functions whose rows are indexed by state, like inverse/muscle_dynamics_function, stack
 // without renumbering). Jacobian: the functions' patterns, rows mapped, in function order.
 // Hessian: ∂²(Σ_r w_r y_r) = Σ_i ∂²(Σ_r w_{map_i(r)} f_i[r]) (w = 0 on unmapped rows) over the
-// union of the patterns, shared entries summed. Evaluation is serialised by a mutex (the
-// per-function buffers).
+// union of the patterns, shared entries summed. The per-part buffers come from a pool, one set
+// per thread calling at once (common/workspace_pool.hpp).
 #include <memory>
-#include <mutex>
 #include <vector>
 
+#include "common/workspace_pool.hpp"
 #include "ocp/ocp_function.hpp"
 
 namespace musco {
@@ -41,8 +41,11 @@ class StackedFunction : public OcpFunction {
   std::vector<std::vector<int>> hessianSlot_;  ///< per part, per Hessian entry: stack entry
   std::vector<size_t> jacobianOffset_;         ///< per part: its first Jacobian value
   bool dependsOnTime_ = false;
-  mutable std::mutex mutex_;
-  mutable std::vector<std::vector<double>> values_, weights_, hessians_;
+  struct Buffers {  // per part
+    std::vector<std::vector<double>> values, weights, hessians;
+  };
+  std::unique_ptr<Buffers> createBuffers() const;
+  WorkspacePool<Buffers> pool_;
 };
 
 }  // namespace musco

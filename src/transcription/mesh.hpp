@@ -20,6 +20,10 @@ struct TranscriptionOptions {
   int numIntervals = 0;        // > 0: use this n instead of meshInterval
   /// Hermite–Simpson: add x̄_i = (x_{i−1} + x_i)/2 for every control (default: free).
   bool interpolateMidpointControls = false;
+  /// Worker threads evaluating the grid points (≤ 0: defaultTranscriptionThreads()). Every
+  /// count gives the same bits: each grid point writes its own slots, and the sums over them
+  /// run afterwards in a fixed order.
+  int threads = 0;
 };
 
 struct Mesh {

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "common/error.hpp"
+#include "common/parallel_for.hpp"
 #include "ocp/time_scaled_function.hpp"
 #include "transcription/hermite_simpson.hpp"
 #include "transcription/trapezoidal.hpp"
@@ -110,6 +111,22 @@ Transcription::Transcription(const OcpProblem& problem, const TranscriptionOptio
   buildSlots();
   buildJacobian();
   buildHessian();
+  for (size_t s = 0; s < slots_.size(); ++s)
+    if (s == 0 || slots_[s].grid != slots_[s - 1].grid) itemBegin_.push_back(static_cast<int>(s));
+  itemBegin_.push_back(static_cast<int>(slots_.size()));
+  const int items = static_cast<int>(itemBegin_.size()) - 1;
+  pool_ = std::make_unique<WorkerPool>(std::max(
+      1, std::min(options.threads > 0 ? options.threads : defaultTranscriptionThreads(), items)));
+}
+
+int defaultTranscriptionThreads() { return std::min(defaultWorkerCount(), 8); }
+
+template <class Evaluate>
+void Transcription::forEachSlot(Evaluate&& evaluate) const {
+  auto body = [&](int item, int) {
+    for (int s = itemBegin_[item]; s < itemBegin_[item + 1]; ++s) evaluate(slots_[s], s);
+  };
+  pool_->run(static_cast<int>(itemBegin_.size()) - 1, body);
 }
 
 void Transcription::buildSlots() {
@@ -145,7 +162,7 @@ void Transcription::buildSlots() {
     if (hermite >= 0)
       for (int i = 1; i <= layout_.numIntervals(); ++i)
         slots_.push_back({SlotKind::Correction, correction->function.get(), 0,
-                          layout_.gridOfInterval(i, 1), layout_.stencilRow(i, hermite)});
+                          layout_.gridOfInterval(i, 1), layout_.stencilRow(i, hermite), i - 1});
   }
   for (Slot& slot : slots_) {
     const int nj = static_cast<int>(slot.function->getJacobianPattern().size());
@@ -266,10 +283,10 @@ Transcription::Workspace Transcription::createWorkspace() const {
   ws.jacobianSource.assign(jacobianSourceSize_, 0.0);
   ws.gradientSource.assign(gradientSourceSize_, 0.0);
   ws.hessianSource.assign(hessianSourceSize_, 0.0);
-  ws.costValue.assign(1, 0.0);
+  ws.costValues.assign(slots_.size(), 0.0);
   if (const MidpointCorrection* c = problem_.getMidpointCorrection()) {
-    ws.correctionValues.assign(c->states.size(), 0.0);
-    ws.correctionWeights.assign(c->states.size(), 0.0);
+    ws.correctionValues.assign(c->states.size() * layout_.numIntervals(), 0.0);
+    ws.correctionWeights = ws.correctionValues;
   }
   return ws;
 }
@@ -279,13 +296,15 @@ PointContext Transcription::context(const Slot& slot) const {
   return {slot.grid, times_[slot.grid], layout_.isMidpoint(slot.grid)};
 }
 
-const double* Transcription::pointOf(Workspace& ws, const Slot& slot, const double* x) const {
-  if (slot.grid >= 0) return x + layout_.pointOffset(slot.grid);
+const double* Transcription::pointOf(const Workspace& ws, const Slot& slot, const double* x) const {
+  return slot.grid >= 0 ? x + layout_.pointOffset(slot.grid) : ws.endpointZ.data();
+}
+
+void Transcription::prepareEndpoints(Workspace& ws, const double* x) const {
   const int nz = layout_.numPointVariables();
   std::copy(x, x + nz, ws.endpointZ.begin());
   const double* last = x + layout_.pointOffset(layout_.numGridPoints() - 1);
   std::copy(last, last + nz, ws.endpointZ.begin() + nz);
-  return ws.endpointZ.data();
 }
 
 void Transcription::getVariableBounds(double* lower, double* upper) const {
@@ -357,29 +376,32 @@ Eigen::MatrixXd Transcription::unpackTrajectory(const double* x) const {
 }
 
 double Transcription::calcObjective(Workspace& ws, const double* x) const {
+  prepareEndpoints(ws, x);
+  forEachSlot([&](const Slot& slot, int s) {
+    if (slot.kind == SlotKind::Cost)
+      slot.function->calc(context(slot), pointOf(ws, slot, x), &ws.costValues[s]);
+  });
   double sum = 0;
-  for (const Slot& slot : slots_) {
-    if (slot.kind != SlotKind::Cost) continue;
-    slot.function->calc(context(slot), pointOf(ws, slot, x), ws.costValue.data());
-    sum += slot.costScale * ws.costValue[0];
-  }
+  for (size_t s = 0; s < slots_.size(); ++s)
+    if (slots_[s].kind == SlotKind::Cost) sum += slots_[s].costScale * ws.costValues[s];
   return sum;
 }
 
 void Transcription::calcObjectiveTerms(Workspace& ws, const double* x, double* terms) const {
+  calcObjective(ws, x);
   std::fill(terms, terms + problem_.getCosts().size(), 0.0);
-  for (const Slot& slot : slots_) {
-    if (slot.kind != SlotKind::Cost) continue;
-    slot.function->calc(context(slot), pointOf(ws, slot, x), ws.costValue.data());
-    terms[slot.index] += slot.costScale * ws.costValue[0];
-  }
+  for (size_t s = 0; s < slots_.size(); ++s)
+    if (slots_[s].kind == SlotKind::Cost)
+      terms[slots_[s].index] += slots_[s].costScale * ws.costValues[s];
 }
 
 void Transcription::calcGradient(Workspace& ws, const double* x, double* gradient) const {
-  for (const Slot& slot : slots_)
+  prepareEndpoints(ws, x);
+  forEachSlot([&](const Slot& slot, int) {
     if (slot.kind == SlotKind::Cost)
       slot.function->calcJacobian(context(slot), pointOf(ws, slot, x),
                                   ws.gradientSource.data() + slot.jacobianOffset);
+  });
   std::fill(gradient, gradient + numVariables(), 0.0);
   for (const Scatter& s : gradientScatter_)
     gradient[s.destination] += s.scale * ws.gradientSource[s.source];
@@ -387,7 +409,10 @@ void Transcription::calcGradient(Workspace& ws, const double* x, double* gradien
 
 void Transcription::calcConstraints(Workspace& ws, const double* x, double* g) const {
   const int nx = problem_.numStates();
-  for (const Slot& slot : slots_) {
+  const MidpointCorrection* correction = problem_.getMidpointCorrection();
+  const size_t nc = correction ? correction->states.size() : 0;
+  prepareEndpoints(ws, x);
+  forEachSlot([&](const Slot& slot, int) {
     switch (slot.kind) {
       case SlotKind::Dynamics:
         slot.function->calc(context(slot), pointOf(ws, slot, x),
@@ -397,28 +422,32 @@ void Transcription::calcConstraints(Workspace& ws, const double* x, double* g) c
       case SlotKind::Endpoint:
         slot.function->calc(context(slot), pointOf(ws, slot, x), g + slot.row);
         break;
-      case SlotKind::Cost:
       case SlotKind::Correction:
+        slot.function->calc(context(slot), pointOf(ws, slot, x),
+                            ws.correctionValues.data() + slot.correction * nc);
+        break;
+      case SlotKind::Cost:
         break;
     }
-  }
+  });
   for (int row : stencilRows_) g[row] = 0.0;
   for (const LinearTerm& t : stencilVariableTerms_) g[t.row] += t.coefficient * x[t.source];
   for (const LinearTerm& t : stencilDynamicsTerms_)
     g[t.row] += t.coefficient * ws.dynamicsValues[t.source];
   for (const Slot& slot : slots_) {
     if (slot.kind != SlotKind::Correction) continue;
-    const std::vector<int>& states = problem_.getMidpointCorrection()->states;
-    slot.function->calc(context(slot), pointOf(ws, slot, x), ws.correctionValues.data());
-    for (size_t j = 0; j < states.size(); ++j) g[slot.row + states[j]] -= ws.correctionValues[j];
+    const double* values = ws.correctionValues.data() + slot.correction * nc;
+    for (size_t j = 0; j < nc; ++j) g[slot.row + correction->states[j]] -= values[j];
   }
 }
 
 void Transcription::calcJacobian(Workspace& ws, const double* x, double* values) const {
-  for (const Slot& slot : slots_)
+  prepareEndpoints(ws, x);
+  forEachSlot([&](const Slot& slot, int) {
     if (slot.kind != SlotKind::Cost)
       slot.function->calcJacobian(context(slot), pointOf(ws, slot, x),
                                   ws.jacobianSource.data() + slot.jacobianOffset);
+  });
   std::copy(jacobianBase_.begin(), jacobianBase_.end(), values);
   for (const Scatter& s : jacobianScatter_)
     values[s.destination] += s.scale * ws.jacobianSource[s.source];
@@ -430,8 +459,9 @@ void Transcription::calcHessian(Workspace& ws, const double* x, double objective
   std::fill(ws.hessianWeights.begin(), ws.hessianWeights.end(), 0.0);
   for (const Scatter& s : dynamicsWeights_)
     ws.hessianWeights[s.destination] += s.scale * lambda[s.source];
-  for (const Slot& slot : slots_) {
-    if (slot.hessianOffset < 0) continue;
+  prepareEndpoints(ws, x);
+  forEachSlot([&](const Slot& slot, int) {
+    if (slot.hessianOffset < 0) return;
     double* out = ws.hessianSource.data() + slot.hessianOffset;
     const double* z = pointOf(ws, slot, x);
     switch (slot.kind) {
@@ -450,13 +480,13 @@ void Transcription::calcHessian(Workspace& ws, const double* x, double objective
       }
       case SlotKind::Correction: {
         const std::vector<int>& states = problem_.getMidpointCorrection()->states;
-        for (size_t j = 0; j < states.size(); ++j)
-          ws.correctionWeights[j] = -lambda[slot.row + states[j]];
-        slot.function->calcHessian(context(slot), z, ws.correctionWeights.data(), out);
+        double* weights = ws.correctionWeights.data() + slot.correction * states.size();
+        for (size_t j = 0; j < states.size(); ++j) weights[j] = -lambda[slot.row + states[j]];
+        slot.function->calcHessian(context(slot), z, weights, out);
         break;
       }
     }
-  }
+  });
   std::fill(values, values + numHessianNonzeros(), 0.0);
   for (const Scatter& s : hessianScatter_) values[s.destination] += ws.hessianSource[s.source];
 }

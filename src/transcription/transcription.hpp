@@ -16,11 +16,17 @@
 //            + Σ λ_e ∇²V_e,  with μ_kj = Σ over stencil rows r using f_j at k of λ_r b_p.
 // Jacobian and Hessian structures are computed once (duplicates merged through precomputed
 // scatter maps); values per call write into caller buffers through a Workspace, no allocation.
+// The grid points are evaluated on TranscriptionOptions::threads workers (a WorkerPool started
+// once): every function evaluation writes only its own slot of the Workspace, and the sums
+// over slots (objective, scatter into the NLP's vectors) run afterwards on the caller in a
+// fixed order, so every thread count gives the same bits (tests/transcription,
+// tests/solve/hanging_mass_threads_test.cpp).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common/worker_pool.hpp"
 #include "ocp/ocp_problem.hpp"
 #include "transcription/mesh.hpp"
 #include "transcription/nlp_layout.hpp"
@@ -50,7 +56,7 @@ class Transcription {
  public:
   /// Per-thread evaluation buffers; create with createWorkspace().
   struct Workspace {
-    std::vector<double> endpointZ, dynamicsValues, jacobianSource, costValue, gradientSource,
+    std::vector<double> endpointZ, dynamicsValues, jacobianSource, costValues, gradientSource,
         hessianSource, hessianWeights, correctionValues, correctionWeights;
   };
 
@@ -71,6 +77,8 @@ class Transcription {
   const std::vector<double>& quadratureWeights() const { return quadrature_; }
   int numVariables() const { return layout_.numVariables(); }
   int numConstraints() const { return layout_.numConstraints(); }
+  /// The worker threads evaluating the grid points.
+  int numThreads() const { return pool_->numWorkers(); }
 
   Workspace createWorkspace() const;
 
@@ -112,6 +120,7 @@ class Transcription {
     int index;  // path / cost / endpoint number
     int grid;   // −1: endpoint
     int row;    // first constraint row (path, endpoint; correction: its interval's Hermite rows)
+    int correction = -1;  // correction: its block in Workspace::correctionValues / Weights
     int jacobianOffset = -1, hessianOffset = -1;
     double costScale = 0;  // w_c Q_k
   };
@@ -125,7 +134,12 @@ class Transcription {
   };
 
   PointContext context(const Slot& slot) const;
-  const double* pointOf(Workspace& ws, const Slot& slot, const double* x) const;
+  /// z of a slot; the endpoint slots read ws.endpointZ, filled by prepareEndpoints.
+  const double* pointOf(const Workspace& ws, const Slot& slot, const double* x) const;
+  void prepareEndpoints(Workspace& ws, const double* x) const;
+  /// Runs evaluate(slot) for every slot of `kind`s, grid point by grid point on the workers.
+  template <class Evaluate>
+  void forEachSlot(Evaluate&& evaluate) const;
   int globalVariable(const Slot& slot, int local) const;
   void buildSlots();
   void buildJacobian();
@@ -141,6 +155,8 @@ class Transcription {
   NlpLayout layout_;
   std::vector<double> times_, quadrature_;
   std::vector<Slot> slots_;
+  std::vector<int> itemBegin_;  // slots_[itemBegin_[i] .. itemBegin_[i+1]) share a grid point
+  std::unique_ptr<WorkerPool> pool_;
   int jacobianSourceSize_ = 0, hessianSourceSize_ = 0, gradientSourceSize_ = 0;
   std::vector<LinearTerm> stencilVariableTerms_, stencilDynamicsTerms_;
   std::vector<int> jacobianRows_, jacobianCols_, hessianRows_, hessianCols_;
@@ -148,6 +164,10 @@ class Transcription {
   std::vector<int> stencilRows_;
   std::vector<Scatter> jacobianScatter_, gradientScatter_, hessianScatter_, dynamicsWeights_;
 };
+
+/// The default of TranscriptionOptions::threads: the hardware threads, at most 8 (beyond that
+/// MUMPS, which is sequential, dominates an iteration).
+int defaultTranscriptionThreads();
 
 /// Trapezoidal or HermiteSimpson per options.scheme.
 std::unique_ptr<Transcription> createTranscription(const OcpProblem& problem,

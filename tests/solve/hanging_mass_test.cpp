@@ -25,24 +25,6 @@ using test::TempDir;
 
 constexpr double kMass = 0.5, kGravity = 9.81;
 
-std::string hangingMassProblem(const std::string& mode, const std::string& tendon,
-                               const std::string& scheme = "hermite-simpson") {
-  const bool compliant = tendon == "compliant";
-  return "[model]\nfile = \"" + test::sourcePath("models/hanging_mass/hanging_mass.osim") +
-         "\"\ntendon = \"" + tendon + "\"\n[dynamics]\nmode = \"" + mode +
-         "\"\n[transcription]\nscheme = \"" + scheme +
-         "\"\nnum-intervals = 40\n[time]\ninitial = 0\nfinal = [0.05, 1.0]\n[bounds]\n"
-         "\"/jointset/joint/height/value\" = { bounds = [0.14, 0.16], initial = 0.15, final = "
-         "0.14 }\n"
-         "\"/jointset/joint/height/speed\" = { bounds = [-1, 1], initial = 0, final = 0 }\n"
-         "\"/forceset/muscle\" = [0.01, 1]\n\"/forceset/muscle/activation\" = [0.01, 1]\n" +
-         (compliant
-              ? "\"/forceset/muscle/implicitderiv_normalized_tendon_force\" = { initial = 0 }\n"
-              : "") +
-         "[goals.time]\ntype = \"final-time\"\n[solver]\ntolerance = 1e-8\n"
-         "constraint-tolerance = 1e-8\n";
-}
-
 struct Solved {
   std::unique_ptr<SolveCase> prepared;
   SolveSolution solution;
@@ -65,8 +47,8 @@ Solved solve(const std::string& mode, const std::string& tendon,
              const std::string& scheme = "hermite-simpson") {
   TempDir dir;
   Solved s;
-  s.prepared =
-      prepareSolve(readProblemFile(dir.write("p.toml", hangingMassProblem(mode, tendon, scheme))));
+  s.prepared = prepareSolve(
+      readProblemFile(dir.write("p.toml", test::hangingMassProblem(mode, tendon, scheme))));
   s.solution = solveCase(*s.prepared, false);
   EXPECT_TRUE(s.solution.result.success) << s.solution.result.statusText;
   return s;

@@ -33,6 +33,29 @@ inline std::string swingUpProblem(const std::string& time = "final = 2",
          "\n[solver]\ntolerance = 1e-6\nconstraint-tolerance = 1e-8\nhessian = \"exact\"\n" + extra;
 }
 
+/// The hanging mass lifted by one muscle in minimum time (examples/hanging_mass_solve.toml):
+/// `mode` explicit or implicit, `tendon` rigid or compliant; the [solver] table comes last, so
+/// `extra` may add solver keys.
+inline std::string hangingMassProblem(const std::string& mode, const std::string& tendon,
+                                      const std::string& scheme = "hermite-simpson",
+                                      const std::string& extra = "") {
+  const bool compliant = tendon == "compliant";
+  return "[model]\nfile = \"" + sourcePath("models/hanging_mass/hanging_mass.osim") +
+         "\"\ntendon = \"" + tendon + "\"\n[dynamics]\nmode = \"" + mode +
+         "\"\n[transcription]\nscheme = \"" + scheme +
+         "\"\nnum-intervals = 40\n[time]\ninitial = 0\nfinal = [0.05, 1.0]\n[bounds]\n"
+         "\"/jointset/joint/height/value\" = { bounds = [0.14, 0.16], initial = 0.15, final = "
+         "0.14 }\n"
+         "\"/jointset/joint/height/speed\" = { bounds = [-1, 1], initial = 0, final = 0 }\n"
+         "\"/forceset/muscle\" = [0.01, 1]\n\"/forceset/muscle/activation\" = [0.01, 1]\n" +
+         (compliant
+              ? "\"/forceset/muscle/implicitderiv_normalized_tendon_force\" = { initial = 0 }\n"
+              : "") +
+         "[goals.time]\ntype = \"final-time\"\n[solver]\ntolerance = 1e-8\n"
+         "constraint-tolerance = 1e-8\n" +
+         extra;
+}
+
 /// A 1 kg block sliding on a horizontal rail (q̈ = x: one CoordinateActuator of 1 N, controls
 /// within ±1000): the double integrator of the closed-form tests.
 inline const char* kSliderModel = R"(<?xml version="1.0" encoding="UTF-8" ?>
