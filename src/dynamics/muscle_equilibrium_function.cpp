@@ -26,7 +26,11 @@ MuscleEquilibriumFunction::MuscleEquilibriumFunction(MultibodyEvaluator evaluato
                                                      std::vector<int> tendonForceDerivatives)
     : OcpFunction("muscle-tendon equilibrium", numInputs,
                   static_cast<int>(tendonForceDerivatives.size())),
-      evaluator_(std::move(evaluator)) {
+      evaluator_(std::move(evaluator)),
+      pool_([this] {
+        return makeEvaluatorWorkspace(evaluator_, this->numInputs(), this->numOutputs(),
+                                      static_cast<int>(differenced_.size()));
+      }) {
   const MuscleForces* muscles = evaluator_.muscles();
   if (!muscles) throw Error("muscle-tendon equilibrium: the evaluator has no muscles");
   for (int m = 0; m < muscles->numMuscles(); ++m) {
@@ -92,20 +96,16 @@ MuscleEquilibriumFunction::MuscleEquilibriumFunction(MultibodyEvaluator evaluato
     exactEntries_.push_back(slots);
   }
   setSparsity(std::move(jacobian), std::move(hessian));
-  c_.resize(numOutputs());
-  plus_.resize(numOutputs());
-  minus_.resize(numOutputs());
-  block_.resize(numOutputs(), static_cast<Eigen::Index>(differenced_.size()));
-  z_.resize(numInputs);
 }
 
 std::string MuscleEquilibriumFunction::getOutputName(int i) const {
   return evaluator_.muscles()->muscles()[rows_[i].muscle].muscle.getName();
 }
 
-void MuscleEquilibriumFunction::evaluate(const double* z, Eigen::VectorXd& c) const {
-  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
-  const MuscleForces& muscles = *evaluator_.muscles();
+void MuscleEquilibriumFunction::evaluate(MultibodyEvaluator& e, const double* z,
+                                         Eigen::VectorXd& c) const {
+  e.setState(0.0, z, /*withMomentArms=*/false);
+  const MuscleForces& muscles = *e.muscles();
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     const DeGrooteFregly2016Muscle& muscle = muscles.muscles()[row.muscle].muscle;
@@ -117,38 +117,40 @@ void MuscleEquilibriumFunction::evaluate(const double* z, Eigen::VectorXd& c) co
 }
 
 void MuscleEquilibriumFunction::calc(const PointContext&, const double* z, double* values) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  evaluate(z, c_);
-  std::copy(c_.data(), c_.data() + numOutputs(), values);
+  auto ws = pool_.acquire();
+  evaluate(ws->evaluator, z, ws->y);
+  std::copy(ws->y.data(), ws->y.data() + numOutputs(), values);
 }
 
 void MuscleEquilibriumFunction::calcJacobian(const PointContext&, const double* z,
                                              double* jacobian) const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::copy(z, z + numInputs(), z_.begin());
+  auto ws = pool_.acquire();
+  MultibodyEvaluator& e = ws->evaluator;
+  std::copy(z, z + numInputs(), ws->z.begin());
   internal::centralDifferences(
-      z, z_, differenced_, plus_, minus_,
-      [&](const double* zz, Eigen::VectorXd& out) { evaluate(zz, out); }, block_);
+      z, ws->z, differenced_, ws->plus, ws->minus,
+      [&](const double* zz, Eigen::VectorXd& out) { evaluate(e, zz, out); }, ws->block);
   const size_t nd = differenced_.size();
   forEachRowPartials(
-      z, [&](size_t r, double scale, const Eigen::Vector3d& gradient, const Eigen::Matrix3d&) {
+      e, z, [&](size_t r, double scale, const Eigen::Vector3d& gradient, const Eigen::Matrix3d&) {
         double* out = jacobian + r * (nd + 3);
-        for (size_t d = 0; d < nd; ++d) out[d] = block_(static_cast<Eigen::Index>(r), d);
+        for (size_t d = 0; d < nd; ++d) out[d] = ws->block(static_cast<Eigen::Index>(r), d);
         for (int i = 0; i < 3; ++i) out[nd + i] = scale * gradient[i];
       });
 }
 
 void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z,
                                             const double* weights, double* hessian) const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  auto ws = pool_.acquire();
+  MultibodyEvaluator& e = ws->evaluator;
   std::fill(hessian, hessian + getHessianPattern().size(), 0.0);
-  std::copy(z, z + numInputs(), z_.begin());
+  std::copy(z, z + numInputs(), ws->z.begin());
   const Eigen::Map<const Eigen::VectorXd> w(weights, numOutputs());
   internal::secondDifferences(
-      z, z_, differencedPairs_,
+      z, ws->z, differencedPairs_,
       [&](const double* zz) {
-        evaluate(zz, plus_);
-        return w.dot(plus_);
+        evaluate(e, zz, ws->plus);
+        return w.dot(ws->plus);
       },
       hessian, kSecondDifferenceStep);
   // Mixed pairs: (g(z + h e_d) − g(z − h e_d)) / 2h of each row's exact gradient g in (a, F̃T, ζ).
@@ -156,29 +158,31 @@ void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z
     const int col = differenced_[d];
     const double h = internal::differenceStep(z[col], internal::kFirstDerivativeStep);
     for (const double sign : {1.0, -1.0}) {
-      z_[col] = z[col] + sign * h;
-      forEachRowPartials(z_.data(), [&](size_t r, double scale, const Eigen::Vector3d& gradient,
-                                        const Eigen::Matrix3d&) {
-        for (int i = 0; i < 3; ++i)
-          hessian[mixedEntries_[d][r][i]] += sign * weights[r] * scale * gradient[i] / (2 * h);
-      });
+      ws->z[col] = z[col] + sign * h;
+      forEachRowPartials(
+          e, ws->z.data(),
+          [&](size_t r, double scale, const Eigen::Vector3d& gradient, const Eigen::Matrix3d&) {
+            for (int i = 0; i < 3; ++i)
+              hessian[mixedEntries_[d][r][i]] += sign * weights[r] * scale * gradient[i] / (2 * h);
+          });
     }
-    z_[col] = z[col];
+    ws->z[col] = z[col];
   }
   forEachRowPartials(
-      z, [&](size_t r, double scale, const Eigen::Vector3d&, const Eigen::Matrix3d& block) {
+      e, z, [&](size_t r, double scale, const Eigen::Vector3d&, const Eigen::Matrix3d& block) {
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j <= i; ++j) {
-            const int e = exactEntries_[r][lowerIndex(i, j)];
-            if (e >= 0) hessian[e] += weights[r] * scale * block(i, j);
+            const int entry = exactEntries_[r][lowerIndex(i, j)];
+            if (entry >= 0) hessian[entry] += weights[r] * scale * block(i, j);
           }
       });
 }
 
 template <typename Visit>
-void MuscleEquilibriumFunction::forEachRowPartials(const double* z, Visit&& visit) const {
-  evaluator_.setState(0.0, z, /*withMomentArms=*/false);
-  const MuscleForces& muscles = *evaluator_.muscles();
+void MuscleEquilibriumFunction::forEachRowPartials(MultibodyEvaluator& e, const double* z,
+                                                   Visit&& visit) const {
+  e.setState(0.0, z, /*withMomentArms=*/false);
+  const MuscleForces& muscles = *e.muscles();
   double residual;
   Eigen::Vector3d gradient;
   Eigen::Matrix3d hessian;

@@ -11,11 +11,12 @@
 // Hessian (the exact-Hessian option): the 3×3 (a, F̃T, ζ) block of each row exact; q/u–(a, F̃T,
 // ζ) pairs by central differences (step 1e-6) of that exact gradient; q/u–q/u pairs by second
 // differences of wᵀc (step 1e-5); pairs of two muscles' variables vanish.
-// Evaluation is serialised by a mutex (one Simbody workspace).
+// Each call evaluates on a workspace of its own from a pool (dynamics/evaluator_workspace.hpp),
+// so grid points evaluate in parallel.
 #include <array>
-#include <mutex>
 
-#include "dynamics/multibody_evaluator.hpp"
+#include "common/workspace_pool.hpp"
+#include "dynamics/evaluator_workspace.hpp"
 #include "ocp/ocp_function.hpp"
 
 namespace musco {
@@ -39,10 +40,10 @@ class MuscleEquilibriumFunction : public OcpFunction {
     int muscle;   ///< in the evaluator's muscles
     int cols[3];  ///< a, F̃T, ζ
   };
-  void evaluate(const double* z, Eigen::VectorXd& c) const;
-  /// visit(row, Fmax, ∂R/∂(a, F̃T, ζ), its 3×3 Hessian) per row at z (the lock is held).
+  void evaluate(MultibodyEvaluator& e, const double* z, Eigen::VectorXd& c) const;
+  /// visit(row, Fmax, ∂R/∂(a, F̃T, ζ), its 3×3 Hessian) per row at z, on `e`.
   template <typename Visit>
-  void forEachRowPartials(const double* z, Visit&& visit) const;
+  void forEachRowPartials(MultibodyEvaluator& e, const double* z, Visit&& visit) const;
 
   std::vector<Row> rows_;
   std::vector<int> differenced_;  ///< q then u
@@ -51,11 +52,8 @@ class MuscleEquilibriumFunction : public OcpFunction {
   std::vector<std::array<int, 6>> exactEntries_;  ///< per row: entry of (i, j), i ≥ j, or −1
   /// Per differenced column, per row: the entries of (that column, a/F̃T/ζ of the row).
   std::vector<std::vector<std::array<int, 3>>> mixedEntries_;
-  mutable std::mutex mutex_;
-  mutable MultibodyEvaluator evaluator_;
-  mutable Eigen::VectorXd c_, plus_, minus_;
-  mutable Eigen::MatrixXd block_;
-  mutable std::vector<double> z_;
+  MultibodyEvaluator evaluator_;  ///< the prototype of the workspaces' clones, never evaluated
+  WorkspacePool<EvaluatorWorkspace> pool_;  ///< y: c; block: rows × (q, u)
 };
 
 }  // namespace musco
