@@ -50,6 +50,9 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
                   "Ipopt constraint violation tolerance")
       ->default_val(1e-3);
   cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")->default_val(3000);
+  cmd->add_option("--max-time", o.maxTime,
+                  "Wall-clock limit on the solve (s); when reached the last iterate is written "
+                  "with success=false and the exit code is 1 [none]");
   cmd->add_option("--objective-scaling", in.objectiveScaling,
                   "Factor on the objective inside Ipopt [automatic: bounded variables / "
                   "objective at the initial guess, so --tolerance bounds the relative "
@@ -79,6 +82,10 @@ void resolveInverseProblemOptions(InverseProblemOptions& o) {
   else
     throw InputError("--tendon: expected model, rigid or implicit, got '" + o.tendon + "'");
   in.weld = o.weld;
+  if (o.maxTime && !(*o.maxTime > 0 && *o.maxTime <= 1e9))
+    throw InputError(
+        fmt::format("--max-time {}: expected a number of seconds in (0, 1e9]", *o.maxTime));
+  in.maxTime = o.maxTime.value_or(0.0);
   if (in.filterHz <= 0 && in.filterHz != -1.0)
     throw InputError(fmt::format("--filter {}: expected a cut-off frequency > 0 Hz", in.filterHz));
 }

@@ -3,6 +3,7 @@
 // transcription, tolerances), shared by `musco inverse` and `musco verify` so both rebuild the
 // same problem from the same command line or setup file.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct InverseProblemOptions {
   InverseOptions inverse;
   std::string transcription = "hermite-simpson", tendon = "model";
   std::vector<std::string> weld;
+  std::optional<double> maxTime;  ///< --max-time (s), into inverse.maxTime
 };
 
 /// Adds --model, --kinematics, … --initial-guess to `cmd`, storing into `o`.

@@ -10,6 +10,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/inverse_cli.hpp"
+#include "cli/solve_failure.hpp"
 #include "cli/verification.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
@@ -138,9 +139,8 @@ int runInverse(InverseCommandOptions& o) {
   fmt::print("output: {}\n", o.output);
   if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
   if (!r.success) {
-    std::string message = fmt::format(
-        "the solve did not succeed ({}); the last iterate was written with success=false",
-        r.statusText);
+    std::string message =
+        describeSolveFailure(r, {"--max-iterations", "--max-time"}, in.maxIterations, in.maxTime);
     const std::string worst = describeWorstResiduals(c, residuals);
     if (!worst.empty())
       message +=

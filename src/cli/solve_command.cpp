@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/solve_failure.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "io/atomic_file.hpp"
@@ -63,10 +64,9 @@ int runSolve(const SolveCommandOptions& o) {
              r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0);
   fmt::print("output: {}\n", file.output);
   if (!r.success) {
-    std::fprintf(stderr,
-                 "error: the solve did not succeed (%s); the last iterate was written with "
-                 "success=false\n",
-                 r.statusText.c_str());
+    const std::string message = describeSolveFailure(
+        r, {"[solver] max-iterations", "[solver] max-time"}, file.maxIterations, file.maxTime);
+    std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }
   return kSuccess;

@@ -37,6 +37,7 @@ struct SoOptions {
   std::vector<std::string> weld;
   double filter = -1.0, exponent = 2.0, convergenceTolerance = 1e-4;
   std::optional<double> t0, t1, reserves, reserveBound;
+  std::optional<double> maxTime;
   int stepInterval = 1, threads = 0, maxIterations = 100;
   bool allowExtraColumns = false, quiet = false, reservesAllCoordinates = false;
 };
@@ -60,6 +61,9 @@ int runStaticOptimization(const SoOptions& o) {
     throw InputError(fmt::format("--max-iterations {}: expected an integer ≥ 1", o.maxIterations));
   if (o.stepInterval < 1)
     throw InputError(fmt::format("--step-interval {}: expected an integer ≥ 1", o.stepInterval));
+  if (o.maxTime && !(*o.maxTime > 0 && *o.maxTime <= 1e9))
+    throw InputError(
+        fmt::format("--max-time {}: expected a number of seconds in (0, 1e9]", *o.maxTime));
   if (o.reserveBound && !o.reserves)
     throw InputError("--reserve-bound needs --reserves OPTIMAL_FORCE");
   const auto start = std::chrono::steady_clock::now();
@@ -97,6 +101,7 @@ int runStaticOptimization(const SoOptions& o) {
                                                : StaticOptimizationSolver::Exact;
   options.convergenceTolerance = o.convergenceTolerance;
   options.maxIterations = o.maxIterations;
+  options.maxTime = o.maxTime.value_or(0.0);
   progress("static optimization: {} frames, {} muscles, {} actuators", rows.size(),
            spec.muscles.size(), spec.actuators.size());
   const StaticOptimizationResult r =
@@ -109,9 +114,13 @@ int runStaticOptimization(const SoOptions& o) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  int unconverged = 0, unbalanced = 0, stoppedShort = 0;
+  int unconverged = 0, unbalanced = 0, stoppedShort = 0, timedOut = 0;
   std::string stopped;  // frames where the solver stopped short but x balances, and why
   for (std::size_t f = 0; f < r.times.size(); ++f) {
+    if (r.timedOut[f]) {
+      ++timedOut;
+      continue;
+    }
     unconverged += !r.converged[f];
     unbalanced += !r.balanced[f];
     if (r.converged[f] || !r.balanced[f]) continue;
@@ -120,7 +129,10 @@ int runStaticOptimization(const SoOptions& o) {
         fmt::format("{}{:.8g} s ({})", stopped.empty() ? "" : ", ", r.times[f], r.solverStatus[f]);
   }
   Eigen::Index frame = 0, coord = 0;
-  const double worst = r.residuals.size() ? r.residuals.cwiseAbs().maxCoeff(&frame, &coord) : 0.0;
+  // Frames left unsolved by --max-time hold NaN: the worst residual is over the solved ones.
+  const Eigen::MatrixXd solvedResiduals = r.residuals.array().isNaN().select(0.0, r.residuals);
+  const double worst =
+      solvedResiduals.size() ? solvedResiduals.cwiseAbs().maxCoeff(&frame, &coord) : 0.0;
   fmt::print("static optimization of model '{}': {} muscles, {} actuators, {} coordinates\n",
              spec.name, r.numMuscles, r.controlNames.size() - r.numMuscles,
              r.coordinateNames.size());
@@ -138,8 +150,8 @@ int runStaticOptimization(const SoOptions& o) {
                                  : fmt::format("opensim-ipopt (tolerance {:g}, at most {} "
                                                "iterations)",
                                                o.convergenceTolerance, o.maxIterations),
-             r.times.size() - unconverged, r.times.size(), 1e3 * r.seconds / r.times.size(),
-             r.threads);
+             r.times.size() - unconverged - timedOut, r.times.size(),
+             1e3 * r.seconds / r.times.size(), r.threads);
   fmt::print("time:      {:.3f} s\n", seconds);
   fmt::print("output:    {}\n           {}\n", activationPath, forcePath);
   if (!stopped.empty())
@@ -147,6 +159,14 @@ int runStaticOptimization(const SoOptions& o) {
         "{} frame(s) where the optimizer stopped without converging but its last iterate meets "
         "the equations of motion (recorded, as OpenSim does): {}",
         stoppedShort, stopped);
+  if (timedOut > 0) {
+    std::fprintf(stderr,
+                 "error: the wall-clock time limit of %g s (--max-time) was reached: %d of %zu "
+                 "frames were not solved (written as NaN rows); raise the limit or use fewer "
+                 "frames (--step-interval)\n",
+                 *o.maxTime, timedOut, r.times.size());
+    return kFailed;
+  }
   if (unbalanced > 0) {
     warning(
         "{} frame(s) could not meet the equations of motion within the control bounds "
@@ -204,6 +224,9 @@ void addStaticOptimizationCommand(CLI::App& app) {
   c->add_option("--max-iterations", o->maxIterations,
                 "opensim-ipopt: OpenSim's optimizer_max_iterations")
       ->default_val(100);
+  c->add_option("--max-time", o->maxTime,
+                "Wall-clock limit (s), checked before each frame: frames not started by then "
+                "are written as NaN rows and the exit code is 1 [none]");
   c->add_option("--threads", o->threads,
                 "Worker threads (default 0: one per hardware thread; results are the same bit "
                 "for bit for any count)");

@@ -35,6 +35,8 @@ struct InverseOptions {
   double tolerance = 1e-3;
   double constraintTolerance = 1e-3;
   int maxIterations = 3000;
+  /// Wall-clock limit on the Ipopt solve, seconds (≤ 0: none; IpoptOptions::maxWallTime).
+  double maxTime = 0;
   /// Ipopt's obj_scaling_factor; unset: automatic (nlp/ipopt_solver.hpp).
   std::optional<double> objectiveScaling;
   std::string initialGuess =

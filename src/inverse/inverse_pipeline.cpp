@@ -12,8 +12,8 @@
 #include "inverse/muscle_redundancy_precompute.hpp"
 #include "inverse/static_optimization_guess.hpp"
 #include "io/external_loads.hpp"
-#include "io/model_edits.hpp"
 #include "io/function_based_paths.hpp"
+#include "io/model_edits.hpp"
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "model/applied_loads.hpp"
@@ -243,6 +243,7 @@ InverseSolution solveInverse(const InverseCase& c) {
   ipopt.tolerance = c.options.tolerance;
   ipopt.constraintTolerance = c.options.constraintTolerance;
   ipopt.maxIterations = c.options.maxIterations;
+  ipopt.maxWallTime = c.options.maxTime;
   if (c.options.objectiveScaling) {
     if (!(*c.options.objectiveScaling > 0))
       throw InputError("--objective-scaling must be positive");

@@ -189,9 +189,14 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   if (init != Ipopt::Solve_Succeeded)
     throw Error(fmt::format("Ipopt failed to initialise ({})", translate(init).second));
 
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp =
+  Ipopt::SmartPtr<internal::TranscriptionTnlp> tnlp =
       new internal::TranscriptionTnlp(transcription, guess, options.progress, result);
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = Ipopt::GetRawPtr(tnlp);
   const auto start = std::chrono::steady_clock::now();
+  if (options.maxWallTime > 0)
+    tnlp->setDeadline(start +
+                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(std::min(options.maxWallTime, 1e9))));
   makeOrderingDeterministic();
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
   result.solveTime =
@@ -200,6 +205,10 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   const auto [code, text] = translate(status);
   result.status = code;
   result.statusText = text;
+  if (status == Ipopt::User_Requested_Stop && tnlp->deadlinePassed()) {
+    result.status = SolveStatus::MaximumTime;
+    result.statusText = "Maximum_WallTime_Exceeded";
+  }
   result.success = code == SolveStatus::Success || code == SolveStatus::AcceptableLevel;
   if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
 

@@ -22,6 +22,10 @@ struct IpoptOptions {
   int maxIterations = 3000;           // max_iter
   int printLevel = 0;                 // Ipopt's own output, 0..12
   bool progress = true;               // one stderr line per iteration (musco::progress)
+  /// Wall-clock limit on Ipopt's run, seconds (≤ 0: none). Ipopt's own max_cpu_time counts CPU
+  /// time; this is checked in every iteration's intermediate callback, which then stops Ipopt:
+  /// status SolveStatus::MaximumTime, "Maximum_WallTime_Exceeded", the last iterate kept.
+  double maxWallTime = 0;
   /// mumps_pivot_order; kAutomaticPivotOrder = SCOTCH (3), the fastest on the three benchmark
   /// cases with OpenBLAS (measurements in ipopt_solver.cpp).
   int mumpsPivotOrder = kAutomaticPivotOrder;

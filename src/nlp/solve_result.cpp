@@ -24,6 +24,8 @@ const char* toString(SolveStatus status) {
       return "invalid problem";
     case SolveStatus::UserStop:
       return "stopped by user";
+    case SolveStatus::MaximumTime:
+      return "wall-clock time limit reached";
     case SolveStatus::InternalError:
       return "internal error";
   }

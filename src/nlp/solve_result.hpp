@@ -20,6 +20,7 @@ enum class SolveStatus {
   NumericalFailure,  // Error_In_Step_Computation, Invalid_Number_Detected
   InvalidProblem,    // Not_Enough_Degrees_Of_Freedom, Invalid_Problem_Definition, options
   UserStop,
+  MaximumTime,    // IpoptOptions::maxWallTime reached (stopped by the intermediate callback)
   InternalError,  // exceptions, memory, Ipopt internal errors
 };
 

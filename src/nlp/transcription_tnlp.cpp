@@ -115,6 +115,10 @@ bool TranscriptionTnlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::
     progress("iter {:4d}{} objective {:.8e}  inf_pr {:.2e}  inf_du {:.2e}  lg(mu) {:.1f}", iter,
              mode == Ipopt::RestorationPhaseMode ? "r" : " ", obj_value, inf_pr, inf_du,
              std::log10(mu));
+  if (deadline_ && std::chrono::steady_clock::now() >= *deadline_) {
+    deadlinePassed_ = true;
+    return false;  // Ipopt stops with User_Requested_Stop at this iterate
+  }
   return true;
 }
 

@@ -4,6 +4,8 @@
 // bounds become ±1e20 (Ipopt treats |bound| ≥ 1e19 as none). Exceptions thrown by problem
 // functions are caught (Ipopt cannot propagate them) and make the callback return false.
 #include <IpTNLP.hpp>
+#include <chrono>
+#include <optional>
 
 #include "nlp/solve_result.hpp"
 #include "transcription/transcription.hpp"
@@ -14,6 +16,9 @@ class TranscriptionTnlp : public Ipopt::TNLP {
  public:
   TranscriptionTnlp(const Transcription& transcription, const Eigen::VectorXd& guess, bool progress,
                     SolveResult& result);
+  /// Stop (intermediate_callback returns false) once this time has passed.
+  void setDeadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
+  bool deadlinePassed() const { return deadlinePassed_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -55,6 +60,8 @@ class TranscriptionTnlp : public Ipopt::TNLP {
   const Eigen::VectorXd& guess_;
   bool progress_;
   SolveResult& result_;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  bool deadlinePassed_ = false;
 };
 
 }  // namespace musco::internal

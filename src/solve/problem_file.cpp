@@ -1,5 +1,7 @@
 #include "solve/problem_file.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -109,6 +111,14 @@ struct Reader {
       b.initial = entry->getBounds("initial");
       b.final = entry->getBounds("final");
       entry->checkNoUnknownKeys("bounds, initial, final");
+      // An endpoint outside the variable's own bounds contradicts them: no trajectory within
+      // the bounds can start or end there.
+      for (const char* end : {"initial", "final"}) {
+        const std::optional<Bounds>& e = end[0] == 'i' ? b.initial : b.final;
+        if (b.bounds && e && (e->lower < b.bounds->lower || e->upper > b.bounds->upper))
+          entry->fail(end, fmt::format("[{}, {}] lies outside the variable's bounds [{}, {}]",
+                                       e->lower, e->upper, b.bounds->lower, b.bounds->upper));
+      }
       p.bounds.push_back(std::move(b));
     }
   }
@@ -310,10 +320,15 @@ struct Reader {
       t.fail("constraint-tolerance", "expected a positive tolerance");
     p.maxIterations = t.getInteger("max-iterations").value_or(p.maxIterations);
     if (p.maxIterations < 0) t.fail("max-iterations", "expected an integer >= 0");
+    if (const std::optional<double> maxTime = t.getNumber("max-time")) {
+      if (!(*maxTime > 0 && *maxTime <= 1e9))
+        t.fail("max-time", "expected a wall-clock limit in seconds, in (0, 1e9]");
+      p.maxTime = *maxTime;
+    }
     p.hessian = t.getString("hessian").value_or(p.hessian);
     if (p.hessian != "limited-memory" && p.hessian != "exact")
       t.fail("hessian", "expected 'limited-memory' or 'exact', got '" + p.hessian + "'");
-    t.checkNoUnknownKeys("tolerance, constraint-tolerance, max-iterations, hessian");
+    t.checkNoUnknownKeys("tolerance, constraint-tolerance, max-iterations, max-time, hessian");
   }
 };
 

@@ -127,6 +127,7 @@ struct ProblemFile {
   // [solver]
   double tolerance = 1e-4, constraintTolerance = 1e-4;
   int maxIterations = 3000;
+  double maxTime = 0;  ///< [solver] max-time: wall-clock limit on the solve, s (0: none)
   std::string hessian = "limited-memory";
   // [output]
   std::string output;

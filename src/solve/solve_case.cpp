@@ -119,6 +119,7 @@ SolveSolution solveCase(const SolveCase& c, bool progress) {
   ipopt.tolerance = c.problem.tolerance;
   ipopt.constraintTolerance = c.problem.constraintTolerance;
   ipopt.maxIterations = c.problem.maxIterations;
+  ipopt.maxWallTime = c.problem.maxTime;
   ipopt.hessianApproximation = c.problem.hessian;
   ipopt.progress = progress;
   const Transcription& tr = *c.transcription;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <limits>
 #include <memory>
 
 #include "common/error.hpp"
@@ -138,6 +139,7 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
   r.converged.assign(F, 0);
   r.balanced.assign(F, 0);
   r.solverStatus.assign(F, std::string());
+  r.timedOut.assign(F, 0);
 
   const MuscleGeometry geometry(spec);
   EffortSolverOptions solverOptions;
@@ -148,11 +150,23 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
   for (int w = 0; w < r.threads; ++w)
     workers.push_back(std::make_unique<Worker>(model, geometry, options));
 
+  const bool limited = options.maxTime > 0;
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(std::min(options.maxTime, 1e9)));
   parallelFor(F, r.threads, [&](int f, int worker) {
     Worker& w = *workers[worker];
     const int row = rows[f];
     const double t = kinematics.rowTimes()[row];
     r.times[f] = t;
+    if (limited && std::chrono::steady_clock::now() >= deadline) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      r.timedOut[f] = 1;
+      r.solverStatus[f] = "not solved: time limit";
+      for (Eigen::MatrixXd* m :
+           {&r.controls, &r.forces, &r.limitForces, &r.residuals, &r.netForces, &r.multipliers})
+        m->row(f).setConstant(nan);
+      return;
+    }
     w.q = kinematics.q().row(row).transpose();
     w.u = kinematics.u().row(row).transpose();
     w.udot = kinematics.udot().row(row).transpose();

@@ -50,6 +50,9 @@ struct StaticOptimizationOptions {
   /// same bit for bit for any count
   /// (tests/static_optimization/static_optimization_threads_test.cpp).
   int threads = 0;
+  /// Wall-clock limit on the frame loop, seconds (≤ 0: none), checked before each frame: frames
+  /// not started by then are left unsolved (NaN rows, timedOut set).
+  double maxTime = 0;
 };
 
 struct StaticOptimizationResult {
@@ -73,7 +76,8 @@ struct StaticOptimizationResult {
   /// error there (it records the last iterate, as OpenSim does).
   std::vector<char> balanced;
   std::vector<std::string> solverStatus;  ///< per frame: empty if converged, else why not
-  double seconds = 0.0;                   ///< wall time of the frame loop (ID, geometry, solve)
+  std::vector<char> timedOut;  ///< per frame: not solved, StaticOptimizationOptions::maxTime
+  double seconds = 0.0;        ///< wall time of the frame loop (ID, geometry, solve)
   double solverSeconds = 0.0;  ///< summed over frames, the per-frame solver alone (CPU time)
   int threads = 1;
 };

@@ -15,4 +15,12 @@ inline double worstAbs(const nlohmann::json& forward, const std::string& key) {
   return worst;
 }
 
+/// min over the non-null entries of forward[key][name] (+∞ if all are null).
+inline double earliest(const nlohmann::json& forward, const std::string& key) {
+  double first = INFINITY;
+  for (const auto& [name, v] : forward.at(key).items())
+    if (!v.is_null()) first = std::min(first, v.get<double>());
+  return first;
+}
+
 }  // namespace musco::test

@@ -164,6 +164,36 @@ TEST(InverseCommand, UnfinishedSolveNamesTheViolatedConstraints) {
   EXPECT_NE(run.err.find("0.7000–0.9000 s"), std::string::npos) << run.err;
 }
 
+// --max-time stops Ipopt from its intermediate callback: a limit already passed at the first
+// iteration stops there, writes that iterate with success=false and says so (exit 1).
+TEST(InverseCommand, TimeLimitWritesTheLastIterateAndExitsOne) {
+  TempDir dir;
+  const std::string output = dir.file("sol.sto");
+  const MuscoRun run = runMusco("inverse " + example("rajagopal18_inverse.toml") +
+                                " --max-time 1e-9 --quiet --output " + output);
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_NE(run.out.find("ipopt: Maximum_WallTime_Exceeded (FAILED), 0 iterations"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.err.find("error: the solve did not succeed (Maximum_WallTime_Exceeded); the last "
+                         "iterate was written with success=false\nthe wall-clock time limit of "
+                         "1e-09 s (--max-time) was reached after 0 iterations"),
+            std::string::npos)
+      << run.err;
+  ASSERT_TRUE(std::filesystem::exists(output));
+  const Table t = readTable(output);
+  EXPECT_EQ(t.metadataValue("success").value_or(""), "false");
+  EXPECT_EQ(t.metadataValue("status").value_or(""), "Maximum_WallTime_Exceeded");
+  for (const std::string bad : {"0", "-1", "1e10"}) {
+    const MuscoRun r = runMusco("inverse " + example("rajagopal18_inverse.toml") + " --max-time " +
+                                bad + " --quiet --output " + dir.file("b.sto"));
+    EXPECT_EQ(r.exitCode, 2) << bad << r.err;
+    EXPECT_NE(r.err.find("error: --max-time "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(": expected a number of seconds in (0, 1e9]"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("b.sto")));
+  }
+}
+
 TEST(InverseCommand, InfeasibleProblemNamesTheCoordinates) {
   TempDir dir;
   const std::string output = dir.file("sol.sto");
@@ -208,10 +238,9 @@ namespace {
 TEST(InverseCommand, ReserveRuleOptionNeedsReserves) {
   test::TempDir dir;
   const std::string output = dir.file("sol.sto");
-  const test::MuscoRun run =
-      test::runMusco(gaitArguments() + " --reserves-all-coordinates --kinematics " +
-                     test::sourcePath("data/gait10dof18musc/subject01_walk_IK.mot") +
-                     " --output " + output);
+  const test::MuscoRun run = test::runMusco(
+      gaitArguments() + " --reserves-all-coordinates --kinematics " +
+      test::sourcePath("data/gait10dof18musc/subject01_walk_IK.mot") + " --output " + output);
   EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
   EXPECT_NE(run.err.find("--reserves-all-coordinates needs --reserves"), std::string::npos)
       << run.err;

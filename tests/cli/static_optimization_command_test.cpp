@@ -3,8 +3,10 @@
 // bad options exit 2 and write nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
+#include "io/table_reader.hpp"
 #include "run_musco.hpp"
 
 namespace musco {
@@ -96,17 +98,36 @@ TEST(StaticOptimizationCommand, WeldDropsTheActuatorsFileReservesOfWeldedCoordin
 
 TEST(StaticOptimizationCommand, BadOptionsExitTwoAndWriteNothing) {
   TempDir dir;
-  for (const std::string& bad :
-       {std::string(" --exponent 1"), std::string(" --physiology maybe"),
-        std::string(" --filter 0"), std::string(" --solver ipopt"),
-        std::string(" --solver opensim-ipopt --max-iterations 0"),
-        std::string(" --solver opensim-ipopt --convergence-tolerance 0")}) {
+  for (const std::string& bad : {std::string(" --exponent 1"), std::string(" --physiology maybe"),
+                                 std::string(" --filter 0"), std::string(" --solver ipopt"),
+                                 std::string(" --solver opensim-ipopt --max-iterations 0"),
+                                 std::string(" --solver opensim-ipopt --convergence-tolerance 0"),
+                                 std::string(" --max-time 0"), std::string(" --max-time -1")}) {
     const MuscoRun run = runMusco(referenceArguments(dir) + bad);
     EXPECT_EQ(run.exitCode, 2) << bad;
     EXPECT_NE(run.err.find("error: --"), std::string::npos) << run.err;
   }
   const auto entries = dir.entries();
   for (const std::string& e : entries) EXPECT_EQ(e.find("walk"), std::string::npos) << e;
+}
+
+// --max-time is checked before each frame: frames not started by then are NaN rows, exit 1.
+TEST(StaticOptimizationCommand, TimeLimitLeavesTheRemainingFramesUnsolved) {
+  TempDir dir;
+  const MuscoRun run = runMusco(referenceArguments(dir) + " --max-time 1e-9");
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_NE(run.err.find("error: the wall-clock time limit of 1e-09 s (--max-time) was reached: "),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("frames were not solved (written as NaN rows)"), std::string::npos)
+      << run.err;
+  const Table activations = readTable(dir.file("walk_activation.sto"));
+  ASSERT_GT(activations.numRows(), 0);
+  EXPECT_TRUE(std::isnan(activations.data(activations.numRows() - 1, 0)));
+  // A limit that is not reached changes nothing.
+  TempDir generous;
+  const MuscoRun full = runMusco(referenceArguments(generous) + " --max-time 1000");
+  EXPECT_EQ(full.exitCode, 0) << full.out << full.err;
 }
 
 }  // namespace

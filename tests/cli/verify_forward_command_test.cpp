@@ -16,6 +16,7 @@
 namespace musco {
 namespace {
 
+using test::earliest;
 using test::MuscoRun;
 using test::runMusco;
 using test::sourcePath;
@@ -56,10 +57,34 @@ TEST(VerifyForwardCommand, Gait10dofDriftsOpenLoopAndTracksWithGains) {
             << ", max " << worstAbs(t, "tracking_force_max") << "\n";
   EXPECT_LT(trackedWorst * 100, openWorst);
   EXPECT_LT(trackedEnd, 1e-3);
+  // The README's figures: open loop within 1° (1 cm) for 0.45 s of the cycle (t0 = 0.62 s);
+  // tracked with (1000, 100) within 0.003° using at most 0.31 N·m.
+  const double openWithin = earliest(o, "drift_time_exceeding_threshold") - 0.62;
+  std::cout << "open loop within the 1° / 1 cm threshold for " << openWithin << " s\n";
+  EXPECT_NEAR(openWithin, 0.45, 0.025);
+  EXPECT_LT(trackedWorst, 0.003 * M_PI / 180);
+  EXPECT_LT(worstAbs(t, "tracking_force_max"), 0.31);
   // The forward model is the inverse problem's: the solution balances it at the grid points.
   std::cout << "forward model vs force balance at the grid points: "
             << worstAbs(t, "balance_residual_max") << " (N·m or N)\n";
-  EXPECT_LT(worstAbs(t, "balance_residual_max"), 1e-6);
+  EXPECT_LT(worstAbs(t, "balance_residual_max"), 3e-12);  // README: ≈1e-12
+}
+
+// The rajagopal18 preset: balanced at the grid points through the forward model, and open loop
+// within 1° (1 cm) for 0.27 s of the window (t0 = 0.45 s), the README's figures.
+TEST(VerifyForwardCommand, Rajagopal18PresetBalancesAndDriftsOpenLoop) {
+  TempDir dir;
+  const std::string report = dir.file("forward.json");
+  const MuscoRun run =
+      runMusco("inverse " + sourcePath("examples/rajagopal18_inverse.toml") + " --output " +
+               dir.file("sol.sto") + " --verify " + report + " --forward --quiet");
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  const nlohmann::json f = nlohmann::json::parse(test::slurp(report)).at("forward");
+  const double within = earliest(f, "drift_time_exceeding_threshold") - 0.45;
+  std::cout << "rajagopal18: balance residual " << worstAbs(f, "balance_residual_max")
+            << ", open loop within the threshold for " << within << " s\n";
+  EXPECT_LT(worstAbs(f, "balance_residual_max"), 3e-12);
+  EXPECT_NEAR(within, 0.27, 0.025);
 }
 
 // OpenSim's static-optimization reference model carries non-muscle forces the inverse problem

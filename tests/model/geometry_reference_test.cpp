@@ -84,10 +84,9 @@ TEST(GeometryReference, Gait1018LengthsMatchOpenSim) {
   const double worst = compareLengths(c, g, ref, where, false);
   std::printf("gait10dof18musc: max |lMT - OpenSim| = %.3e m (%s), %zu frames x 18 muscles\n",
               worst, where.c_str(), c.time.size());
-  EXPECT_LT(worst, 1e-6);
   // Unwrapped paths on a 3.x file: exact once the joint frames are rounded as OpenSim's
-  // upgrade rounds them (1.5e-7 m at the ankle without it).
-  EXPECT_LT(worst, 1e-12);
+  // upgrade rounds them (1.5e-7 m at the ankle without it). README: 3e-16 m (×3 here).
+  EXPECT_LT(worst, 1e-15);
 }
 
 TEST(GeometryReference, Rajagopal18LengthsMatchOpenSim) {
@@ -104,14 +103,14 @@ TEST(GeometryReference, Rajagopal18LengthsMatchOpenSim) {
   const double worst = compareLengths(c, g, ref, where, false);
   std::printf("rajagopal18: max |lMT - OpenSim| = %.3e m (%s), %zu frames, paths with < 2 wraps\n",
               worst, where.c_str(), c.time.size());
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(worst, 1.6e-9);  // README: 5.3e-10 m (×3)
   // med_gas_r/l: a condyle and a GasMed cylinder; where both engage, OpenSim's length mixes the
   // last pass's arcs with the first pass's tangent-point positions (path_geometry.hpp).
   std::string whereMulti;
   const double worstMulti = compareLengths(c, g, ref, whereMulti, true);
   std::printf("rajagopal18: max |lMT - OpenSim| = %.3e m (%s), paths with 2 wraps\n", worstMulti,
               whereMulti.c_str());
-  EXPECT_LT(worstMulti, 1e-6);
+  EXPECT_LT(worstMulti, 1.6e-9);  // README: 5.3e-10 m, two-wrap paths included (×3)
 }
 
 TEST(GeometryReference, Rajagopal18MomentArmsMatchOpenSim) {
@@ -165,8 +164,8 @@ TEST(GeometryReference, Rajagopal18MomentArmsMatchOpenSim) {
   std::printf("rajagopal18: %d moment-arm columns x %lld frames\n", compared,
               static_cast<long long>(ref.numRows()));
   EXPECT_EQ(compared, static_cast<int>(ref.numColumns()));
-  EXPECT_LT(worst[0], 1e-6);
-  EXPECT_LT(worst[1], 1e-6);
+  EXPECT_LT(worst[0], 7e-10);  // README: 2.3e-10 m, two-wrap paths included (×3)
+  EXPECT_LT(worst[1], 7e-10);
 }
 
 // r_k = −d/dε L(q + ε C_k), central differences with h = 1e-6 over every frame of a model.
@@ -243,7 +242,7 @@ TEST(GeometryReference, Gait1018MomentArmsAreMinusLengthDerivative) {
   checkMomentArmsByDifferences(
       load("data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_subject01.osim",
            "data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_state_reference.mot"),
-      10, "gait10dof18musc");
+      10, "gait10dof18musc", 0, -1);
 }
 
 TEST(GeometryReference, Rajagopal18MomentArmsAreMinusLengthDerivative) {
@@ -348,7 +347,12 @@ DifferenceCheck checkAgainstDifferences(double exact, double L0, double Lp, doub
 // one-sided differences consistent at h and h/2 but apart by > 1e-5; or a jump: one side
 // inconsistent) has no meaningful central difference: it is counted and printed, and accepted
 // only if r agrees with a consistent one-sided difference (second order).
-void checkLengthDerivativeMomentArms(const Case& c, int stride, const char* label) {
+// README: within 1e-9 m of central differences on every path, except `switchComparisons`
+// comparisons where OpenSim's lMT itself jumps within the step (rajagopal18: 2 states of
+// med_gas_l); the length-derivative and OpenSim definitions differ on wrapped paths by up to
+// `vsOpenSim` (rajagopal18: 1.8e-2 m, med_gas; < 0: not pinned).
+void checkLengthDerivativeMomentArms(const Case& c, int stride, const char* label,
+                                     int switchComparisons, double vsOpenSim) {
   const SimbodyModel model(c.spec);
   const MuscleGeometry geometry(c.spec, MomentArmDefinition::LengthDerivative);
   const MuscleGeometry opensim(c.spec, MomentArmDefinition::UnitTension);
@@ -459,9 +463,11 @@ void checkLengthDerivativeMomentArms(const Case& c, int stride, const char* labe
       "%s: max |r_length-derivative - r_unit-tension (OpenSim)| on wrapped paths = %.3e m "
       "(%s)\n",
       label, worstVsOpenSim, whereVsOpenSim.c_str());
-  EXPECT_LT(worst, 1e-6);
-  EXPECT_LT(worstWrapped, 1e-6);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worstWrapped, 1e-9);
   EXPECT_LT(worstRate, 1e-6);
+  EXPECT_EQ(switchStates, switchComparisons);
+  if (vsOpenSim > 0) EXPECT_NEAR(worstVsOpenSim, vsOpenSim, 0.05 * vsOpenSim);
 }
 
 TEST(GeometryReference, Gait1018LengthDerivativeMomentArmsMatchCentralDifferences) {
@@ -474,7 +480,7 @@ TEST(GeometryReference, Gait1018LengthDerivativeMomentArmsMatchCentralDifference
 TEST(GeometryReference, Rajagopal18LengthDerivativeMomentArmsMatchCentralDifferences) {
   checkLengthDerivativeMomentArms(load("models/rajagopal18/subject_walk_armless_18musc.osim",
                                        "data/rajagopal18/subject_walk_armless_coordinates.mot"),
-                                  7, "rajagopal18");
+                                  7, "rajagopal18", 2, 1.8e-2);
 }
 
 // Time per frame of the two definitions (lengths, speeds and moment arms of every muscle).

@@ -21,7 +21,8 @@ const std::string kRoot = MUSCO_SOURCE_DIR;
 struct Case {
   std::string model, coordinates, loads, reference;
   double t0, t1;
-  double maxDiff = 0;  ///< > 0: also every value within this (N·m or N)
+  double maxDiff = 0;   ///< > 0: also every value within this (N·m or N)
+  double maxRatio = 0;  ///< > 0: also every column's RMS difference within this × its peak
 };
 
 void compareWithReference(const Case& c) {
@@ -58,6 +59,7 @@ void compareWithReference(const Case& c) {
     std::printf("  %-28s RMS diff %10.3e  peak |ref| %10.4f  ratio %.2e  max diff %.3e\n",
                 label.c_str(), rms, peak, rms / peak, diff.cwiseAbs().maxCoeff());
     EXPECT_LT(rms, 0.005 * peak) << label;
+    if (c.maxRatio > 0) EXPECT_LT(rms, c.maxRatio * peak) << label;
     if (c.maxDiff > 0) {
       EXPECT_LT(diff.cwiseAbs().maxCoeff(), c.maxDiff) << label;
     }
@@ -68,7 +70,9 @@ TEST(IdReference, Gait10dof18muscMatchesOpenSim) {
   compareWithReference({"data/gait10dof18musc/reference/subject01_pipeline.osim",
                         "data/gait10dof18musc/subject01_walk_IK.mot",
                         "data/gait10dof18musc/subject01_walk_grf.xml",
-                        "data/gait10dof18musc/reference/subject01_walk_ID.sto", 0.0, 2.5});
+                        "data/gait10dof18musc/reference/subject01_walk_ID.sto", 0.0, 2.5,
+                        // README: 1.4e-6 of the peak (pelvis_tilt, 6.7e-5 N·m RMS); ×3.
+                        0, 4.2e-6});
 }
 
 TEST(IdReference, Rajagopal18MatchesOpenSim) {

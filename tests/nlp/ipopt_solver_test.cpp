@@ -68,6 +68,28 @@ TEST(IpoptSolver, KeepsTheFinalIterateWhenItFails) {
   EXPECT_GT((r.x - guess).norm(), 1e-6);
 }
 
+// maxWallTime stops Ipopt from the intermediate callback: a limit passed by the first one stops
+// at iteration 0 with the starting point kept; a generous one changes nothing.
+TEST(IpoptSolver, StopsAtTheWallClockLimit) {
+  const OcpProblem problem = nonlinearProblem();
+  auto t = transcribe(problem);
+  IpoptOptions o = quiet();
+  o.maxWallTime = 1e-9;
+  const SolveResult r = solveWithIpopt(*t, t->initialGuess(), o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.status, SolveStatus::MaximumTime);
+  EXPECT_EQ(r.statusText, "Maximum_WallTime_Exceeded");
+  EXPECT_STREQ(toString(r.status), "wall-clock time limit reached");
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.x.size(), t->numVariables());
+  o.maxWallTime = 1000;
+  const SolveResult full = solveWithIpopt(*t, t->initialGuess(), o);
+  const SolveResult unlimited = solveWithIpopt(*t, t->initialGuess(), quiet());
+  EXPECT_TRUE(full.success) << full.statusText;
+  EXPECT_EQ(full.iterations, unlimited.iterations);
+  EXPECT_EQ(full.x, unlimited.x);
+}
+
 TEST(IpoptSolver, ReportsInfeasibleProblems) {
   // x(1) = 1 unreachable with |u| <= 1 (at most 1/4).
   const OcpProblem problem = doubleIntegrator(1.0, {-1.0, 1.0});

@@ -89,7 +89,8 @@ TEST(HangingMass, ExplicitAndImplicitMultibodyDynamicsAgree) {
       tf, i.solution.times.back(), dt, rms);
   EXPECT_GT(tf, 0.05);  // strictly inside the time bounds: the lift itself limits it
   EXPECT_LT(tf, 1.0);
-  EXPECT_LT(dt, 1e-6);
+  EXPECT_NEAR(tf, 0.06586, 5e-6);  // README: t_f = 0.06586 s
+  EXPECT_LT(dt, 5.1e-11);          // README: both modes agree to 1.7e-11 (×3)
   EXPECT_LT(rms, 1e-3);
 }
 

@@ -170,9 +170,9 @@ TEST(SolveCommand, ImplicitModeAgreesWithExplicit) {
   const double a = headerNumber(e, "objective"), b = headerNumber(i, "objective");
   std::printf("swing-up explicit vs implicit: objective %.12f vs %.12f, max |Δ state| %.2e\n", a, b,
               worst);
-  // Measured: objectives 1.4e-9 apart (relative), states 2.9e-8.
-  EXPECT_NEAR(b, a, 1e-8 * a);
-  EXPECT_LT(worst, 1e-7);
+  // Measured: objectives 1.4e-9 apart (relative), states 2.9e-8 (README; ×3 here).
+  EXPECT_NEAR(b, a, 4.2e-9 * a);
+  EXPECT_LT(worst, 8.7e-8);
 }
 
 // The pendulum without its actuator, given a reserve of the same optimal force and bound

@@ -118,7 +118,7 @@ TEST(SolveConstraints, TheBundledExampleIsThisProblem) {
   std::printf("tip-on-line example: objective %.10f, |φ| %.1e\n", headerNumber(s, "objective"),
               worstPhi(s, 1));
   EXPECT_NEAR(headerNumber(s, "objective"), 0.660788, 1e-6);
-  EXPECT_LT(worstPhi(s, 1), 1e-8);
+  EXPECT_LT(worstPhi(s, 1), 1.4e-11);  // README: 4.6e-12 m (×3)
 }
 
 }  // namespace

@@ -45,9 +45,10 @@ TEST(SolveGoals, AverageSpeedWithAFreeFinalTimeHasItsClosedForm) {
       "average speed 1 with a free final time: t_f = %.10f (closed form 2), q_f = %.10f, "
       "objective %.10f (12)\n",
       tf, last(s, test::kSliderValue), headerNumber(s, "objective"));
-  EXPECT_NEAR(tf, 2.0, 1e-7);
-  EXPECT_NEAR(last(s, test::kSliderValue), 2.0, 1e-7);
-  EXPECT_NEAR(headerNumber(s, "objective"), 12.0, 1e-7);
+  // README: t_f = 2 and objective 12 to 1e-10 (×3 here).
+  EXPECT_NEAR(tf, 2.0, 3e-10);
+  EXPECT_NEAR(last(s, test::kSliderValue), 2.0, 3e-10);
+  EXPECT_NEAR(headerNumber(s, "objective"), 12.0, 3e-10);
 }
 
 TEST(SolveGoals, AverageSpeedAsACostBalancesTheEffort) {

@@ -71,7 +71,7 @@ TEST(SolveParameters, ABodyMassIsEstimatedFromTheSwingItGenerated) {
       "relative errors %.2e, %.2e\n",
       mass[0], e.column("/bodyset/bob/mass")[0], relative, explicitRelative);
   EXPECT_LT(relative, 1e-6);
-  EXPECT_LT(explicitRelative, 1e-6);
+  EXPECT_LT(explicitRelative, 4.5e-13);  // README: 1.5e-13 (×3)
   const std::string swing = dir.file("implicit_swing.sto");
   const std::string estimate = dir.file("implicit_estimate.sto");
   MuscoRun run;

@@ -164,6 +164,9 @@ TEST_F(StaticOptimizationReference, ExactSolverMatchesOpenSimsActivations) {
       compareWithOpenSim(solveStaticOptimization(*model_, *kinematics_, loads_, rows), "exact");
   EXPECT_EQ(c.unconverged, 0);
   EXPECT_LT(c.activation.frame.value, kActivationTolerance);
+  // The README's figures: activations within 0.0065, forces up to 15 N apart.
+  EXPECT_NEAR(c.activation.frame.value, 0.0065, 0.1 * 0.0065);
+  EXPECT_NEAR(c.force.frame.value, 15.0, 0.1 * 15.0);
   // OpenSim's 3 N force tolerance is NOT met by the exact optimum (about 15 N, swing-leg muscles
   // with F̂ ≈ 2600 N): OpenSim's IPOPT stops at compl_inf_tol 1e-4 with muscles a few 1e-3
   // above their lower bound. OpenSimsSolutionIsFeasibleButNotOptimal below shows it.
@@ -185,6 +188,12 @@ TEST_F(StaticOptimizationReference, OpenSimIpoptSolverMatchesOpenSim) {
   std::cout << "  frames whose every force is within 0.1 N of OpenSim's: " << c.framesWithin01N
             << " of 84\n";
   EXPECT_GE(c.framesWithin01N, 56);  // two thirds
+  // The README's figures (OpenBLAS; with the reference BLAS 63 frames, 5 over 3 N, 11.1 N): 64
+  // frames within 0.1 N, worst column RMS 2.1 N, 9 frames over 3 N, worst 11.1 N.
+  EXPECT_NEAR(c.framesWithin01N, 64, 2);
+  EXPECT_NEAR(c.force.rms.value, 2.1, 0.1 * 2.1);
+  EXPECT_NEAR(c.force.framesOver, 9, 4);
+  EXPECT_NEAR(c.force.frame.value, 11.1, 0.05 * 11.1);
 }
 
 // NOT MET (disabled so the suite stays green; run with --gtest_also_run_disabled_tests): forces
@@ -256,8 +265,8 @@ TEST_F(StaticOptimizationReference, OpenSimsSolutionIsFeasibleButNotOptimal) {
             << "  J(x_OpenSim) − J(x_ours) − λᵀδ in [" << bestGain << ", " << worstGain
             << "]; muscle Σa² summed over frames: ours " << muscleCostOurs << ", OpenSim "
             << muscleCostRef << "\n";
-  EXPECT_LT(balance.value, 1e-3);  // N·m or N
-  EXPECT_LT(force.value, 0.01);    // N
+  EXPECT_LT(balance.value, 3 * 2.4e-6);  // N·m or N; README: 2.4e-6, its output's precision
+  EXPECT_LT(force.value, 0.01);          // N
   EXPECT_GT(bestGain, -1e-4);
 }
 

@@ -1,0 +1,50 @@
+#include "cli/solve_failure.hpp"
+
+#include <fmt/format.h>
+
+namespace musco::cli {
+
+std::string describeSolveFailure(const SolveResult& r, const SolveLimitNames& names,
+                                 int maxIterations, double maxTime) {
+  std::string text =
+      fmt::format("the solve did not succeed ({}); the last iterate was written with success=false",
+                  r.statusText);
+  switch (r.status) {
+    case SolveStatus::MaximumTime:
+      text += fmt::format(
+          "\nthe wall-clock time limit of {:g} s ({}) was reached after {} iterations "
+          "(constraint violation {:.3g}); raise the limit, or start from a previous solution",
+          maxTime, names.maxTime, r.iterations, r.primalInfeasibility);
+      break;
+    case SolveStatus::MaximumIterations:
+      text += fmt::format(
+          "\nthe iteration limit of {} ({}) was reached (constraint violation {:.3g}); raise "
+          "the limit, or start from a better initial guess",
+          maxIterations, names.maxIterations, r.primalInfeasibility);
+      break;
+    case SolveStatus::Infeasible:
+      text += fmt::format(
+          "\nIpopt found no point that meets the constraints within the bounds (constraint "
+          "violation {:.3g}): check that the bounds, fixed values and constraints do not "
+          "contradict each other",
+          r.primalInfeasibility);
+      break;
+    case SolveStatus::RestorationFailed:
+      text +=
+          "\nIpopt's restoration phase could not reduce the constraint violation: the problem "
+          "is probably infeasible near this iterate; check the bounds or try another initial "
+          "guess";
+      break;
+    case SolveStatus::NumericalFailure:
+      text +=
+          "\na problem function returned NaN or Inf (or the step could not be computed): a "
+          "degenerate state (e.g. a muscle or joint at a singular configuration) within the "
+          "bounds; tighten the bounds or change the initial guess";
+      break;
+    default:
+      break;
+  }
+  return text;
+}
+
+}  // namespace musco::cli
