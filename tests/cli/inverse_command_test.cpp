@@ -10,6 +10,7 @@
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
 #include "run_musco.hpp"
+#include "time_limit_check.hpp"
 
 namespace musco {
 namespace {
@@ -171,19 +172,7 @@ TEST(InverseCommand, TimeLimitWritesTheLastIterateAndExitsOne) {
   const std::string output = dir.file("sol.sto");
   const MuscoRun run = runMusco("inverse " + example("rajagopal18_inverse.toml") +
                                 " --max-time 1e-9 --quiet --output " + output);
-  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
-  EXPECT_NE(run.out.find("ipopt: Maximum_WallTime_Exceeded (FAILED), 0 iterations"),
-            std::string::npos)
-      << run.out;
-  EXPECT_NE(run.err.find("error: the solve did not succeed (Maximum_WallTime_Exceeded); the last "
-                         "iterate was written with success=false\nthe wall-clock time limit of "
-                         "1e-09 s (--max-time) was reached after 0 iterations"),
-            std::string::npos)
-      << run.err;
-  ASSERT_TRUE(std::filesystem::exists(output));
-  const Table t = readTable(output);
-  EXPECT_EQ(t.metadataValue("success").value_or(""), "false");
-  EXPECT_EQ(t.metadataValue("status").value_or(""), "Maximum_WallTime_Exceeded");
+  test::expectStoppedAtTheTimeLimit(run, output, "--max-time");
   for (const std::string bad : {"0", "-1", "1e10"}) {
     const MuscoRun r = runMusco("inverse " + example("rajagopal18_inverse.toml") + " --max-time " +
                                 bad + " --quiet --output " + dir.file("b.sto"));

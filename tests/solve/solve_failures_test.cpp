@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "../cli/time_limit_check.hpp"
 #include "solve_test_util.hpp"
 
 namespace musco {
@@ -33,18 +34,7 @@ TEST(SolveFailures, TimeLimitWritesTheLastIterateAndExitsOne) {
   const MuscoRun run =
       runMusco("solve " + dir.write("p.toml", swingUpProblem() + "max-time = 1e-9\n") +
                " --output " + sol + " --quiet");
-  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
-  EXPECT_NE(run.out.find("ipopt: Maximum_WallTime_Exceeded (FAILED), 0 iterations"),
-            std::string::npos)
-      << run.out;
-  EXPECT_NE(run.err.find("error: the solve did not succeed (Maximum_WallTime_Exceeded); the last "
-                         "iterate was written with success=false\nthe wall-clock time limit of "
-                         "1e-09 s ([solver] max-time) was reached after 0 iterations"),
-            std::string::npos)
-      << run.err;
-  const Table t = readTable(sol);
-  EXPECT_EQ(t.metadataValue("success").value_or(""), "false");
-  EXPECT_EQ(t.metadataValue("status").value_or(""), "Maximum_WallTime_Exceeded");
+  test::expectStoppedAtTheTimeLimit(run, sol, "[solver] max-time");
 }
 
 // A solve that would run for minutes (a tolerance limited-memory Ipopt never reaches, an
