@@ -17,7 +17,6 @@
 #include "inverse/inverse_pipeline.hpp"
 #include "inverse/solution_tables.hpp"
 #include "io/table_writer.hpp"
-#include "transcription/constraint_violations.hpp"
 
 namespace musco::cli {
 namespace {
@@ -53,25 +52,6 @@ std::string describeWorstResiduals(const InverseCase& c, const Eigen::MatrixXd& 
         times.back());
   }
   return text;
-}
-
-/// The constraint groups the last iterate violates (beyond the constraint tolerance), worst
-/// first, other than the force balance (described by coordinate above): which defect or path
-/// constraint of which muscle, and when.
-std::string describeViolations(const InverseCase& c, const InverseSolution& solution) {
-  const Transcription& tr = *c.transcription;
-  const std::string balance = "path '" + c.problem->getForceBalance().getName() + "'";
-  std::string text;
-  int listed = 0;
-  for (const ConstraintViolation& v :
-       findConstraintViolations(tr, tr.packTrajectory(solution.trajectory),
-                                c.options.constraintTolerance, tr.numConstraints())) {
-    if (v.what.rfind(balance, 0) == 0) continue;
-    if (++listed > 5) break;
-    text += fmt::format("\n  {}: by up to {:.3g} at {} row(s), {:.4f}–{:.4f} s", v.what, v.worst,
-                        v.rows, v.t0, v.t1);
-  }
-  return text.empty() ? text : "\nother constraints the last iterate violates most:" + text;
 }
 
 int runInverse(InverseCommandOptions& o) {
@@ -147,7 +127,10 @@ int runInverse(InverseCommandOptions& o) {
           "\ncoordinates whose moments could not be matched (add or strengthen reserves "
           "with --reserves, or check the data):" +
           worst;
-    message += describeViolations(c, solution);
+    // The force balance is described by coordinate above.
+    message += describeViolatedConstraints(tr, tr.packTrajectory(solution.trajectory),
+                                           c.options.constraintTolerance,
+                                           "path '" + c.problem->getForceBalance().getName() + "'");
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }

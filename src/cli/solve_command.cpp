@@ -64,8 +64,10 @@ int runSolve(const SolveCommandOptions& o) {
              r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0);
   fmt::print("output: {}\n", file.output);
   if (!r.success) {
-    const std::string message = describeSolveFailure(
-        r, {"[solver] max-iterations", "[solver] max-time"}, file.maxIterations, file.maxTime);
+    const std::string message =
+        describeSolveFailure(r, {"[solver] max-iterations", "[solver] max-time"},
+                             file.maxIterations, file.maxTime) +
+        describeViolatedConstraints(tr, r.x, file.constraintTolerance);
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "transcription/constraint_violations.hpp"
+
 namespace musco::cli {
 
 std::string describeSolveFailure(const SolveResult& r, const SolveLimitNames& names,
@@ -45,6 +47,20 @@ std::string describeSolveFailure(const SolveResult& r, const SolveLimitNames& na
       break;
   }
   return text;
+}
+
+std::string describeViolatedConstraints(const Transcription& tr, const Eigen::VectorXd& x,
+                                        double tolerance, const std::string& skip) {
+  std::string text;
+  int listed = 0;
+  for (const ConstraintViolation& v :
+       findConstraintViolations(tr, x, tolerance, tr.numConstraints())) {
+    if (!skip.empty() && v.what.rfind(skip, 0) == 0) continue;
+    if (++listed > 5) break;
+    text += fmt::format("\n  {}: by up to {:.3g} at {} row(s), {:.4f}–{:.4f} s", v.what, v.worst,
+                        v.rows, v.t0, v.t1);
+  }
+  return text.empty() ? text : "\nother constraints the last iterate violates most:" + text;
 }
 
 }  // namespace musco::cli

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "nlp/solve_result.hpp"
+#include "transcription/transcription.hpp"
 
 namespace musco::cli {
 
@@ -18,5 +19,13 @@ struct SolveLimitNames {
 /// failure and invalid numbers (NaN or Inf from a problem function).
 std::string describeSolveFailure(const SolveResult& result, const SolveLimitNames& names,
                                  int maxIterations, double maxTime);
+
+/// "\nother constraints the last iterate violates most:" and up to five constraint groups the
+/// iterate x violates by more than `tolerance`, worst first, each with its worst violation, row
+/// count and time span; groups whose description starts with `skip` are left out (described
+/// otherwise by the caller). Empty when none.
+std::string describeViolatedConstraints(const Transcription& transcription,
+                                        const Eigen::VectorXd& x, double tolerance,
+                                        const std::string& skip = "");
 
 }  // namespace musco::cli

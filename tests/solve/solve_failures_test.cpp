@@ -110,6 +110,10 @@ TEST(SolveFailures, InfeasibleProblemExitsOneAndSaysWhatToCheck) {
                          "each other"),
             std::string::npos)
       << run.err;
+  // ... and which constraints the last iterate violates, by group and time span.
+  EXPECT_NE(run.err.find("\nother constraints the last iterate violates most:\n  "),
+            std::string::npos)
+      << run.err;
   EXPECT_EQ(readTable(sol).metadataValue("success").value_or(""), "false");
 }
 
