@@ -60,6 +60,9 @@ def write_table(path, header, labels, rows):
 def perturb(rows, sigma_of_column, rng):
     """Gaussian noise on every column but time; sigma_of_column(j) for column j ≥ 1."""
     sigmas = [0.0] + [sigma_of_column(j) for j in range(1, len(rows[0]))]
+    # A file's exactly repeated last row is dropped by musco with a warning; with noise it would
+    # be a repeated time (an input error), so repeated times are dropped here first.
+    rows = [r for k, r in enumerate(rows) if k == 0 or r[0] != rows[k - 1][0]]
     return [[v + (rng.gauss(0.0, s) if s > 0 else 0.0) for v, s in zip(row, sigmas)] for row in rows]
 
 
@@ -145,7 +148,7 @@ CASES = {"inverse": inverse_case, "solve": solve_case, "so": so_case}
 
 
 def run(args, timeout):
-    """(exit code or -signal, 'hang' flag, peak RSS in MB, seconds, stderr tail)."""
+    """(exit code or -signal, 'hang' flag, peak RSS in MB, seconds, stderr)."""
     start = time.monotonic()
     with tempfile.TemporaryFile() as err:
         p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err)
@@ -162,7 +165,7 @@ def run(args, timeout):
             time.sleep(0.01)
         p.returncode = 0  # reaped here, not by Popen
         err.seek(0)
-        tail = err.read().decode(errors="replace")[-400:]
+        tail = err.read().decode(errors="replace")
     code = os.waitstatus_to_exitcode(status)
     return code, hang, usage.ru_maxrss / 1024.0, time.monotonic() - start, tail
 
@@ -206,9 +209,10 @@ def main():
             elif code < 0:
                 problem = "crash (signal %d)" % -code
             elif code not in (0, 1):
-                problem = "exit %d: %s" % (code, tail.strip().splitlines()[-1] if tail.strip() else "")
+                errors = [line for line in tail.splitlines() if line.startswith("error:")]
+                problem = "exit %d: %s" % (code, errors[0] if errors else tail[-300:])
             elif "--max-time" in args and code == 1 and "Maximum_WallTime_Exceeded" not in tail:
-                problem = "exit 1 under --max-time without the time-limit message: " + tail
+                problem = "exit 1 under --max-time without the time-limit message: " + tail[-300:]
             elif o.repeat_every > 0 and i % o.repeat_every == 0:
                 first = {name: contents(os.path.join(directory, name)) for name in outputs}
                 code2, hang2, _, _, _ = run(args, o.timeout)

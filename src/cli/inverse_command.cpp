@@ -122,11 +122,15 @@ int runInverse(InverseCommandOptions& o) {
     std::string message =
         describeSolveFailure(r, {"--max-iterations", "--max-time"}, in.maxIterations, in.maxTime);
     const std::string worst = describeWorstResiduals(c, residuals);
+    // Stopped by a limit, the iterate is unfinished: its residuals say where it is, not what
+    // cannot be done.
+    const bool limited =
+        r.status == SolveStatus::MaximumIterations || r.status == SolveStatus::MaximumTime;
     if (!worst.empty())
-      message +=
-          "\ncoordinates whose moments could not be matched (add or strengthen reserves "
-          "with --reserves, or check the data):" +
-          worst;
+      message += (limited ? "\ncoordinates whose moments the last iterate does not match yet:"
+                          : "\ncoordinates whose moments could not be matched (add or strengthen "
+                            "reserves with --reserves, or check the data):") +
+                 worst;
     // The force balance is described by coordinate above.
     message += describeViolatedConstraints(tr, tr.packTrajectory(solution.trajectory),
                                            c.options.constraintTolerance,

@@ -242,7 +242,7 @@ TEST(GeometryReference, Gait1018MomentArmsAreMinusLengthDerivative) {
   checkMomentArmsByDifferences(
       load("data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_subject01.osim",
            "data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_state_reference.mot"),
-      10, "gait10dof18musc", 0, -1);
+      10, "gait10dof18musc");
 }
 
 TEST(GeometryReference, Rajagopal18MomentArmsAreMinusLengthDerivative) {
@@ -474,7 +474,7 @@ TEST(GeometryReference, Gait1018LengthDerivativeMomentArmsMatchCentralDifference
   checkLengthDerivativeMomentArms(
       load("data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_subject01.osim",
            "data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_state_reference.mot"),
-      10, "gait10dof18musc");
+      10, "gait10dof18musc", 0, -1);
 }
 
 TEST(GeometryReference, Rajagopal18LengthDerivativeMomentArmsMatchCentralDifferences) {

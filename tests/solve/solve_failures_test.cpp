@@ -135,7 +135,10 @@ TEST(SolveFailures, NaNFromADegenerateStateExitsOne) {
       runMusco("solve " + dir.write("p.toml", problem) + " --output " + sol + " --quiet");
   std::printf("%s\n%s\n", field(run.out, "ipopt:").c_str(), field(run.err, "error:").c_str());
   EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
-  EXPECT_NE(run.err.find("error: the solve did not succeed ("), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("error: the solve did not succeed (Invalid_Number_Detected)"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("\na problem function returned NaN or Inf"), std::string::npos) << run.err;
   EXPECT_EQ(readTable(sol).metadataValue("success").value_or(""), "false");
 }
 
