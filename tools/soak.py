@@ -150,8 +150,8 @@ CASES = {"inverse": inverse_case, "solve": solve_case, "so": so_case}
 def run(args, timeout):
     """(exit code or -signal, 'hang' flag, peak RSS in MB, seconds, stderr)."""
     start = time.monotonic()
-    with tempfile.TemporaryFile() as err:
-        p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=err)
+    with tempfile.TemporaryFile() as err, tempfile.TemporaryFile() as out:
+        p = subprocess.Popen(args, stdout=out, stderr=err)
         hang = False
         while True:
             pid, status, usage = os.wait4(p.pid, os.WNOHANG)
@@ -166,8 +166,12 @@ def run(args, timeout):
         p.returncode = 0  # reaped here, not by Popen
         err.seek(0)
         tail = err.read().decode(errors="replace")
+        out.seek(0)
+        status_line = next((line for line in out.read().decode(errors="replace").splitlines()
+                            if line.startswith("ipopt: ")), "")
     code = os.waitstatus_to_exitcode(status)
-    return code, hang, usage.ru_maxrss / 1024.0, time.monotonic() - start, tail
+    status_text = status_line.split(" ")[1] if status_line else ""
+    return code, hang, usage.ru_maxrss / 1024.0, time.monotonic() - start, tail, status_text
 
 
 def contents(path):
@@ -200,9 +204,9 @@ def main():
         directory = tempfile.mkdtemp(prefix="musco_soak_")
         try:
             args, outputs = CASES[case](rng, directory, musco)
-            code, hang, rss, seconds, tail = run(args, o.timeout)
+            code, hang, rss, seconds, tail, ipopt = run(args, o.timeout)
             record = {"run": i, "case": case, "exit": code, "hang": hang, "rss_mb": rss,
-                      "seconds": round(seconds, 3)}
+                      "seconds": round(seconds, 3), "ipopt": ipopt, "args": args[1:]}
             problem = None
             if hang:
                 problem = "hang (killed after %g s)" % o.timeout
@@ -215,7 +219,7 @@ def main():
                 problem = "exit 1 under --max-time without the time-limit message: " + tail[-300:]
             elif o.repeat_every > 0 and i % o.repeat_every == 0:
                 first = {name: contents(os.path.join(directory, name)) for name in outputs}
-                code2, hang2, _, _, _ = run(args, o.timeout)
+                code2, hang2, _, _, _, _ = run(args, o.timeout)
                 again = {name: contents(os.path.join(directory, name)) for name in outputs}
                 record["repeated"] = True
                 timed = "--max-time" in args  # where the limit stops is a matter of timing
@@ -230,9 +234,8 @@ def main():
                 failures.append({"run": i, "case": case, "problem": problem, "args": args})
                 if o.keep:
                     shutil.copytree(directory, os.path.join(o.keep, "run%04d" % i))
-            print("%4d %-8s exit %2d  %6.2f s  %6.1f MB%s" % (i, case, code, seconds, rss,
-                                                               "  " + problem if problem else ""),
-                  flush=True)
+            print("%4d %-8s exit %2d  %6.2f s  %6.1f MB  %s%s" % (
+                i, case, code, seconds, rss, ipopt, "  " + problem if problem else ""), flush=True)
         finally:
             shutil.rmtree(directory, ignore_errors=True)
 
@@ -243,11 +246,13 @@ def main():
         if not rs:
             continue
         tenth = max(1, len(rs) // 10)
-        exits = {}
+        exits, statuses = {}, {}
         for r in rs:
             exits[str(r["exit"])] = exits.get(str(r["exit"]), 0) + 1
+            if r["ipopt"]:
+                statuses[r["ipopt"]] = statuses.get(r["ipopt"], 0) + 1
         summary["cases"][case] = {
-            "runs": len(rs), "exit_codes": exits,
+            "runs": len(rs), "exit_codes": exits, "ipopt_status": statuses,
             "crashes": sum(r["exit"] < 0 and not r["hang"] for r in rs),
             "hangs": sum(r["hang"] for r in rs),
             "repeated": sum(bool(r.get("repeated")) for r in rs),
