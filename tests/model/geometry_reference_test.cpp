@@ -347,10 +347,10 @@ DifferenceCheck checkAgainstDifferences(double exact, double L0, double Lp, doub
 // one-sided differences consistent at h and h/2 but apart by > 1e-5; or a jump: one side
 // inconsistent) has no meaningful central difference: it is counted and printed, and accepted
 // only if r agrees with a consistent one-sided difference (second order).
-// README: within 1e-9 m of central differences on every path, except `switchComparisons`
-// comparisons where OpenSim's lMT itself jumps within the step (rajagopal18: 2 states of
-// med_gas_l); the length-derivative and OpenSim definitions differ on wrapped paths by up to
-// `vsOpenSim` (rajagopal18: 1.8e-2 m, med_gas; < 0: not pinned).
+// README: within 1e-9 m of central differences on every path, with `switchComparisons`
+// comparisons exempt where OpenSim's lMT itself jumps within the step (none on either model's
+// states now; two of med_gas_l once were); the length-derivative and OpenSim definitions differ on
+// wrapped paths by up to `vsOpenSim` (rajagopal18: 1.8e-2 m, med_gas; < 0: not pinned).
 void checkLengthDerivativeMomentArms(const Case& c, int stride, const char* label,
                                      int switchComparisons, double vsOpenSim) {
   const SimbodyModel model(c.spec);
@@ -480,7 +480,7 @@ TEST(GeometryReference, Gait1018LengthDerivativeMomentArmsMatchCentralDifference
 TEST(GeometryReference, Rajagopal18LengthDerivativeMomentArmsMatchCentralDifferences) {
   checkLengthDerivativeMomentArms(load("models/rajagopal18/subject_walk_armless_18musc.osim",
                                        "data/rajagopal18/subject_walk_armless_coordinates.mot"),
-                                  7, "rajagopal18", 2, 1.8e-2);
+                                  7, "rajagopal18", 0, 1.8e-2);
 }
 
 // Time per frame of the two definitions (lengths, speeds and moment arms of every muscle).
