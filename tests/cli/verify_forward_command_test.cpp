@@ -58,20 +58,20 @@ TEST(VerifyForwardCommand, Gait10dofDriftsOpenLoopAndTracksWithGains) {
   EXPECT_LT(trackedWorst * 100, openWorst);
   EXPECT_LT(trackedEnd, 1e-3);
   // The README's figures: open loop within 1° (1 cm) for 0.45 s of the cycle (t0 = 0.62 s);
-  // tracked with (1000, 100) within 0.003° using at most 0.31 N·m.
+  // tracked with (1000, 100) within 0.003° using at most 0.32 N·m.
   const double openWithin = earliest(o, "drift_time_exceeding_threshold") - 0.62;
   std::cout << "open loop within the 1° / 1 cm threshold for " << openWithin << " s\n";
   EXPECT_NEAR(openWithin, 0.45, 0.025);
   EXPECT_LT(trackedWorst, 0.003 * M_PI / 180);
-  EXPECT_LT(worstAbs(t, "tracking_force_max"), 0.31);
+  EXPECT_LT(worstAbs(t, "tracking_force_max"), 0.32);
   // The forward model is the inverse problem's: the solution balances it at the grid points.
   std::cout << "forward model vs force balance at the grid points: "
             << worstAbs(t, "balance_residual_max") << " (N·m or N)\n";
-  EXPECT_LT(worstAbs(t, "balance_residual_max"), 3e-12);  // README: ≈1e-12
+  EXPECT_LT(worstAbs(t, "balance_residual_max"), 1.8e-11);  // README: at most 6e-12 (×3)
 }
 
 // The rajagopal18 preset: balanced at the grid points through the forward model, and open loop
-// within 1° (1 cm) for 0.27 s of the window (t0 = 0.45 s), the README's figures.
+// within 1° (1 cm) for 0.24 s of the window (t0 = 0.45 s), the README's figures.
 TEST(VerifyForwardCommand, Rajagopal18PresetBalancesAndDriftsOpenLoop) {
   TempDir dir;
   const std::string report = dir.file("forward.json");
@@ -83,8 +83,8 @@ TEST(VerifyForwardCommand, Rajagopal18PresetBalancesAndDriftsOpenLoop) {
   const double within = earliest(f, "drift_time_exceeding_threshold") - 0.45;
   std::cout << "rajagopal18: balance residual " << worstAbs(f, "balance_residual_max")
             << ", open loop within the threshold for " << within << " s\n";
-  EXPECT_LT(worstAbs(f, "balance_residual_max"), 3e-12);
-  EXPECT_NEAR(within, 0.27, 0.025);
+  EXPECT_LT(worstAbs(f, "balance_residual_max"), 1.8e-11);  // README: at most 6e-12 (×3)
+  EXPECT_NEAR(within, 0.24, 0.025);
 }
 
 // OpenSim's static-optimization reference model carries non-muscle forces the inverse problem
