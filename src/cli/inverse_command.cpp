@@ -10,13 +10,13 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/inverse_cli.hpp"
+#include "cli/solve_failure.hpp"
 #include "cli/verification.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "inverse/inverse_pipeline.hpp"
 #include "inverse/solution_tables.hpp"
 #include "io/table_writer.hpp"
-#include "transcription/constraint_violations.hpp"
 
 namespace musco::cli {
 namespace {
@@ -52,25 +52,6 @@ std::string describeWorstResiduals(const InverseCase& c, const Eigen::MatrixXd& 
         times.back());
   }
   return text;
-}
-
-/// The constraint groups the last iterate violates (beyond the constraint tolerance), worst
-/// first, other than the force balance (described by coordinate above): which defect or path
-/// constraint of which muscle, and when.
-std::string describeViolations(const InverseCase& c, const InverseSolution& solution) {
-  const Transcription& tr = *c.transcription;
-  const std::string balance = "path '" + c.problem->getForceBalance().getName() + "'";
-  std::string text;
-  int listed = 0;
-  for (const ConstraintViolation& v :
-       findConstraintViolations(tr, tr.packTrajectory(solution.trajectory),
-                                c.options.constraintTolerance, tr.numConstraints())) {
-    if (v.what.rfind(balance, 0) == 0) continue;
-    if (++listed > 5) break;
-    text += fmt::format("\n  {}: by up to {:.3g} at {} row(s), {:.4f}–{:.4f} s", v.what, v.worst,
-                        v.rows, v.t0, v.t1);
-  }
-  return text.empty() ? text : "\nother constraints the last iterate violates most:" + text;
 }
 
 int runInverse(InverseCommandOptions& o) {
@@ -138,16 +119,22 @@ int runInverse(InverseCommandOptions& o) {
   fmt::print("output: {}\n", o.output);
   if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
   if (!r.success) {
-    std::string message = fmt::format(
-        "the solve did not succeed ({}); the last iterate was written with success=false",
-        r.statusText);
+    std::string message =
+        describeSolveFailure(r, {"--max-iterations", "--max-time"}, in.maxIterations, in.maxTime);
     const std::string worst = describeWorstResiduals(c, residuals);
+    // Stopped by a limit, the iterate is unfinished: its residuals say where it is, not what
+    // cannot be done.
+    const bool limited =
+        r.status == SolveStatus::MaximumIterations || r.status == SolveStatus::MaximumTime;
     if (!worst.empty())
-      message +=
-          "\ncoordinates whose moments could not be matched (add or strengthen reserves "
-          "with --reserves, or check the data):" +
-          worst;
-    message += describeViolations(c, solution);
+      message += (limited ? "\ncoordinates whose moments the last iterate does not match yet:"
+                          : "\ncoordinates whose moments could not be matched (add or strengthen "
+                            "reserves with --reserves, or check the data):") +
+                 worst;
+    // The force balance is described by coordinate above.
+    message += describeViolatedConstraints(tr, tr.packTrajectory(solution.trajectory),
+                                           c.options.constraintTolerance,
+                                           "path '" + c.problem->getForceBalance().getName() + "'");
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }
