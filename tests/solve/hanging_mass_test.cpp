@@ -130,8 +130,10 @@ TEST(HangingMass, ForwardIntegrationOfTheExcitationReachesTheTargetAtRest) {
         tendon, tf, q - 0.14, u);
     // The excitation is interpolated linearly between grid points (the transcription's own
     // control interpolant differs at O(h²)); what remains is that and the collocation error.
-    EXPECT_LT(std::abs(q - 0.14), 2e-4) << tendon;
-    EXPECT_LT(std::abs(u), 2e-2) << tendon;
+    // Pinned at the measured figures (README, docs/solve.md) with a factor-2 margin: compliant
+    // 1.4e-7 m and 1.9e-4 m/s, rigid 1.7e-8 m and 1.7e-7 m/s.
+    EXPECT_LT(std::abs(q - 0.14), compliant ? 3e-7 : 4e-8) << tendon;
+    EXPECT_LT(std::abs(u), compliant ? 4e-4 : 4e-7) << tendon;
   }
 }
 
