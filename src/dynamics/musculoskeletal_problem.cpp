@@ -18,11 +18,6 @@ constexpr double kAccelerationBound = 1000.0;  // Moco's implicit-mode accelerat
 constexpr double kTendonForceBound = 5.0;      // DeGrooteFregly2016Muscle's F̃T bounds
 constexpr double kTendonDerivativeBound = 1000.0;
 
-std::string coordinatePath(const ModelSpec& spec, int c) {
-  const CoordinateSpec& coord = spec.coordinates[c];
-  return "/jointset/" + spec.joints[coord.joint].name + "/" + coord.name;
-}
-
 Bounds controlBounds(const ActuatorSpec& a) {
   const double inf = std::numeric_limits<double>::infinity();
   return {a.minControl <= -1e300 ? -inf : a.minControl, a.maxControl >= 1e300 ? inf : a.maxControl};

@@ -29,8 +29,8 @@ Table makeSolutionTable(const InverseCase& c, const InverseSolution& s) {
   Table t;
   t.name = "musco inverse solution";
   setTimes(t, data);
-  for (const CoordinateSpec& coord : spec.coordinates) {
-    const std::string path = "/jointset/" + spec.joints[coord.joint].name + "/" + coord.name;
+  for (int j = 0; j < nc; ++j) {
+    const std::string path = coordinatePath(spec, j);
     t.labels.push_back(path + "/value");
     t.labels.push_back(path + "/speed");
   }

@@ -46,11 +46,11 @@ struct WrapObjectSpec {
   Vec3d translation{0, 0, 0};      ///< origin of W in the body (m)
   std::string quadrant = "all";
   bool active = true;
-  double radius = 1.0;             ///< cylinder, sphere (default 1 for cylinder)
-  double length = 1.0;             ///< cylinder
-  Vec3d dimensions{1, 1, 1};       ///< ellipsoid semi-axes
-  double innerRadius = 0.0;        ///< torus
-  double outerRadius = 0.0;        ///< torus
+  double radius = 1.0;        ///< cylinder, sphere (default 1 for cylinder)
+  double length = 1.0;        ///< cylinder
+  Vec3d dimensions{1, 1, 1};  ///< ellipsoid semi-axes
+  double innerRadius = 0.0;   ///< torus
+  double outerRadius = 0.0;   ///< torus
 };
 
 struct PathPointSpec {
@@ -60,10 +60,10 @@ struct PathPointSpec {
   int body = 0;
   Vec3d location{0, 0, 0};  ///< Fixed and Conditional (ignored for Moving, as OpenSim does)
   // Conditional: active iff range[0] - 1e-5 <= q(coordinate) <= range[1] + 1e-5.
-  int coordinate = -1;      ///< -1: socket unconnected (point inactive)
+  int coordinate = -1;  ///< -1: socket unconnected (point inactive)
   std::array<double, 2> range{0, 0};
   // Moving: location component k = movingFunction[k](clamp(q(movingCoordinate[k]))).
-  std::array<FunctionSpec, 3> movingFunction;  ///< default Constant(0)
+  std::array<FunctionSpec, 3> movingFunction;       ///< default Constant(0)
   std::array<int, 3> movingCoordinate{-1, -1, -1};  ///< -1: evaluate at 0
 };
 
@@ -126,7 +126,8 @@ struct CoordinateSpec {
   MotionType motionType = MotionType::Rotational;
   double defaultValue = 0.0;
   double defaultSpeed = 0.0;
-  std::array<double, 2> range{-1e9, 1e9};  ///< internal units; the reader fills OpenSim's default when omitted
+  std::array<double, 2> range{
+      -1e9, 1e9};  ///< internal units; the reader fills OpenSim's default when omitted
   bool clamped = false;
   bool locked = false;
   bool prescribed = false;
@@ -186,8 +187,8 @@ struct MillardCurvesSpec {
 };
 
 struct ThelenSpec {
-  double fmaxTendonStrain = 0.04, fmaxMuscleStrain = 0.6, kShapeActive = 0.45,
-         kShapePassive = 5.0, af = 0.25, flen = 1.4;
+  double fmaxTendonStrain = 0.04, fmaxMuscleStrain = 0.6, kShapeActive = 0.45, kShapePassive = 5.0,
+         af = 0.25, flen = 1.4;
 };
 
 struct DeGrooteFreglySpec {
@@ -212,13 +213,14 @@ struct MuscleSpec {
   double maxContractionVelocity = 10.0;
   bool ignoreTendonCompliance = false;
   bool ignoreActivationDynamics = false;
-  double defaultActivation = 0.05;          ///< Millard, Thelen 0.05; DGF 0.5
-  double activationTimeConstant = 0.010;    ///< type-specific default (Millard 0.010, Thelen 0.015, DGF 0.015)
-  double deactivationTimeConstant = 0.040;  ///< Millard 0.040, Thelen 0.050, DGF 0.060
-  double minimumActivation = 0.01;          ///< Millard, Thelen (DGF has none: 0)
-  double fiberDamping = 0.1;                ///< Millard 0.1, Thelen 0, DGF 0
+  double defaultActivation = 0.05;  ///< Millard, Thelen 0.05; DGF 0.5
+  double activationTimeConstant =
+      0.010;  ///< type-specific default (Millard 0.010, Thelen 0.015, DGF 0.015)
+  double deactivationTimeConstant = 0.040;            ///< Millard 0.040, Thelen 0.050, DGF 0.060
+  double minimumActivation = 0.01;                    ///< Millard, Thelen (DGF has none: 0)
+  double fiberDamping = 0.1;                          ///< Millard 0.1, Thelen 0, DGF 0
   double maximumPennationAngle = 1.4706289056333368;  ///< acos(0.1)
-  GeometryPathSpec path;  ///< empty when functionBasedPath is set
+  GeometryPathSpec path;                              ///< empty when functionBasedPath is set
   /// Set: the muscle's path is a FunctionBasedPath (read from the model, or replacing `path`
   /// through applyFunctionBasedPathSet).
   std::optional<FunctionBasedPathSpec> functionBasedPath;
@@ -234,7 +236,7 @@ struct ActuatorSpec {
   bool appliesForce = true;
   double optimalForce = 1.0;
   double minControl = -1e300, maxControl = 1e300;  ///< ±∞ unless the file says otherwise
-  int coordinate = -1;  ///< Coordinate
+  int coordinate = -1;                             ///< Coordinate
   // Point: force along `direction` at `point` on `body`.
   int body = 0;
   Vec3d point{0, 0, 0};
@@ -252,13 +254,14 @@ struct CoordinateLimitForceSpec {
   bool appliesForce = true;
   int coordinate = -1;
   double upperStiffness = 1.0, upperLimit = 0.0, lowerStiffness = 1.0, lowerLimit = 0.0,
-         damping = 0.001, transition = 0.1;  ///< limits in the coordinate's user units (deg for rotational)
+         damping = 0.001,
+         transition = 0.1;  ///< limits in the coordinate's user units (deg for rotational)
   bool computeDissipationEnergy = false;
 };
 
 struct ModelSpec {
   std::string name;
-  std::string file;     ///< where it was read from (for messages)
+  std::string file;  ///< where it was read from (for messages)
   int documentVersion = 0;
   Vec3d gravity{0, -9.80665, 0};
   std::vector<BodySpec> bodies;  ///< [0] is ground
@@ -273,5 +276,9 @@ struct ModelSpec {
   /// warning and by `musco info`, never dropped silently.
   std::vector<std::string> skipped;
 };
+
+/// "/jointset/<joint>/<coordinate>" of ModelSpec coordinate `c` (OpenSim's component path, the
+/// prefix of the /value, /speed columns of Moco's tables).
+std::string coordinatePath(const ModelSpec& spec, int c);
 
 }  // namespace musco

@@ -16,11 +16,6 @@ namespace musco {
 SolveModel::SolveModel() = default;
 SolveModel::~SolveModel() = default;
 
-std::string coordinatePath(const ModelSpec& spec, int c) {
-  const CoordinateSpec& coord = spec.coordinates[c];
-  return "/jointset/" + spec.joints[coord.joint].name + "/" + coord.name;
-}
-
 namespace {
 
 void checkSupported(const ModelSpec& spec, const std::string& file) {

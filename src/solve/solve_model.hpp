@@ -43,7 +43,4 @@ struct SolveModel {
 
 std::unique_ptr<SolveModel> loadSolveModel(const ProblemFile& problem);
 
-/// "/jointset/<joint>/<coordinate>" of ModelSpec coordinate `c`.
-std::string coordinatePath(const ModelSpec& spec, int c);
-
 }  // namespace musco
