@@ -26,6 +26,10 @@ musco_add_test_area(dynamics musco_dynamics musco_transcription musco_nlp musco_
 musco_add_test_area(static_optimization musco_static_optimization)
 musco_add_test_area(inverse musco_inverse)
 musco_add_test_area(track musco_track)
+if(TARGET test_track)
+  target_compile_definitions(test_track PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
+  add_dependencies(test_track musco)
+endif()
 musco_add_test_area(verify musco_verify SimTKsimbody)
 
 # Fuzz regressions: every input a fuzz target once failed on, through the same target bodies

@@ -15,9 +15,18 @@ namespace {
 namespace fs = std::filesystem;
 
 // Keys whose values are file or folder paths: resolved against the setup file's folder.
-const std::set<std::string> kPathKeys = {"model",   "function-based-paths", "kinematics",
-                                         "external-loads", "output", "outputs", "actuators",
-                                         "solution", "plots", "emg", "initial-guess-file"};
+const std::set<std::string> kPathKeys = {"model",
+                                         "function-based-paths",
+                                         "kinematics",
+                                         "external-loads",
+                                         "output",
+                                         "outputs",
+                                         "actuators",
+                                         "solution",
+                                         "plots",
+                                         "emg",
+                                         "initial-guess-file",
+                                         "states-reference"};
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&

@@ -45,6 +45,7 @@ template <typename Weighted>
 void secondDifferences(const double* z, std::vector<double>& zWork,
                        const std::vector<std::pair<int, int>>& pairs, Weighted&& weighted,
                        double* hessian, double relativeStep = kSecondDerivativeStep) {
+  if (pairs.empty()) return;
   const double f0 = weighted(zWork.data());
   for (size_t e = 0; e < pairs.size(); ++e) {
     const auto [a, b] = pairs[e];

@@ -69,6 +69,7 @@ MultibodyEvaluator MultibodyEvaluator::clone() const {
                        columns_, actuators_, fd_->loads(), constraints_);
   if (muscles_) e.setMuscles(*geometry_, muscles_->muscles());
   if (masses_) e.setBodyMasses(masses_->clone());
+  e.setDifferencedCurvature(curvature_);
   return e;
 }
 

@@ -22,6 +22,17 @@ namespace musco {
 class AppliedLoads;
 class BodyMassParameters;
 
+/// Which second derivatives the functions built on an evaluator give an exact Hessian (issue 12
+/// item 4; `[solver] hessian` in docs/solve.md):
+///   Differenced  every pair that can be nonzero; those with a q or u column by second
+///                differences through Simbody (hessian = "exact");
+///   Omitted      only the pairs without a differenced (q, u) column: the exact part
+///                (hessian = "exact-analytic"). Where the constraints fix q and u (kinematics
+///                tracked tightly), the reduced Hessian in the remaining directions (muscle
+///                states, controls) is still exact, at a fraction of the cost; elsewhere it is a
+///                Gauss–Newton-like approximation that Ipopt's inertia correction keeps usable.
+enum class DifferencedCurvature { Differenced, Omitted };
+
 struct CoordinateActuation {
   int coordinate = -1;      ///< ModelSpec coordinate index
   double optimalForce = 1;  ///< N·m or N per unit control
@@ -62,6 +73,9 @@ class MultibodyEvaluator {
   void setBodyMasses(std::shared_ptr<BodyMassParameters> masses) { masses_ = std::move(masses); }
   BodyMassParameters* bodyMasses() const { return masses_.get(); }
 
+  void setDifferencedCurvature(DifferencedCurvature c) { curvature_ = c; }
+  DifferencedCurvature differencedCurvature() const { return curvature_; }
+
   /// Adds muscles to the applied forces (the geometry must outlive this). Throws Error as
   /// MuscleForces does.
   void setMuscles(const MuscleGeometry& geometry, std::vector<MuscleActuation> muscles);
@@ -101,6 +115,7 @@ class MultibodyEvaluator {
   int numConstraintRows_ = 0;
   bool hasLoads_ = false;
   std::shared_ptr<BodyMassParameters> masses_;
+  DifferencedCurvature curvature_ = DifferencedCurvature::Differenced;
 };
 
 }  // namespace musco

@@ -61,9 +61,14 @@ MultibodyExplicitDynamics::MultibodyExplicitDynamics(MultibodyEvaluator evaluato
   auto isControl = [&](int col) {
     return std::find(controls.begin(), controls.end(), col) != controls.end();
   };
+  auto isDifferenced = [&](int col) {
+    return std::find(differenced_.begin(), differenced_.end(), col) != differenced_.end();
+  };
+  const bool omitted = evaluator_.differencedCurvature() == DifferencedCurvature::Omitted;
   SparsityPattern hessian;
   for (const SparsityEntry& e : denseLowerTriangle(dense)) {
     if (isControl(e.row) && isControl(e.col)) continue;  // u̇ is affine in the force columns
+    if (omitted && (isDifferenced(e.row) || isDifferenced(e.col))) continue;
     hessian.push_back(e);
     hessianPairs_.push_back({e.row, e.col});
   }
@@ -106,10 +111,31 @@ void MultibodyExplicitDynamics::calcJacobian(const PointContext& ctx, const doub
   for (int i = 0; i < n_; ++i) jacobian[i] = 1.0;
   double* rows = jacobian + n_;  // u̇ row r, dense column d at rows[r·nd + d]
   std::copy(z, z + numInputs(), ws->z.begin());
-  internal::centralDifferences(
-      z, ws->z, differenced_, plus, minus,
-      [&](const double* zz, Eigen::VectorXd& out) { calcAccelerations(e, ctx.time, zz, out); },
-      ws->block);
+  if (masses) {
+    internal::centralDifferences(
+        z, ws->z, differenced_, plus, minus,
+        [&](const double* zz, Eigen::VectorXd& out) { calcAccelerations(e, ctx.time, zz, out); },
+        ws->block);
+  } else {
+    // u̇ solves r(z, u̇) = M_r u̇ + C_Iᵀτ_ID(q, u, ċ) − Q(z) = 0, so ∂u̇/∂z_c = −M_r⁻¹ ∂r/∂z_c
+    // at the point's u̇ held fixed: one inverse dynamics per perturbed state instead of the
+    // n_I + 1 that rebuilding M_r at every perturbed q costs (M_r is factorised at z only).
+    calcAccelerations(e, ctx.time, z, udot);
+    ForwardDynamics& fd = e.forwardDynamics();
+    internal::centralDifferences(
+        z, ws->z, differenced_, plus, minus,
+        [&](const double* zz, Eigen::VectorXd& out) {
+          e.setState(ctx.time, zz);
+          fd.calcReducedInverseDynamics(udot, out);
+          out -= e.calcAppliedForces(zz);
+        },
+        ws->block);
+    for (int d = 0; d < 2 * n_; ++d) {
+      plus = ws->block.col(d);
+      fd.solveMass(plus, minus);
+      ws->block.col(d) = -minus;
+    }
+  }
   for (int r = 0; r < n_; ++r)
     for (int d = 0; d < 2 * n_; ++d) rows[r * nd + d] = ws->block(r, d);
   // Exact force columns: M_r⁻¹ ∂Q/∂z_c, at the unperturbed state.

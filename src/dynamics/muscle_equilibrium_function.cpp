@@ -55,16 +55,18 @@ MuscleEquilibriumFunction::MuscleEquilibriumFunction(MultibodyEvaluator evaluato
     for (int c : differenced_) jacobian.push_back({static_cast<int>(r), c});
     for (int c : rows_[r].cols) jacobian.push_back({static_cast<int>(r), c});
   }
-  // Pairs q/u × q/u: second differences of wᵀc (first in the pattern).
+  // Pairs q/u × q/u: second differences of wᵀc (first in the pattern); none of the pairs with
+  // q/u when the evaluator omits the differenced curvature.
+  const bool omitted = evaluator_.differencedCurvature() == DifferencedCurvature::Omitted;
   std::map<std::pair<int, int>, int> entry;  // (row ≥ col) → hessian entry
-  for (const SparsityEntry& e : denseLowerTriangle(differenced_)) {
+  for (const SparsityEntry& e : denseLowerTriangle(omitted ? std::vector<int>{} : differenced_)) {
     entry[{e.row, e.col}] = static_cast<int>(hessian.size());
     hessian.push_back(e);
     differencedPairs_.push_back({e.row, e.col});
   }
   // Pairs q/u × a muscle variable: central differences along q/u of the exact gradient.
-  mixedEntries_.resize(differenced_.size());
-  for (size_t d = 0; d < differenced_.size(); ++d)
+  mixedEntries_.resize(omitted ? 0 : differenced_.size());
+  for (size_t d = 0; d < mixedEntries_.size(); ++d)
     for (const Row& row : rows_) {
       std::array<int, 3> slots;
       for (int i = 0; i < 3; ++i) {
@@ -154,7 +156,7 @@ void MuscleEquilibriumFunction::calcHessian(const PointContext&, const double* z
       },
       hessian, kSecondDifferenceStep);
   // Mixed pairs: (g(z + h e_d) − g(z − h e_d)) / 2h of each row's exact gradient g in (a, F̃T, ζ).
-  for (size_t d = 0; d < differenced_.size(); ++d) {
+  for (size_t d = 0; d < mixedEntries_.size(); ++d) {
     const int col = differenced_[d];
     const double h = internal::differenceStep(z[col], internal::kFirstDerivativeStep);
     for (const double sign : {1.0, -1.0}) {

@@ -149,8 +149,11 @@ MultibodyEvaluator MusculoskeletalProblem::makeEvaluator(const OcpProblem& ocp,
   if (!extras.masses.empty())
     e.setBodyMasses(std::make_shared<BodyMassParameters>(*model_.model, model_.coordinates, locked_,
                                                          model_.loads, extras.masses));
+  e.setDifferencedCurvature(extras.curvature);
   return e;
 }
+
+void MusculoskeletalProblem::addDynamics(OcpProblem& ocp) const { addDynamics(ocp, Extras()); }
 
 void MusculoskeletalProblem::addDynamics(OcpProblem& ocp, const Extras& extras) const {
   const int nz = ocp.numPointVariables(), n = numCoordinates();
@@ -193,7 +196,8 @@ void MusculoskeletalProblem::addDynamics(OcpProblem& ocp, const Extras& extras) 
     if (c.tendonForceDerivative >= 0) zetas.push_back(c.tendonForceDerivative);
   if (!zetas.empty())
     ocp.addPathConstraint(
-        std::make_shared<MuscleEquilibriumFunction>(makeEvaluator(ocp, Extras{}, false), nz, zetas),
+        std::make_shared<MuscleEquilibriumFunction>(
+            makeEvaluator(ocp, Extras{{}, {}, {}, extras.curvature}, false), nz, zetas),
         /*atMidpoints=*/true);
 }
 

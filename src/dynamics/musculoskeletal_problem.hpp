@@ -67,12 +67,15 @@ class MusculoskeletalProblem {
     std::vector<BodyMassParameter> masses;  ///< body masses that are parameters
     std::vector<PointOnLine> constraints;   ///< holonomic constraints (implicit mode only)
     std::vector<int> multipliers;           ///< their λ columns, one per constraint row
+    /// The multibody functions' Hessian terms (hessian = "exact" or "exact-analytic").
+    DifferencedCurvature curvature = DifferencedCurvature::Differenced;
   };
   /// After addVariables and every other variable of the problem (multipliers, parameters, a
   /// free final time: the functions are built for the final size of z): the dynamics and the
   /// path constraints (implicit residual, tendon equilibrium). Throws Error for constraints in
   /// explicit mode.
-  void addDynamics(OcpProblem& ocp, const Extras& extras = {}) const;
+  void addDynamics(OcpProblem& ocp, const Extras& extras) const;
+  void addDynamics(OcpProblem& ocp) const;
   /// An evaluator of the model at `ocp`'s point variables (muscles, masses and, if
   /// `withConstraints`, the constraints of `extras` set), e.g. for constraint functions.
   MultibodyEvaluator makeEvaluator(const OcpProblem& ocp, const Extras& extras,

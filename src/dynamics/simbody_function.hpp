@@ -7,7 +7,8 @@
 //     parameters): y is affine in each z_L, ∂y/∂z_L supplied exactly by the derived class at z;
 //     jointly affine except for the L–L pairs the derived class keeps (a mass times υ);
 // and a Hessian over the pairs of D ∪ L that can be nonzero (L–L pairs vanish, and the derived
-// class may exclude more), by second-order central differences of wᵀy. Jacobian values in
+// class may exclude more), by second-order central differences of wᵀy; with the evaluator's
+// DifferencedCurvature::Omitted, only the pairs without a D column. Jacobian values in
 // pattern order: row r, then D (in order), then L (in order). Each call evaluates on a
 // Workspace of its own from a pool (one per thread calling at once, each with a clone of the
 // evaluator), so grid points evaluate in parallel with the same bits as in series.
@@ -84,10 +85,12 @@ void SimbodyFunction::declareSparsity(Vanishes&& vanishes, KeepsLinearPair&& kee
       if (l == c) return true;
     return false;
   };
+  const bool omitted = prototype_.differencedCurvature() == DifferencedCurvature::Omitted;
   SparsityPattern hessian;
   for (const SparsityEntry& e : denseLowerTriangle(dense)) {
     const bool linearPair = isLinear(e.row) && isLinear(e.col);
     if ((linearPair && !keepsLinearPair(e.row, e.col)) || vanishes(e.row, e.col)) continue;
+    if (omitted && !(isLinear(e.row) && isLinear(e.col))) continue;
     hessian.push_back(e);
     hessianPairs_.push_back({e.row, e.col});
   }

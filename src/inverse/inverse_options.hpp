@@ -21,6 +21,9 @@ struct InverseOptions {
   double filterHz = -1.0;  ///< ≤ 0: off
   bool allowExtraColumns = false;
   std::vector<std::string> weld;
+  /// Every muscle removed from the model before reserves are added (Moco's ModOpRemoveMuscles;
+  /// `musco track --remove-muscles`).
+  bool removeMuscles = false;
   TendonChoice tendon = TendonChoice::Model;
   bool ignorePassive = false;
   std::optional<double> activeWidthScale;

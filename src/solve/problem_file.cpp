@@ -326,8 +326,9 @@ struct Reader {
       p.maxTime = *maxTime;
     }
     p.hessian = t.getString("hessian").value_or(p.hessian);
-    if (p.hessian != "limited-memory" && p.hessian != "exact")
-      t.fail("hessian", "expected 'limited-memory' or 'exact', got '" + p.hessian + "'");
+    if (p.hessian != "limited-memory" && p.hessian != "exact" && p.hessian != "exact-analytic")
+      t.fail("hessian",
+             "expected 'limited-memory', 'exact' or 'exact-analytic', got '" + p.hessian + "'");
     p.transcription.threads = t.getInteger("threads").value_or(p.transcription.threads);
     if (p.transcription.threads < 0) t.fail("threads", "expected an integer >= 0 (0: default)");
     t.checkNoUnknownKeys(

@@ -128,6 +128,8 @@ struct ProblemFile {
   double tolerance = 1e-4, constraintTolerance = 1e-4;
   int maxIterations = 3000;
   double maxTime = 0;  ///< [solver] max-time: wall-clock limit on the solve, s (0: none)
+  /// "limited-memory", "exact" (Simbody's terms by second differences) or "exact-analytic"
+  /// (Ipopt's exact mode without them: DifferencedCurvature::Omitted).
   std::string hessian = "limited-memory";
   // [output]
   std::string output;

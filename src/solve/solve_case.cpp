@@ -52,8 +52,10 @@ MusculoskeletalVariables makeVariables(const ProblemFile& p, const SolveModel& m
 void addDynamics(const ProblemFile& p, const MusculoskeletalProblem& dynamics,
                  std::vector<BodyMassParameter> masses, const SolveConstraints& constraints,
                  OcpProblem& ocp) {
-  MusculoskeletalProblem::Extras extras{std::move(masses), constraints.lines,
-                                        constraints.multipliers};
+  MusculoskeletalProblem::Extras extras{
+      std::move(masses), constraints.lines, constraints.multipliers,
+      p.hessian == "exact-analytic" ? DifferencedCurvature::Omitted
+                                    : DifferencedCurvature::Differenced};
   dynamics.addDynamics(ocp, extras);
   if (constraints.lines.empty()) return;
   std::vector<int> q, accelerations;
@@ -120,7 +122,7 @@ SolveSolution solveCase(const SolveCase& c, bool progress) {
   ipopt.constraintTolerance = c.problem.constraintTolerance;
   ipopt.maxIterations = c.problem.maxIterations;
   ipopt.maxWallTime = c.problem.maxTime;
-  ipopt.hessianApproximation = c.problem.hessian;
+  ipopt.hessianApproximation = c.problem.hessian == "exact-analytic" ? "exact" : c.problem.hessian;
   ipopt.progress = progress;
   const Transcription& tr = *c.transcription;
   SolveSolution s;

@@ -8,7 +8,11 @@
 namespace musco {
 
 Table makeSolveSolutionTable(const SolveCase& c, const SolveSolution& s) {
-  const OcpProblem& ocp = *c.ocp;
+  return makeSolutionTable(*c.ocp, c.costNames, s, "musco solve solution");
+}
+
+Table makeSolutionTable(const OcpProblem& ocp, const std::vector<std::string>& costNames,
+                        const SolveSolution& s, const std::string& name) {
   const int nx = ocp.numStates(), nu = ocp.numControls(), nv = ocp.numAlgebraic();
   // Parameters other than the final time, each a constant column (Moco writes the value in the
   // first row and NaN below it; musco's tables hold no NaN).
@@ -16,7 +20,7 @@ Table makeSolveSolutionTable(const SolveCase& c, const SolveSolution& s) {
   for (int j = 0; j < ocp.numParameters(); ++j)
     if (j != ocp.getFinalTimeParameter()) parameters.push_back(j);
   Table t;
-  t.name = "musco solve solution";
+  t.name = name;
   t.inDegrees = false;
   t.time = s.times;
   // Implicit mode's accelerations are derivatives, as in Moco's trajectories.
@@ -37,7 +41,7 @@ Table makeSolveSolutionTable(const SolveCase& c, const SolveSolution& s) {
     if (algebraicRole(v.name) == AlgebraicRole::Multiplier) ++multipliers;
     if (algebraicRole(v.name) == AlgebraicRole::Acceleration) ++derivatives;
   }
-  t.metadata = makeMocoHeader(s.result, {nx, nu, multipliers, derivatives, np}, c.costNames);
+  t.metadata = makeMocoHeader(s.result, {nx, nu, multipliers, derivatives, np}, costNames);
   // The final time is no parameter column in Moco: it is the last time, and said here.
   t.metadata.emplace_back("final_time", fmt::format("{}", s.times.back()));
   return t;

@@ -14,5 +14,9 @@
 namespace musco {
 
 Table makeSolveSolutionTable(const SolveCase& solveCase, const SolveSolution& solution);
+/// The same table of any problem whose variables carry Moco's names (`musco track`'s too);
+/// `costNames`: the goal of each cost term; `name`: the table's name.
+Table makeSolutionTable(const OcpProblem& ocp, const std::vector<std::string>& costNames,
+                        const SolveSolution& solution, const std::string& name);
 
 }  // namespace musco

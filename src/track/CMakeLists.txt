@@ -3,5 +3,5 @@
 # OCP whose coordinates track the kinematics instead of being prescribed.
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(musco_track ${sources})
-target_link_libraries(musco_track PUBLIC musco_inverse musco_dynamics musco_nlp
+target_link_libraries(musco_track PUBLIC musco_solve musco_inverse musco_dynamics musco_nlp
   musco_transcription musco_ocp musco_model musco_io musco_common)

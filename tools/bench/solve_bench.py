@@ -2,7 +2,8 @@
 """Benchmark of `musco solve` (the full-dynamics path, issue 12) on the bundled problem files.
 
 For each problem and each variant (dynamics mode explicit/implicit, transcription, Hessian
-exact — finite differences through Simbody — or limited-memory, Moco's default), runs N times
+exact — finite differences through Simbody —, exact-analytic — the exact part only, Simbody's
+second differences left out — or limited-memory, Moco's default), runs N times
 (default 5) and prints medians of the wall time end to end, Ipopt's iterations, the solve time
 and the time per iteration, and the objective (so a variant that stops elsewhere shows). Not a
 test: timings depend on the machine and its load, which the script reports alongside.
@@ -30,7 +31,7 @@ PROBLEMS = {"pendulum-swing-up": "examples/pendulum_swing_up_solve.toml",
             "hanging-mass-min-time": "examples/hanging_mass_solve.toml"}
 VARIANTS = [(mode, scheme, hessian) for mode in ("explicit", "implicit")
             for scheme in ("hermite-simpson", "trapezoidal")
-            for hessian in ("exact", "limited-memory")]
+            for hessian in ("exact", "exact-analytic", "limited-memory")]
 
 
 def variant_file(path, mode, scheme, hessian, tmp, threads=None):

@@ -1,0 +1,183 @@
+// `musco track` (issue 13) through the executable:
+//  - torque-driven, Moco's testMocoTrack setup (walk_gait1018_subject01.osim without muscles,
+//    reserves of 100, the gait10dof18musc GRFs, the state reference filtered at 6 Hz, tracking
+//    weight 10, speeds tracked, 0.5–1.0 s, tolerances 1e-4): converges in explicit and implicit
+//    mode to the same optimum, tracking errors and reserve forces printed;
+//  - muscle-driven gait10dof18musc over a half gait cycle (reserves 10 on every coordinate):
+//    converges within 2° of the reference; with tight tracking and the inverse's
+//    implicit-derivative term (w_ζ/w_c = 0.01 as in `musco inverse`) its activations come back
+//    to `musco inverse`'s on the same data;
+//  - the rajagopal18 preset (compliant tendons in implicit mode) tracks within 2°;
+//  - bad options: exit 2, nothing written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "../cli/run_musco.hpp"
+#include "io/table_reader.hpp"
+
+namespace musco {
+namespace {
+
+using test::MuscoRun;
+using test::runMusco;
+using test::TempDir;
+
+std::string source(const std::string& relative) { return test::sourcePath(relative); }
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+std::string torqueDriven() {
+  const std::string d = source("data/gait10dof18musc/"), m = d + "reference/muscle_lengths/";
+  return "track --model " + m + "walk_gait1018_subject01.osim --remove-muscles --reserves 100 " +
+         "--external-loads " + d + "subject01_walk_grf.xml --states-reference " + m +
+         "walk_gait1018_state_reference.mot --filter 6 --tracking-weight 10 --track-speeds " +
+         "--t0 0.5 --t1 1.0 --tolerance 1e-4 --constraint-tolerance 1e-4 --quiet";
+}
+
+std::string gaitMuscles() {
+  const std::string d = source("data/gait10dof18musc/");
+  return "--model " + source("models/gait10dof18musc/subject01.osim") + " --reserves 10 " +
+         "--external-loads " + d + "subject01_walk_grf.xml --filter 6 --t0 0.62 --t1 1.24 " +
+         "--tolerance 1e-4 --constraint-tolerance 1e-4 --quiet";
+}
+
+/// "worst tracking error: X deg, Y cm" of a summary.
+std::pair<double, double> worstTrackingError(const std::string& out) {
+  std::smatch m;
+  const std::regex re("worst tracking error: ([0-9.]+) deg, ([0-9.]+) cm");
+  if (!std::regex_search(out, m, re)) {
+    ADD_FAILURE() << "no tracking error in:\n" << out;
+    return {1e9, 1e9};
+  }
+  return {std::stod(m[1]), std::stod(m[2])};
+}
+
+double headerNumber(const Table& t, const std::string& key) {
+  for (const auto& [k, v] : t.metadata)
+    if (k == key) return std::stod(v);
+  ADD_FAILURE() << "no header key " << key;
+  return NAN;
+}
+
+/// RMS over every /activation column both tables hold (same grid).
+double activationRms(const Table& a, const Table& b) {
+  double sum = 0;
+  int count = 0;
+  EXPECT_EQ(a.numRows(), b.numRows());
+  for (size_t j = 0; j < a.labels.size(); ++j) {
+    const std::string& label = a.labels[j];
+    if (label.size() < 11 || label.compare(label.size() - 11, 11, "/activation") != 0) continue;
+    const auto k = b.findColumn(label);
+    if (!k) continue;
+    for (Eigen::Index r = 0; r < a.data.rows() && r < b.data.rows(); ++r) {
+      const double d = a.data(r, Eigen::Index(j)) - b.data(r, *k);
+      sum += d * d;
+      ++count;
+    }
+  }
+  EXPECT_GT(count, 0);
+  return count ? std::sqrt(sum / count) : NAN;
+}
+
+TEST(TrackCommand, TorqueDrivenMocoTrackSetupConvergesInBothDynamicsModes) {
+  TempDir dir;
+  double objective[2];
+  int i = 0;
+  for (const char* mode : {"explicit", "implicit"}) {
+    const std::string out = dir.file(std::string(mode) + ".sto");
+    const MuscoRun run = runMusco(torqueDriven() + " --dynamics " + mode + " --output " + out);
+    ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+    std::cout << run.out;
+    EXPECT_NE(run.out.find("Solve_Succeeded"), std::string::npos);
+    EXPECT_NE(run.out.find("reserve_jointset_ankle_l_ankle_angle_l RMS"), std::string::npos);
+    const auto [degrees, cm] = worstTrackingError(run.out);
+    EXPECT_LT(degrees, 0.04);  // measured 0.0266°
+    EXPECT_LT(cm, 0.09);       // measured 0.0621 cm
+    const Table t = readTable(out);
+    EXPECT_EQ(headerNumber(t, "num_states"), 20);
+    EXPECT_EQ(headerNumber(t, "num_controls"), 10);
+    EXPECT_EQ(t.numRows(), 51u);  // 25 Hermite–Simpson intervals of 0.02 s
+    EXPECT_TRUE(t.findColumn("/jointset/knee_r/knee_angle_r/speed").has_value());
+    objective[i++] = headerNumber(t, "objective");
+  }
+  std::printf("torque-driven objective: explicit %.10g, implicit %.10g\n", objective[0],
+              objective[1]);
+  EXPECT_LT(std::abs(objective[1] / objective[0] - 1), 2e-5);  // measured 8.4e-6
+}
+
+TEST(TrackCommand, MuscleDrivenGaitTracksWithin2DegreesAndTightlyGivesTheInverseBack) {
+  TempDir dir;
+  const std::string d = source("data/gait10dof18musc/");
+  const std::string reference = " --states-reference " + d + "subject01_walk_IK.mot";
+  // MocoTrack's weights: converges within 2° of the reference.
+  MuscoRun run = runMusco("track " + gaitMuscles() + reference +
+                          " --tracking-weight 10 --track-speeds --dynamics implicit --output " +
+                          dir.file("track.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  std::cout << run.out;
+  const auto [degrees, cm] = worstTrackingError(run.out);
+  EXPECT_LT(degrees, 0.2);  // measured 0.148° (acceptance: 2°)
+  EXPECT_LT(cm, 0.65);      // measured 0.572 cm (pelvis translation)
+  // The inverse on the same data and grid.
+  run = runMusco("inverse " + gaitMuscles() + " --kinematics " + d + "subject01_walk_IK.mot" +
+                 " --output " + dir.file("inverse.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table inverse = readTable(dir.file("inverse.sto"));
+  const double loose = activationRms(readTable(dir.file("track.sto")), inverse);
+  // Tight tracking with the inverse's cost ratio w_ζ/w_c = 0.01: nearly the inverse.
+  run = runMusco("track " + gaitMuscles() + reference +
+                 " --tracking-weight 10000 --track-speeds --dynamics implicit "
+                 "--implicit-derivative-weight 1e-5 --initial-guess inverse --output " +
+                 dir.file("tight.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  std::cout << run.out;
+  const double tight = activationRms(readTable(dir.file("tight.sto")), inverse);
+  std::printf(
+      "activation RMS against musco inverse: tracking weight 10 %.4f, 1e4 with the "
+      "inverse's implicit-derivative term %.4f\n",
+      loose, tight);
+  EXPECT_LT(tight, 0.013);  // measured 0.0103 (0.094 without the ζ term, 0.085 at weight 10)
+}
+
+TEST(TrackCommand, Rajagopal18PresetTracksWithin2Degrees) {
+  TempDir dir;
+  const MuscoRun run = runMusco(
+      "track --model " + source("models/rajagopal18/subject_walk_armless_18musc.osim") +
+      " --states-reference " + source("data/rajagopal18/subject_walk_armless_coordinates.mot") +
+      " --external-loads " + source("data/rajagopal18/subject_walk_armless_external_loads.xml") +
+      " --weld subtalar_r,subtalar_l,mtp_r,mtp_l --ignore-passive --filter 6 "
+      "--allow-extra-columns --t0 0.45 --t1 1.0 --mesh-interval 0.025 --tolerance 1e-4 "
+      "--constraint-tolerance 1e-4 --tracking-weight 10 --track-speeds --dynamics implicit "
+      "--quiet --output " +
+      dir.file("r18.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  std::cout << run.out;
+  const auto [degrees, cm] = worstTrackingError(run.out);
+  EXPECT_LT(degrees, 0.01);  // measured 0.0056° (acceptance: 2°)
+  EXPECT_LT(cm, 0.08);       // measured 0.066 cm
+}
+
+TEST(TrackCommand, BadOptionsExit2AndWriteNothing) {
+  TempDir dir;
+  const std::string out = dir.file("never.sto");
+  const std::pair<std::string, std::string> cases[] = {
+      {" --dynamics semi", "--dynamics: expected explicit or implicit"},
+      {" --hessian bfgs", "--hessian: expected"},
+      {" --weight knee_angle_r", "expected STATE=WEIGHT"},
+      {" --weight /jointset/knee_r/nope/value=2", "is no tracked state"},
+      {" --control-weight=-1", "--control-weight must be"},
+  };
+  for (const auto& [option, message] : cases) {
+    const MuscoRun run = runMusco(torqueDriven() + option + " --output " + out);
+    EXPECT_EQ(run.exitCode, 2) << option << "\n" << run.out << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << option << ": " << run.err;
+    EXPECT_FALSE(exists(out)) << option;
+  }
+}
+
+}  // namespace
+}  // namespace musco

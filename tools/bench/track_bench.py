@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""Benchmark of `musco track` (issue 13) on the bundled cases.
+
+Cases: the torque-driven testMocoTrack setup (examples/gait10dof_torque_track.toml) and the
+18-muscle half gait cycle (examples/gait10dof18musc_track.toml), each in explicit and implicit
+dynamics with the exact-analytic and limited-memory Hessians. For each, runs N times (default
+5), interleaved so the machine's load drifts through all variants alike, and prints medians of
+the wall time end to end, Ipopt's iterations, the solve time and the time per iteration, and the
+objective (so a variant that stops elsewhere shows). Not a test: timings depend on the machine
+and its load, which the script reports alongside.
+
+Usage: tools/bench/track_bench.py [--runs N] [--exe build/musco] [--only TEXT]
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CASES = {"torque-driven": "examples/gait10dof_torque_track.toml",
+         "gait10dof18musc": "examples/gait10dof18musc_track.toml"}
+VARIANTS = [(dyn, hess) for dyn in ("explicit", "implicit")
+            for hess in ("exact-analytic", "limited-memory")]
+
+
+def run_once(exe, setup, dynamics, hessian, tmp):
+    start = time.perf_counter()
+    p = subprocess.run([exe, "track", setup, "--dynamics", dynamics, "--hessian", hessian,
+                        "--output", os.path.join(tmp, "sol.sto"), "--quiet"],
+                       capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    if p.returncode not in (0, 1):
+        sys.exit(f"musco failed on {setup}:\n{p.stdout}\n{p.stderr}")
+    it = re.search(r"ipopt: (\S+) \(\w+\), (\d+) iterations, objective (\S+)", p.stdout)
+    solve = re.search(r"solve ([\d.]+) s \(([\d.]+) ms/iteration\)", p.stdout)
+    return dict(wall=wall, status=it.group(1), iterations=int(it.group(2)),
+                objective=float(it.group(3)), solve=float(solve.group(1)),
+                per_iteration_ms=float(solve.group(2)))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    ap.add_argument("--only", default="")
+    args = ap.parse_args()
+    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
+                if l.startswith("model name")), "unknown CPU")
+    print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print(f"medians of {args.runs} runs; times in seconds")
+    print(f"{'case':<18}{'dynamics':<10}{'hessian':<16}{'wall':>7}{'solve':>7}{'iter':>6}"
+          f"{'ms/it':>9}  objective")
+    rows = [(name, path, dyn, hess) for name, path in CASES.items() for dyn, hess in VARIANTS
+            if any(args.only in x for x in (name, dyn, hess))]
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = {r: [] for r in rows}
+        for _ in range(args.runs):
+            for r in rows:
+                runs[r].append(run_once(args.exe, os.path.join(ROOT, r[1]), r[2], r[3], tmp))
+        for (name, _, dyn, hess), rs in runs.items():
+            med = {k: statistics.median(x[k] for x in rs)
+                   for k in ("wall", "solve", "iterations", "per_iteration_ms")}
+            print(f"{name:<18}{dyn:<10}{hess:<16}{med['wall']:7.3f}{med['solve']:7.3f}"
+                  f"{med['iterations']:6.0f}{med['per_iteration_ms']:9.2f}  "
+                  f"{rs[0]['objective']:.10g} ({rs[0]['status']})")
+    print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+
+
+if __name__ == "__main__":
+    main()
