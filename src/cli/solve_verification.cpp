@@ -19,12 +19,24 @@ namespace musco::cli {
 int runSolveVerification(const std::string& problemFile, const std::string& solutionFile,
                          const std::string& jsonPath, const ForwardCliOptions& forward,
                          const std::string& plotsDir, double driftTolerance) {
-  if (!(driftTolerance > 0) || !std::isfinite(driftTolerance))
-    throw InputError(
-        fmt::format("--drift-tolerance must be a positive number, got {}", driftTolerance));
+  checkDriftTolerance(driftTolerance);
   checkOutputPath(jsonPath);
   const Table solution = readTable(solutionFile);
   const auto c = makeSolveForwardCase(problemFile, solutionFile, solution);
+  return runSolutionVerification(c->problem, problemFile, solutionFile, jsonPath, forward, plotsDir,
+                                 driftTolerance);
+}
+
+void checkDriftTolerance(double driftTolerance) {
+  if (!(driftTolerance > 0) || !std::isfinite(driftTolerance))
+    throw InputError(
+        fmt::format("--drift-tolerance must be a positive number, got {}", driftTolerance));
+}
+
+int runSolutionVerification(const ForwardProblem& problem, const std::string& problemLabel,
+                            const std::string& solutionFile, const std::string& jsonPath,
+                            const ForwardCliOptions& forward, const std::string& plotsDir,
+                            double driftTolerance) {
   if (!plotsDir.empty()) createPlotDirectory(plotsDir);
   ForwardOptions options = makeForwardOptions(forward);
   // The muscle replay's tolerances, not --forward's 1e-6: these models are small, and an
@@ -33,13 +45,13 @@ int runSolveVerification(const std::string& problemFile, const std::string& solu
   progress(
       "verifying: forward simulation of {} coordinates, {} actuators and {} muscles from the "
       "solution's initial state{}",
-      c->problem.numCoordinates(), c->problem.actuators.size(), c->problem.muscles.size(),
+      problem.numCoordinates(), problem.actuators.size(), problem.muscles.size(),
       options.track
           ? fmt::format(" with tracking gains KP {} KD {}", options.trackKp, options.trackKd)
           : std::string(" (open loop)"));
-  const ForwardReport report = simulateForward(c->problem, options);
+  const ForwardReport report = simulateForward(problem, options);
   const DriftVerdict verdict = judgeDrift(report, driftTolerance);
-  writeFileAtomically(jsonPath, toJson(verdict, report, problemFile, solutionFile) + "\n");
+  writeFileAtomically(jsonPath, toJson(verdict, report, problemLabel, solutionFile) + "\n");
   std::string plot;
   if (!plotsDir.empty()) plot = writeDriftPlot(plotsDir, report);
   fmt::print("{}", formatSummary(report));

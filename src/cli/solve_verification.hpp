@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/verification.hpp"
+#include "verify/forward_problem.hpp"
 
 namespace musco::cli {
 
@@ -23,5 +24,15 @@ constexpr double kDefaultDriftTolerance = 0.02;
 int runSolveVerification(const std::string& problemFile, const std::string& solutionFile,
                          const std::string& jsonPath, const ForwardCliOptions& forward,
                          const std::string& plotsDir, double driftTolerance);
+
+/// InputError unless the drift tolerance is positive and finite.
+void checkDriftTolerance(double driftTolerance);
+
+/// The same check of any full-dynamics solution's forward problem (`musco track --verify`);
+/// `problemLabel` names the problem in the report.
+int runSolutionVerification(const ForwardProblem& problem, const std::string& problemLabel,
+                            const std::string& solutionFile, const std::string& jsonPath,
+                            const ForwardCliOptions& forward, const std::string& plotsDir,
+                            double driftTolerance);
 
 }  // namespace musco::cli

@@ -11,6 +11,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/inverse_cli.hpp"
 #include "cli/solve_failure.hpp"
+#include "cli/solve_verification.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "inverse/inverse_pipeline.hpp"
@@ -18,6 +19,7 @@
 #include "io/table_writer.hpp"
 #include "track/track_case.hpp"
 #include "transcription/constraint_violations.hpp"
+#include "verify/solution_forward_problem.hpp"
 
 namespace musco::cli {
 namespace {
@@ -27,7 +29,9 @@ constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 struct TrackCommandOptions {
   InverseProblemOptions problem;
   TrackOptions track;
-  std::string dynamics = "explicit", output;
+  std::string dynamics = "explicit", output, verify, plots;
+  ForwardCliOptions forward;
+  double driftTolerance = kDefaultDriftTolerance;
   std::vector<std::string> weights;  ///< PATH=W
   bool quiet = false;
 };
@@ -99,11 +103,36 @@ void printSummary(const TrackCase& c, const SolveSolution& s, const std::string&
   fmt::print("output: {}\n", output);
 }
 
+/// The solution's forward simulation (`--verify`): the track case's model, loads and muscles
+/// driven by the solution's controls (verify/solution_forward_problem.hpp).
+int verifyTrack(const TrackCase& c, const Table& solution, const TrackCommandOptions& o) {
+  const MusculoskeletalModel& m = c.problem.dynamics->model();
+  SolutionModel view;
+  view.spec = m.spec;
+  view.model = m.model;
+  view.loads = m.loads;
+  view.coordinates = m.coordinates;
+  view.actuators = m.actuators;
+  const auto& controls = c.problem.ocp->getVariables(VariableKind::Control);
+  for (size_t a = 0; a < m.actuators.size(); ++a) view.controlNames.push_back(controls[a].name);
+  view.geometry = m.geometry;
+  view.muscles = &m.muscles;
+  view.muscleIndices = m.muscleIndices;
+  ForwardProblem problem;
+  fillSolutionForwardProblem(view, solution, o.output, c.inverse->options.scheme, problem);
+  return runSolutionVerification(problem, "musco track (" + c.inverse->options.model + ")",
+                                 o.output, o.verify, o.forward, o.plots, o.driftTolerance);
+}
+
 int runTrack(TrackCommandOptions& o) {
   setQuiet(o.quiet);
   o.problem.inverse.progress = false;  // the inverse guess's own Ipopt log would interleave
   if (o.output.empty()) throw InputError("--output is required");
   checkOutputPath(o.output);
+  if (!o.verify.empty()) {
+    checkOutputPath(o.verify);
+    checkDriftTolerance(o.driftTolerance);
+  }
   resolveInverseProblemOptions(o.problem);
   if (o.dynamics != "explicit" && o.dynamics != "implicit")
     throw InputError("--dynamics: expected explicit or implicit, got '" + o.dynamics + "'");
@@ -119,7 +148,8 @@ int runTrack(TrackCommandOptions& o) {
            toString(c.inverse->options.scheme), tr.getMesh().numIntervals,
            tr.getMesh().numGridPoints(), tr.numVariables(), tr.numConstraints());
   const SolveSolution s = solveTrack(c, !o.quiet);
-  writeTable(o.output, makeTrackSolutionTable(c, s));
+  const Table table = makeTrackSolutionTable(c, s);
+  writeTable(o.output, table);
   printSummary(c, s, o.output);
   if (!s.result.success) {
     const std::string message =
@@ -129,6 +159,7 @@ int runTrack(TrackCommandOptions& o) {
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }
+  if (!o.verify.empty()) return verifyTrack(c, table, o);
   return kSuccess;
 }
 
@@ -164,9 +195,10 @@ void addTrackCommand(CLI::App& app) {
                   "Weight of the control effort ∫Σx² dt over every control")
       ->default_val(1e-3);
   cmd->add_option("--implicit-derivative-weight", o->track.implicitDerivativeWeight,
-                  "Weight of ∫Σζ² dt over the compliant tendons' dF̃T/dt (MocoInverse's term; "
-                  "MocoTrack has none)")
-      ->default_val(0.0);
+                  "Weight of ∫Σζ² dt over the compliant tendons' dF̃T/dt (MocoInverse's term, at "
+                  "its ratio 0.01 to the effort weight; MocoTrack has none: 0 leaves the tendon "
+                  "force rates free and the tendon states fail the forward replay)")
+      ->default_val(1e-5);
   cmd->add_option("--dynamics", o->dynamics, "explicit or implicit multibody dynamics")
       ->default_val("explicit");
   cmd->add_option("--hessian", o->track.hessian,
@@ -178,6 +210,17 @@ void addTrackCommand(CLI::App& app) {
                   "reference and `musco inverse`'s solution) or a solution file (.sto)")
       ->default_val("reference");
   cmd->add_option("--output", o->output, "Solution table (.sto)")->required();
+  CLI::Option* verify = cmd->add_option(
+      "--verify", o->verify,
+      "After solving, simulate the solution forward from its initial state with its controls "
+      "and write the drift report (.json)");
+  cmd->add_option("--drift-tolerance", o->driftTolerance,
+                  "Largest drift of any state from the solution that passes (rad or m, rad/s or "
+                  "m/s)")
+      ->default_val(kDefaultDriftTolerance)
+      ->needs(verify);
+  addForwardOptions(cmd, o->forward, verify);
+  addPlotsOption(cmd, o->plots, verify);
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runTrack(*o)); });
 }

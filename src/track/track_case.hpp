@@ -36,9 +36,11 @@ struct TrackOptions {
   /// Per-state weights by path (/jointset/<joint>/<coord>/value or /speed, or a coordinate's
   /// name for its value): w_i, w'_i; states not named keep 1.
   std::vector<std::pair<std::string, double>> weights;
-  double controlWeight = 1e-3;          ///< w_c
-  double activationWeight = 0;          ///< w_a (0: none)
-  double implicitDerivativeWeight = 0;  ///< w_ζ (0: none, as MocoTrack)
+  double controlWeight = 1e-3;  ///< w_c
+  double activationWeight = 0;  ///< w_a (0: none)
+  /// w_ζ: MocoInverse's ratio 0.01 to w_c (MocoTrack has none: 0; then the tendon force
+  /// rates are free and the tendon states do not replay forward).
+  double implicitDerivativeWeight = 1e-5;
   /// "bounds", "reference" (MocoTrack's apply_tracked_states_to_guess), "inverse" (the
   /// reference and the `musco inverse` solution of the same data), or a solution file.
   std::string initialGuess = "reference";

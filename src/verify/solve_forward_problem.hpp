@@ -1,18 +1,7 @@
 #pragma once
 // The ForwardProblem (forward_problem.hpp) of a `musco solve` solution: the model the problem
-// file names, edited as it says (solve/solve_model.hpp), its independent coordinates integrated
-// from the solution's first row, driven by the solution's /forceset/<actuator> controls
-// interpolated as the problem's transcription implies; the reference is the solution's own
-// /jointset/<joint>/<coord>/value and /speed states (exact at the grid times; between them q
-// is the Hermite interpolant of value and speed, u the control interpolant), so the drift of
-// every state, values and speeds, is measured against the solution's trajectory. Locked
-// coordinates hold their default values, as in the solve.
-//
-// Muscles (DeGrooteFregly2016, as the solve converts them): /forceset/<m> drives each by its
-// excitation; /forceset/<m>/activation (with activation dynamics) and
-// /forceset/<m>/normalized_tendon_force (compliant tendons, solved in implicit mode, integrated
-// here with the explicit tendon dynamics as the inverse verification does) are the initial
-// muscle states from the first row and are compared with the solution at every grid time.
+// file names, edited as it says (solve/solve_model.hpp), and the solution's states and controls
+// as verify/solution_forward_problem.hpp reads them.
 #include <memory>
 #include <string>
 

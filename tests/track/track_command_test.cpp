@@ -4,10 +4,11 @@
 //    weight 10, speeds tracked, 0.5–1.0 s, tolerances 1e-4): converges in explicit and implicit
 //    mode to the same optimum, tracking errors and reserve forces printed;
 //  - muscle-driven gait10dof18musc over a half gait cycle (reserves 10 on every coordinate):
-//    converges within 2° of the reference; with tight tracking and the inverse's
-//    implicit-derivative term (w_ζ/w_c = 0.01 as in `musco inverse`) its activations come back
-//    to `musco inverse`'s on the same data;
+//    converges within 2° of the reference; with tight tracking its activations come back to
+//    `musco inverse`'s on the same data (the default implicit-derivative term has the
+//    inverse's ratio w_ζ/w_c = 0.01);
 //  - the rajagopal18 preset (compliant tendons in implicit mode) tracks within 2°;
+//  - every solution replays forward (--verify, with PD gains: walking models fall open loop);
 //  - bad options: exit 2, nothing written.
 #include <gtest/gtest.h>
 
@@ -89,11 +90,16 @@ TEST(TrackCommand, TorqueDrivenMocoTrackSetupConvergesInBothDynamicsModes) {
   int i = 0;
   for (const char* mode : {"explicit", "implicit"}) {
     const std::string out = dir.file(std::string(mode) + ".sto");
-    const MuscoRun run = runMusco(torqueDriven() + " --dynamics " + mode + " --output " + out);
+    const MuscoRun run =
+        runMusco(torqueDriven() + " --dynamics " + mode + " --output " + out + " --verify " +
+                 dir.file(std::string(mode) + ".json") + " --track-gains 1000,100");
     ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
     std::cout << run.out;
     EXPECT_NE(run.out.find("Solve_Succeeded"), std::string::npos);
     EXPECT_NE(run.out.find("reserve_jointset_ankle_l_ankle_angle_l RMS"), std::string::npos);
+    // Replayed forward with small PD forces (at most 0.17 N·m against reserve torques of up to
+    // 107 N·m): every state within the drift tolerance.
+    EXPECT_NE(run.out.find("verification: pass"), std::string::npos) << run.out << run.err;
     const auto [degrees, cm] = worstTrackingError(run.out);
     EXPECT_LT(degrees, 0.04);  // measured 0.0266°
     EXPECT_LT(cm, 0.09);       // measured 0.0621 cm
@@ -116,31 +122,32 @@ TEST(TrackCommand, MuscleDrivenGaitTracksWithin2DegreesAndTightlyGivesTheInverse
   // MocoTrack's weights: converges within 2° of the reference.
   MuscoRun run = runMusco("track " + gaitMuscles() + reference +
                           " --tracking-weight 10 --track-speeds --dynamics implicit --output " +
-                          dir.file("track.sto"));
+                          dir.file("track.sto") + " --verify " + dir.file("track.json") +
+                          " --track-gains 1000,100");
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
   std::cout << run.out;
+  EXPECT_NE(run.out.find("verification: pass"), std::string::npos);
   const auto [degrees, cm] = worstTrackingError(run.out);
-  EXPECT_LT(degrees, 0.2);  // measured 0.148° (acceptance: 2°)
-  EXPECT_LT(cm, 0.65);      // measured 0.572 cm (pelvis translation)
+  EXPECT_LT(degrees, 0.2);  // measured 0.151° (acceptance: 2°)
+  EXPECT_LT(cm, 0.65);      // measured 0.575 cm (pelvis translation)
   // The inverse on the same data and grid.
   run = runMusco("inverse " + gaitMuscles() + " --kinematics " + d + "subject01_walk_IK.mot" +
                  " --output " + dir.file("inverse.sto"));
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
   const Table inverse = readTable(dir.file("inverse.sto"));
   const double loose = activationRms(readTable(dir.file("track.sto")), inverse);
-  // Tight tracking with the inverse's cost ratio w_ζ/w_c = 0.01: nearly the inverse.
+  // Tight tracking (the default w_ζ/w_c = 0.01 is the inverse's ratio): nearly the inverse.
   run = runMusco("track " + gaitMuscles() + reference +
                  " --tracking-weight 10000 --track-speeds --dynamics implicit "
-                 "--implicit-derivative-weight 1e-5 --initial-guess inverse --output " +
+                 "--initial-guess inverse --output " +
                  dir.file("tight.sto"));
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
   std::cout << run.out;
   const double tight = activationRms(readTable(dir.file("tight.sto")), inverse);
-  std::printf(
-      "activation RMS against musco inverse: tracking weight 10 %.4f, 1e4 with the "
-      "inverse's implicit-derivative term %.4f\n",
-      loose, tight);
-  EXPECT_LT(tight, 0.013);  // measured 0.0103 (0.094 without the ζ term, 0.085 at weight 10)
+  std::printf("activation RMS against musco inverse: tracking weight 10 %.4f, 1e4 %.4f\n", loose,
+              tight);
+  EXPECT_LT(loose, 0.025);  // measured 0.0201
+  EXPECT_LT(tight, 0.013);  // measured 0.0103 (0.094 without the ζ term)
 }
 
 TEST(TrackCommand, Rajagopal18PresetTracksWithin2Degrees) {
@@ -153,12 +160,13 @@ TEST(TrackCommand, Rajagopal18PresetTracksWithin2Degrees) {
       "--allow-extra-columns --t0 0.45 --t1 1.0 --mesh-interval 0.025 --tolerance 1e-4 "
       "--constraint-tolerance 1e-4 --tracking-weight 10 --track-speeds --dynamics implicit "
       "--quiet --output " +
-      dir.file("r18.sto"));
+      dir.file("r18.sto") + " --verify " + dir.file("r18.json") + " --track-gains 1000,100");
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
   std::cout << run.out;
   const auto [degrees, cm] = worstTrackingError(run.out);
+  EXPECT_NE(run.out.find("verification: pass"), std::string::npos);
   EXPECT_LT(degrees, 0.01);  // measured 0.0056° (acceptance: 2°)
-  EXPECT_LT(cm, 0.08);       // measured 0.066 cm
+  EXPECT_LT(cm, 0.08);       // measured 0.0658 cm
 }
 
 TEST(TrackCommand, BadOptionsExit2AndWriteNothing) {
