@@ -125,7 +125,11 @@ class SimbodyKinematics final : public BodyKinematics {
 
  private:
   /// Rows 0–2 angular, 3–5 linear velocity of the body (origin) per unit speed of each
-  /// coordinate, in ModelSpec coordinate order.
+  /// coordinate, in ModelSpec coordinate order. Taken from Simbody's system Jacobian (every
+  /// body's frame Jacobian about its origin, nb × n spatial vectors), computed once per State
+  /// on the first request: one O(n·nb) pass instead of calcFrameJacobian's six Jᵀ passes over
+  /// the tree per body, which muscle moment arms at every perturbed state of the
+  /// full-dynamics Jacobians made a fifth of `musco track`'s time.
   const Eigen::Matrix<double, 6, Eigen::Dynamic>& cachedFrameJacobian(int body) const {
     if (frameCached_.size() != model_.bodyMobod.size()) {
       frameCached_.assign(model_.bodyMobod.size(), 0);
@@ -133,11 +137,15 @@ class SimbodyKinematics final : public BodyKinematics {
     }
     Eigen::Matrix<double, 6, Eigen::Dynamic>& J = frames_.at(body);
     if (!frameCached_[body]) {
-      model_.matter.calcFrameJacobian(state_, model_.bodyMobod.at(body), SimTK::Vec3(0), jacobian_);
+      if (!systemCached_) {
+        model_.matter.calcSystemJacobian(state_, system_);
+        systemCached_ = true;
+      }
       const int n = numCoordinates();
+      const int row = 6 * static_cast<int>(model_.bodyMobod.at(body));
       J.resize(6, n);
       for (int k = 0; k < n; ++k)
-        for (int r = 0; r < 6; ++r) J(r, k) = jacobian_(r, model_.slots[k].u);
+        for (int r = 0; r < 6; ++r) J(r, k) = system_(row + r, model_.slots[k].u);
       frameCached_[body] = 1;
     }
     return J;
@@ -145,12 +153,16 @@ class SimbodyKinematics final : public BodyKinematics {
 
  public:
   /// The State changed (SimbodyModel::setState): forget the frame Jacobians.
-  void invalidate() { std::fill(frameCached_.begin(), frameCached_.end(), 0); }
+  void invalidate() {
+    std::fill(frameCached_.begin(), frameCached_.end(), 0);
+    systemCached_ = false;
+  }
 
  private:
   const SimbodyModel::Impl& model_;
   const SimTK::State& state_;
-  mutable SimTK::Matrix jacobian_;
+  mutable SimTK::Matrix system_;  ///< 6·nb × nu, Simbody's mobilized-body order
+  mutable bool systemCached_ = false;
   mutable std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> frames_;  ///< per ModelSpec body
   mutable std::vector<char> frameCached_;
 };
