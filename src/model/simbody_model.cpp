@@ -334,15 +334,27 @@ void SimbodyModel::setState(Workspace& ws, double t, const Eigen::VectorXd& q,
   const int n = numCoordinates();
   MUSCO_ASSERT(q.size() == n && u.size() == n);
   SimTK::State& s = ws.impl_->state;
-  s.setTime(t);
-  SimTK::Vector& Q = s.updQ();
-  SimTK::Vector& U = s.updU();
-  for (int k = 0; k < n; ++k) {
-    Q[impl_->slots[k].q] = q[k];
-    U[impl_->slots[k].u] = u[k];
+  // Only what changed is written: Simbody then keeps the realized stages that still hold (a
+  // speed-only change, as in the u columns of the full-dynamics Jacobians, or the same state set
+  // again by calcInverseDynamics, skips the position kinematics). Every stage is a function of
+  // the state alone, so the results are the same bits either way.
+  const bool sameTime = s.getTime() == t;
+  bool sameQ = true, sameU = true;
+  for (int k = 0; k < n && (sameQ || sameU); ++k) {
+    sameQ = sameQ && s.getQ()[impl_->slots[k].q] == q[k];
+    sameU = sameU && s.getU()[impl_->slots[k].u] == u[k];
+  }
+  if (!sameTime) s.setTime(t);
+  if (!sameQ) {
+    SimTK::Vector& Q = s.updQ();
+    for (int k = 0; k < n; ++k) Q[impl_->slots[k].q] = q[k];
+  }
+  if (!sameU) {
+    SimTK::Vector& U = s.updU();
+    for (int k = 0; k < n; ++k) U[impl_->slots[k].u] = u[k];
   }
   impl_->system.realize(s, SimTK::Stage::Velocity);
-  ws.impl_->kinematics.invalidate();
+  if (!sameQ || !sameTime) ws.impl_->kinematics.invalidate();
 }
 
 void SimbodyModel::completeCoupledCoordinates(Eigen::VectorXd& q, Eigen::VectorXd* u,
