@@ -39,11 +39,15 @@ TEST(SolveFailures, TimeLimitWritesTheLastIterateAndExitsOne) {
 
 // A solve that would run for minutes (a tolerance limited-memory Ipopt never reaches, an
 // iteration limit it would take minutes to use) stops at the limit, after some iterations.
+// On the 30-interval swing-up Ipopt's acceptable-level stop came after 118 iterations, under a
+// second since SimbodyModel::setState keeps the Simbody stages that still hold; 300 intervals
+// make each iteration ~10× dearer and the stop far later than the limit.
 TEST(SolveFailures, TimeLimitStopsALongSolve) {
   TempDir dir;
   std::string problem = swingUpProblem();
   problem.replace(problem.find("tolerance = 1e-6"), 16, "tolerance = 1e-300");
   problem.replace(problem.find("hessian = \"exact\""), 17, "hessian = \"limited-memory\"");
+  problem.replace(problem.find("num-intervals = 30"), 18, "num-intervals = 300");
   problem += "max-iterations = 1000000\nmax-time = 1\n";
   const auto start = std::chrono::steady_clock::now();
   const MuscoRun run =
