@@ -29,7 +29,7 @@ constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 struct TrackCommandOptions {
   InverseProblemOptions problem;
   TrackOptions track;
-  std::string dynamics = "explicit", output, verify, plots;
+  std::string dynamics = "explicit", output, outputs, verify, plots;
   ForwardCliOptions forward;
   double driftTolerance = kDefaultDriftTolerance;
   std::vector<std::string> weights;  ///< PATH=W
@@ -129,6 +129,7 @@ int runTrack(TrackCommandOptions& o) {
   o.problem.inverse.progress = false;  // the inverse guess's own Ipopt log would interleave
   if (o.output.empty()) throw InputError("--output is required");
   checkOutputPath(o.output);
+  if (!o.outputs.empty()) checkOutputPath(o.outputs);
   if (!o.verify.empty()) {
     checkOutputPath(o.verify);
     checkDriftTolerance(o.driftTolerance);
@@ -150,7 +151,9 @@ int runTrack(TrackCommandOptions& o) {
   const SolveSolution s = solveTrack(c, !o.quiet);
   const Table table = makeTrackSolutionTable(c, s);
   writeTable(o.output, table);
+  if (!o.outputs.empty()) writeTable(o.outputs, makeTrackOutputsTable(c, s));
   printSummary(c, s, o.output);
+  if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
   if (!s.result.success) {
     const std::string message =
         describeSolveFailure(s.result, {"--max-iterations", "--max-time"},
@@ -210,6 +213,9 @@ void addTrackCommand(CLI::App& app) {
                   "reference and `musco inverse`'s solution) or a solution file (.sto)")
       ->default_val("reference");
   cmd->add_option("--output", o->output, "Solution table (.sto)")->required();
+  cmd->add_option("--outputs", o->outputs,
+                  "Table of derived quantities (.sto): muscle forces and fiber states, actuator "
+                  "forces, tracking errors");
   CLI::Option* verify = cmd->add_option(
       "--verify", o->verify,
       "After solving, simulate the solution forward from its initial state with its controls "

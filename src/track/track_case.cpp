@@ -143,6 +143,62 @@ Table makeTrackSolutionTable(const TrackCase& c, const SolveSolution& s) {
   return makeSolutionTable(*c.problem.ocp, c.problem.costNames, s, "musco track solution");
 }
 
+Table makeTrackOutputsTable(const TrackCase& c, const SolveSolution& s) {
+  const MusculoskeletalProblem& d = *c.problem.dynamics;
+  const MusculoskeletalModel& m = d.model();
+  const int G = static_cast<int>(s.times.size()), M = static_cast<int>(m.muscles.size());
+  const int A = static_cast<int>(m.actuators.size()), n = d.numCoordinates();
+  static const char* kMuscleOutputs[] = {"tendon_force",
+                                         "fiber_length",
+                                         "normalized_fiber_length",
+                                         "fiber_velocity",
+                                         "pennation_angle",
+                                         "active_fiber_force_along_tendon",
+                                         "passive_fiber_force_along_tendon"};
+  constexpr int kPerMuscle = 7;
+  Table t;
+  t.name = "musco track outputs";
+  t.inDegrees = false;
+  t.time = s.times;
+  for (const DeGrooteFregly2016Muscle& muscle : m.muscles)
+    for (const char* o : kMuscleOutputs)
+      t.labels.push_back("/forceset/" + muscle.getName() + "|" + o);
+  for (int a = 0; a < A; ++a)
+    t.labels.push_back("/forceset/" + m.spec->actuators[m.actuators[a]].name + "|actuation");
+  for (int i = 0; i < n; ++i)
+    t.labels.push_back(coordinatePath(*m.spec, m.coordinates[i]) + "|tracking_error");
+  t.data.resize(G, static_cast<Eigen::Index>(t.labels.size()));
+  MultibodyEvaluator e =
+      d.makeEvaluator(*c.problem.ocp, MusculoskeletalProblem::Extras(), /*withConstraints=*/false);
+  for (int k = 0; k < G; ++k) {
+    const Eigen::VectorXd z = s.trajectory.row(k).transpose();
+    if (M > 0) e.setState(s.times[k], z.data(), /*withMomentArms=*/false);
+    for (int j = 0; j < M; ++j) {
+      const MuscleColumns& col = d.muscleColumns(j);
+      const double lMT = e.muscles()->length(j), vMT = e.muscles()->speed(j);
+      const DeGrooteFregly2016Outputs o =
+          col.normTendonForce >= 0
+              ? m.muscles[j].calcOutputs(lMT, vMT, z[col.activation], z[col.normTendonForce],
+                                         z[col.tendonForceDerivative])
+              : m.muscles[j].calcRigidTendonOutputs(lMT, vMT, z[col.activation]);
+      const double values[kPerMuscle] = {o.tendonForce,
+                                         o.fiberLength,
+                                         o.normFiberLength,
+                                         o.fiberVelocity,
+                                         o.pennationAngle,
+                                         o.activeFiberForceAlongTendon,
+                                         o.passiveFiberForceAlongTendon};
+      for (int v = 0; v < kPerMuscle; ++v) t.data(k, kPerMuscle * j + v) = values[v];
+    }
+    for (int a = 0; a < A; ++a)
+      t.data(k, kPerMuscle * M + a) =
+          z[d.actuatorColumn(a)] * m.spec->actuators[m.actuators[a]].optimalForce;
+    for (int i = 0; i < n; ++i)
+      t.data(k, kPerMuscle * M + A + i) = z[d.qColumn(i)] - c.problem.referenceValues(k, i);
+  }
+  return t;
+}
+
 std::vector<TrackingError> calcTrackingErrors(const TrackCase& c, const Eigen::MatrixXd& z) {
   const MusculoskeletalProblem& d = *c.problem.dynamics;
   std::vector<TrackingError> errors;

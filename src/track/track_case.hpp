@@ -66,6 +66,14 @@ SolveSolution solveTrack(const TrackCase& trackCase, bool progress);
 /// The solution in Moco's trajectory layout (solve/solve_solution.hpp).
 Table makeTrackSolutionTable(const TrackCase& trackCase, const SolveSolution& solution);
 
+/// Derived quantities at the solution's grid times, as `musco inverse --outputs` writes them
+/// (inverse/solution_tables.hpp) with lMT and vMT at the solution's own (q, u): per muscle
+/// `/forceset/<m>|tendon_force` (N), `|fiber_length` (m), `|normalized_fiber_length`,
+/// `|fiber_velocity` (m/s), `|pennation_angle` (rad), `|active_fiber_force_along_tendon`,
+/// `|passive_fiber_force_along_tendon` (N); per actuator `/forceset/<a>|actuation` (N·m or N);
+/// per tracked coordinate `<coord path>|tracking_error` (q − q_ref, rad or m).
+Table makeTrackOutputsTable(const TrackCase& trackCase, const SolveSolution& solution);
+
 /// Per independent coordinate: its tracking error q − q_ref over the grid points (RMS over
 /// them, unweighted; rad or m).
 struct TrackingError {

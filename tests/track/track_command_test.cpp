@@ -122,14 +122,27 @@ TEST(TrackCommand, MuscleDrivenGaitTracksWithin2DegreesAndTightlyGivesTheInverse
   // MocoTrack's weights: converges within 2° of the reference.
   MuscoRun run = runMusco("track " + gaitMuscles() + reference +
                           " --tracking-weight 10 --track-speeds --dynamics implicit --output " +
-                          dir.file("track.sto") + " --verify " + dir.file("track.json") +
-                          " --track-gains 1000,100");
+                          dir.file("track.sto") + " --outputs " + dir.file("outputs.sto") +
+                          " --verify " + dir.file("track.json") + " --track-gains 1000,100");
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
   std::cout << run.out;
   EXPECT_NE(run.out.find("verification: pass"), std::string::npos);
   const auto [degrees, cm] = worstTrackingError(run.out);
   EXPECT_LT(degrees, 0.2);  // measured 0.151° (acceptance: 2°)
   EXPECT_LT(cm, 0.65);      // measured 0.575 cm (pelvis translation)
+  {  // The outputs agree with the solution: F_T = Fmax F̃T, and the summary's tracking error.
+    const Table sol = readTable(dir.file("track.sto")), out = readTable(dir.file("outputs.sto"));
+    const auto ft = out.findColumn("/forceset/soleus_r|tendon_force");
+    const auto nft = sol.findColumn("/forceset/soleus_r/normalized_tendon_force");
+    const auto tx = out.findColumn("/jointset/ground_pelvis/pelvis_tx|tracking_error");
+    ASSERT_TRUE(ft && nft && tx);
+    ASSERT_EQ(out.numRows(), sol.numRows());
+    const double fmax = out.data(0, *ft) / sol.data(0, *nft);
+    for (Eigen::Index k = 0; k < out.data.rows(); ++k)
+      EXPECT_NEAR(out.data(k, *ft), fmax * sol.data(k, *nft), 1e-9 * fmax);
+    EXPECT_NEAR(fmax, 5137.0, 1e-6);  // soleus_r's max_isometric_force in subject01.osim
+    EXPECT_NEAR(100 * out.data.col(*tx).cwiseAbs().maxCoeff(), cm, 1e-4);
+  }
   // The inverse on the same data and grid.
   run = runMusco("inverse " + gaitMuscles() + " --kinematics " + d + "subject01_walk_IK.mot" +
                  " --output " + dir.file("inverse.sto"));
