@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "model/kinematics_prescription.hpp"
+#include "muscle/muscle_output_columns.hpp"
 #include "nlp/moco_header.hpp"
 #include "nlp/solve_result.hpp"
 
@@ -80,19 +81,13 @@ Table makeOutputsTable(const InverseCase& c, const InverseSolution& s) {
   const auto& actuators = c.problem->getActuators();
   const int G = data.numGridPoints(), M = static_cast<int>(muscles.size());
   const int A = static_cast<int>(actuators.size()), E = data.numCoordinates();
-  static const char* kMuscleOutputs[] = {"tendon_force",
-                                         "fiber_length",
-                                         "normalized_fiber_length",
-                                         "fiber_velocity",
-                                         "pennation_angle",
-                                         "active_fiber_force_along_tendon",
-                                         "passive_fiber_force_along_tendon"};
-  constexpr int kPerMuscle = 7;
+  constexpr int kPerMuscle = static_cast<int>(kMuscleOutputNames.size());
   Table t;
   t.name = "musco inverse outputs";
   setTimes(t, data);
   for (const auto& m : muscles)
-    for (const char* o : kMuscleOutputs) t.labels.push_back("/forceset/" + m.getName() + "|" + o);
+    for (const char* o : kMuscleOutputNames)
+      t.labels.push_back("/forceset/" + m.getName() + "|" + o);
   for (const auto& a : actuators) t.labels.push_back("/forceset/" + a.name + "|actuation");
   for (const std::string& name : data.coordinateNames) {
     t.labels.push_back(name + "|net_generalized_force");
@@ -105,18 +100,11 @@ Table makeOutputsTable(const InverseCase& c, const InverseSolution& s) {
     for (int m = 0; m < M; ++m) {
       const MuscleColumns& col = layout.muscles[m];
       const double lMT = data.muscleLengths(k, m), vMT = data.muscleSpeeds(k, m);
-      const DeGrooteFregly2016Outputs o =
-          col.normTendonForce >= 0
-              ? muscles[m].calcOutputs(lMT, vMT, z[col.activation], z[col.normTendonForce],
-                                       z[col.tendonForceDerivative])
-              : muscles[m].calcRigidTendonOutputs(lMT, vMT, z[col.activation]);
-      const double values[kPerMuscle] = {o.tendonForce,
-                                         o.fiberLength,
-                                         o.normFiberLength,
-                                         o.fiberVelocity,
-                                         o.pennationAngle,
-                                         o.activeFiberForceAlongTendon,
-                                         o.passiveFiberForceAlongTendon};
+      const auto values =
+          calcMuscleOutputColumns(muscles[m], lMT, vMT, z[col.activation],
+                                  col.normTendonForce >= 0 ? z[col.normTendonForce] : 0,
+                                  col.tendonForceDerivative >= 0 ? z[col.tendonForceDerivative] : 0,
+                                  col.normTendonForce >= 0);
       for (int j = 0; j < kPerMuscle; ++j) t.data(k, kPerMuscle * m + j) = values[j];
     }
     for (int a = 0; a < A; ++a) {

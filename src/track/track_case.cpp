@@ -11,6 +11,7 @@
 #include "inverse/muscle_redundancy_problem.hpp"
 #include "io/model_spec.hpp"
 #include "io/table_reader.hpp"
+#include "muscle/muscle_output_columns.hpp"
 #include "nlp/ipopt_solver.hpp"
 #include "solve/solve_guess.hpp"
 #include "solve/solve_solution.hpp"
@@ -148,20 +149,13 @@ Table makeTrackOutputsTable(const TrackCase& c, const SolveSolution& s) {
   const MusculoskeletalModel& m = d.model();
   const int G = static_cast<int>(s.times.size()), M = static_cast<int>(m.muscles.size());
   const int A = static_cast<int>(m.actuators.size()), n = d.numCoordinates();
-  static const char* kMuscleOutputs[] = {"tendon_force",
-                                         "fiber_length",
-                                         "normalized_fiber_length",
-                                         "fiber_velocity",
-                                         "pennation_angle",
-                                         "active_fiber_force_along_tendon",
-                                         "passive_fiber_force_along_tendon"};
-  constexpr int kPerMuscle = 7;
+  constexpr int kPerMuscle = static_cast<int>(kMuscleOutputNames.size());
   Table t;
   t.name = "musco track outputs";
   t.inDegrees = false;
   t.time = s.times;
   for (const DeGrooteFregly2016Muscle& muscle : m.muscles)
-    for (const char* o : kMuscleOutputs)
+    for (const char* o : kMuscleOutputNames)
       t.labels.push_back("/forceset/" + muscle.getName() + "|" + o);
   for (int a = 0; a < A; ++a)
     t.labels.push_back("/forceset/" + m.spec->actuators[m.actuators[a]].name + "|actuation");
@@ -175,19 +169,11 @@ Table makeTrackOutputsTable(const TrackCase& c, const SolveSolution& s) {
     if (M > 0) e.setState(s.times[k], z.data(), /*withMomentArms=*/false);
     for (int j = 0; j < M; ++j) {
       const MuscleColumns& col = d.muscleColumns(j);
-      const double lMT = e.muscles()->length(j), vMT = e.muscles()->speed(j);
-      const DeGrooteFregly2016Outputs o =
-          col.normTendonForce >= 0
-              ? m.muscles[j].calcOutputs(lMT, vMT, z[col.activation], z[col.normTendonForce],
-                                         z[col.tendonForceDerivative])
-              : m.muscles[j].calcRigidTendonOutputs(lMT, vMT, z[col.activation]);
-      const double values[kPerMuscle] = {o.tendonForce,
-                                         o.fiberLength,
-                                         o.normFiberLength,
-                                         o.fiberVelocity,
-                                         o.pennationAngle,
-                                         o.activeFiberForceAlongTendon,
-                                         o.passiveFiberForceAlongTendon};
+      const bool compliant = col.normTendonForce >= 0;
+      const auto values =
+          calcMuscleOutputColumns(m.muscles[j], e.muscles()->length(j), e.muscles()->speed(j),
+                                  z[col.activation], compliant ? z[col.normTendonForce] : 0,
+                                  compliant ? z[col.tendonForceDerivative] : 0, compliant);
       for (int v = 0; v < kPerMuscle; ++v) t.data(k, kPerMuscle * j + v) = values[v];
     }
     for (int a = 0; a < A; ++a)

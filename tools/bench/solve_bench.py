@@ -20,12 +20,9 @@ import argparse
 import os
 import re
 import statistics
-import subprocess
-import sys
 import tempfile
-import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from bench_common import ROOT, print_machine, run_musco_once
 PROBLEMS = {"pendulum-swing-up": "examples/pendulum_swing_up_solve.toml",
             "double-pendulum-reach": "examples/double_pendulum_reach_solve.toml",
             "hanging-mass-min-time": "examples/hanging_mass_solve.toml"}
@@ -51,17 +48,8 @@ def variant_file(path, mode, scheme, hessian, tmp, threads=None):
 
 
 def run_once(exe, problem, tmp):
-    start = time.perf_counter()
-    p = subprocess.run([exe, "solve", problem, "--output", os.path.join(tmp, "sol.sto"),
-                        "--quiet"], capture_output=True, text=True)
-    wall = time.perf_counter() - start
-    if p.returncode not in (0, 1):
-        sys.exit(f"musco failed on {problem}:\n{p.stdout}\n{p.stderr}")
-    it = re.search(r"ipopt: (\S+) \(\w+\), (\d+) iterations, objective (\S+)", p.stdout)
-    solve = re.search(r"time: solve ([\d.]+) s \(([\d.]+) ms/iteration\)", p.stdout)
-    return dict(wall=wall, status=it.group(1), iterations=int(it.group(2)),
-                objective=float(it.group(3)), solve=float(solve.group(1)),
-                per_iteration_ms=float(solve.group(2)))
+    return run_musco_once(exe, ["solve", problem, "--output", os.path.join(tmp, "sol.sto"),
+                                "--quiet"], problem)
 
 
 def main():
@@ -79,10 +67,7 @@ def main():
         configs.append((label, exe, int(threads) if threads else None))
     if not configs:
         configs = [("", args.exe, args.threads)]
-    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
-                if l.startswith("model name")), "unknown CPU")
-    print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
-          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print_machine()
     print(f"medians of {args.runs} runs; times in seconds")
     width = max(len(c[0]) for c in configs) + 2
     print(f"{'problem':<23}{'mode':<10}{'scheme':<17}{'hessian':<16}{'':<{width}}{'wall':>7}"

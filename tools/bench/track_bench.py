@@ -13,14 +13,10 @@ Usage: tools/bench/track_bench.py [--runs N] [--exe build/musco] [--only TEXT]
 """
 import argparse
 import os
-import re
 import statistics
-import subprocess
-import sys
 import tempfile
-import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from bench_common import ROOT, print_machine, run_musco_once
 CASES = {"torque-driven": "examples/gait10dof_torque_track.toml",
          "gait10dof18musc": "examples/gait10dof18musc_track.toml"}
 VARIANTS = [(dyn, hess) for dyn in ("explicit", "implicit")
@@ -28,18 +24,8 @@ VARIANTS = [(dyn, hess) for dyn in ("explicit", "implicit")
 
 
 def run_once(exe, setup, dynamics, hessian, tmp):
-    start = time.perf_counter()
-    p = subprocess.run([exe, "track", setup, "--dynamics", dynamics, "--hessian", hessian,
-                        "--output", os.path.join(tmp, "sol.sto"), "--quiet"],
-                       capture_output=True, text=True)
-    wall = time.perf_counter() - start
-    if p.returncode not in (0, 1):
-        sys.exit(f"musco failed on {setup}:\n{p.stdout}\n{p.stderr}")
-    it = re.search(r"ipopt: (\S+) \(\w+\), (\d+) iterations, objective (\S+)", p.stdout)
-    solve = re.search(r"solve ([\d.]+) s \(([\d.]+) ms/iteration\)", p.stdout)
-    return dict(wall=wall, status=it.group(1), iterations=int(it.group(2)),
-                objective=float(it.group(3)), solve=float(solve.group(1)),
-                per_iteration_ms=float(solve.group(2)))
+    return run_musco_once(exe, ["track", setup, "--dynamics", dynamics, "--hessian", hessian,
+                                "--output", os.path.join(tmp, "sol.sto"), "--quiet"], setup)
 
 
 def main():
@@ -48,10 +34,7 @@ def main():
     ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
     ap.add_argument("--only", default="")
     args = ap.parse_args()
-    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
-                if l.startswith("model name")), "unknown CPU")
-    print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
-          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print_machine()
     print(f"medians of {args.runs} runs; times in seconds")
     print(f"{'case':<18}{'dynamics':<10}{'hessian':<16}{'wall':>7}{'solve':>7}{'iter':>6}"
           f"{'ms/it':>9}  objective")

@@ -1,0 +1,31 @@
+"""What the benchmark scripts share: running `musco` once and reading its summary, and the
+machine line they print first (timings mean nothing without the load they were taken at)."""
+import os
+import re
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def run_musco_once(exe, arguments, what):
+    """Runs `exe arguments` (exit 0 or 1 accepted) and returns wall time, Ipopt's status,
+    iterations and objective, and the summary's solve time and time per iteration."""
+    start = time.perf_counter()
+    p = subprocess.run([exe] + arguments, capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    if p.returncode not in (0, 1):
+        sys.exit(f"musco failed on {what}:\n{p.stdout}\n{p.stderr}")
+    it = re.search(r"ipopt: (\S+) \(\w+\), (\d+) iterations, objective (\S+)", p.stdout)
+    solve = re.search(r"solve ([\d.]+) s \(([\d.]+) ms/iteration\)", p.stdout)
+    return dict(wall=wall, status=it.group(1), iterations=int(it.group(2)),
+                objective=float(it.group(3)), solve=float(solve.group(1)),
+                per_iteration_ms=float(solve.group(2)))
+
+
+def print_machine():
+    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
+                if l.startswith("model name")), "unknown CPU")
+    print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
+          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
