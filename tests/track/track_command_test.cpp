@@ -182,6 +182,42 @@ TEST(TrackCommand, Rajagopal18PresetTracksWithin2Degrees) {
   EXPECT_LT(cm, 0.08);       // measured 0.0658 cm
 }
 
+TEST(TrackCommand, SetupFileWeightsAndAPreviousSolutionAsGuess) {
+  TempDir dir;
+  // The bundled setup file is the command line of the torque-driven test.
+  MuscoRun run = runMusco("track " + source("examples/gait10dof_torque_track.toml") +
+                          " --quiet --output " + dir.file("file.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  run = runMusco(torqueDriven() + " --output " + dir.file("args.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table file = readTable(dir.file("file.sto")), args = readTable(dir.file("args.sto"));
+  EXPECT_EQ(headerNumber(file, "objective"), headerNumber(args, "objective"));
+  const double iterations = headerNumber(args, "num_iterations");
+  // A weight of 100 on pelvis_tx's value tracks it closer than the default 1.
+  const auto pelvisTx = [](const std::string& out) {
+    std::smatch m;
+    const std::regex re("pelvis_tx +RMS +([0-9.]+) cm");
+    return std::regex_search(out, m, re) ? std::stod(m[1]) : 1e9;
+  };
+  const double before = pelvisTx(run.out);
+  run = runMusco(torqueDriven() + " --weight /jointset/ground_pelvis/pelvis_tx/value=100" +
+                 " --output " + dir.file("weighted.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const double after = pelvisTx(run.out);
+  std::printf("pelvis_tx RMS tracking error: weight 1 %.4f cm, 100 %.4f cm\n", before, after);
+  EXPECT_LT(after, 0.5 * before);
+  // The solution as the guess of the same problem: in no more iterations, to the same optimum
+  // within what tolerance 1e-4 leaves (measured: 3.6e-4 relative lower from the warm start).
+  run = runMusco(torqueDriven() + " --initial-guess " + dir.file("args.sto") + " --output " +
+                 dir.file("again.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table again = readTable(dir.file("again.sto"));
+  EXPECT_LE(headerNumber(again, "num_iterations"), iterations);
+  const double relative = headerNumber(again, "objective") / headerNumber(args, "objective") - 1;
+  std::printf("warm start: objective %+.2e relative\n", relative);
+  EXPECT_LT(std::abs(relative), 1e-3);
+}
+
 TEST(TrackCommand, BadOptionsExit2AndWriteNothing) {
   TempDir dir;
   const std::string out = dir.file("never.sto");
