@@ -27,6 +27,7 @@ musco_add_test_area(static_optimization musco_static_optimization)
 musco_add_test_area(inverse musco_inverse)
 musco_add_test_area(track musco_track)
 musco_add_test_area(verify musco_verify SimTKsimbody)
+musco_add_test_area(compare musco_compare)
 
 # Fuzz regressions: every input a fuzz target once failed on, through the same target bodies
 # (tests/fuzz/fuzz_targets.cpp, which also reads setup files with the command line's code).
@@ -34,12 +35,13 @@ musco_add_test_area(verify musco_verify SimTKsimbody)
 musco_add_test_area(fuzz musco_solve musco_model musco_io PkgConfig::TOMLPP)
 if(TARGET test_fuzz)
   target_sources(test_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/setup_file.cpp
+                                   ${PROJECT_SOURCE_DIR}/src/cli/did_you_mean.cpp
                                    ${PROJECT_SOURCE_DIR}/src/cli/argument_checks.cpp)
 endif()
 
 # Command-line tests drive the built executable (tests/cli/*.cmake scripts or a gtest that
 # spawns it): they check exit codes, messages and that no partial output is left behind.
-musco_add_test_area(cli musco_io)
+musco_add_test_area(cli musco_io musco_signal)
 if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
   add_dependencies(test_cli musco)

@@ -146,7 +146,7 @@ void addInfoCommand(CLI::App& app) {
       "ExternalLoads .xml (forces, bodies, resolved GRF columns), a model (.osim) or a "
       "FunctionBasedPathSet .xml (paths, coordinates, orders)");
   auto path = std::make_shared<std::string>();
-  command->add_option("file", *path, "The file to describe")->required();
+  command->add_option("file,--file", *path, "The file to describe")->required();
   command->callback([path] { setExitCode(runInfo(*path)); });
 }
 

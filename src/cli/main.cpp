@@ -4,10 +4,13 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
+#include <optional>
 
 #include "cli/argument_checks.hpp"
 #include "cli/command_registry.hpp"
+#include "cli/did_you_mean.hpp"
 #include "cli/setup_file.hpp"
+#include "cli/setup_writer.hpp"
 #include "common/error.hpp"
 
 namespace musco::cli {
@@ -22,6 +25,36 @@ int currentExitCode = kSuccess;
 }
 void setExitCode(int code) { currentExitCode = code; }
 int exitCode() { return currentExitCode; }
+
+namespace {
+
+CLI::App* findCommand(CLI::App& app, const std::string& name) {
+  for (CLI::App* c : app.get_subcommands({}))
+    if (c->get_name() == name) return c;
+  return nullptr;
+}
+
+/// "musco inverse: unknown option '--mesh-intervl' (did you mean '--mesh-interval'?)" for the
+/// first `--option` the command does not have; empty when every option is known.
+std::string unknownOptionMessage(CLI::App& app, const std::vector<std::string>& args) {
+  CLI::App* command = args.empty() ? nullptr : findCommand(app, args[0]);
+  if (command == nullptr) return "";
+  std::vector<std::string> names;
+  for (const CLI::Option* o : command->get_options())
+    for (const std::string& n : o->get_lnames()) names.push_back(n);
+  for (size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.size() < 3 || a.rfind("--", 0) != 0) continue;
+    const std::string name = a.substr(2, a.find('=') - 2);
+    if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+    const std::optional<std::string> near = closestName(name, names);
+    return "musco " + args[0] + ": unknown option '--" + name + "'" +
+           (near ? " (did you mean '--" + *near + "'?)" : " (see `musco " + args[0] + " --help`)");
+  }
+  return "";
+}
+
+}  // namespace
 
 }  // namespace musco::cli
 
@@ -41,6 +74,7 @@ int main(int argc, char** argv) {
   std::stable_sort(factories.begin(), factories.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [order, factory] : factories) factory(app);
+  addWriteSetupOptions(app);
 
   std::string setupFile;
   std::vector<std::string> fromSetupFile;  // the `--key=value` arguments the file gave
@@ -50,7 +84,9 @@ int main(int argc, char** argv) {
     // the command, not a setup file of option names.
     if (args.size() >= 2 && args[0] != "solve") {
       const std::vector<std::string> given(args.begin() + 1, args.end());
-      const std::vector<std::string> rest = expandSetupFile(given);
+      CLI::App* command = findCommand(app, args[0]);
+      const SetupKeys keys{args[0], command ? setupKeysOf(*command) : std::vector<std::string>{}};
+      const std::vector<std::string> rest = expandSetupFile(given, command ? &keys : nullptr);
       if (rest != given) {  // the file's arguments come first, the explicit ones after
         setupFile = given[0];
         fromSetupFile.assign(rest.begin(),
@@ -60,6 +96,9 @@ int main(int argc, char** argv) {
       args.insert(args.end(), rest.begin(), rest.end());
     }
     rejectNaNValues(args);
+    // Before CLI11 checks the required options, so a typo is named first.
+    const std::string unknown = unknownOptionMessage(app, args);
+    if (!unknown.empty()) throw musco::InputError(unknown);
     std::reverse(args.begin(), args.end());  // CLI11 takes a reversed argument vector
     app.parse(args);
   } catch (const CLI::ParseError& e) {

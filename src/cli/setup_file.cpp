@@ -1,11 +1,14 @@
 #include "cli/setup_file.hpp"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <set>
 
+#include "cli/did_you_mean.hpp"
 #include "common/error.hpp"
 #include "solve/toml_table.hpp"
 
@@ -15,9 +18,24 @@ namespace {
 namespace fs = std::filesystem;
 
 // Keys whose values are file or folder paths: resolved against the setup file's folder.
-const std::set<std::string> kPathKeys = {"model",   "function-based-paths", "kinematics",
-                                         "external-loads", "output", "outputs", "actuators",
-                                         "solution", "plots", "emg", "initial-guess-file"};
+const std::set<std::string> kPathKeys = {"model",
+                                         "function-based-paths",
+                                         "kinematics",
+                                         "external-loads",
+                                         "output",
+                                         "outputs",
+                                         "actuators",
+                                         "solution",
+                                         "plots",
+                                         "emg",
+                                         "initial-guess-file",
+                                         "verify",
+                                         "reference",
+                                         "report",
+                                         "file",
+                                         "output-prefix",
+                                         "problem",
+                                         "moment-arms"};
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
@@ -27,19 +45,29 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 std::string scalarText(const toml::node& node, const std::string& file, const std::string& key) {
   if (auto s = node.value<std::string>()) return *s;
   if (node.is_integer()) return std::to_string(*node.value<int64_t>());
-  if (auto d = node.value<double>()) {
-    std::ostringstream out;
-    out.precision(17);
-    out << *d;
-    return out.str();
-  }
+  if (auto d = node.value<double>()) return fmt::format("{}", *d);  // shortest that reads back
   if (auto b = node.value<bool>()) return *b ? "true" : "false";
   throw InputError(file, "key '" + key + "'", "expected a string, number or boolean");
 }
 
+void checkKey(const std::string& file, const toml::key& rawKey, const std::string& key,
+              const SetupKeys& keys) {
+  for (const std::string& name : keys.names)
+    if (name == key) return;
+  const std::optional<std::string> near = closestName(key, keys.names);
+  throw InputError(
+      file, static_cast<int>(rawKey.source().begin.line),
+      "unknown key '" + std::string(rawKey.str()) + "' for musco " + keys.command +
+          (near ? " (did you mean '" + *near + "'?)"
+                : " (`musco " + keys.command + " --write-setup FILE.toml` writes every key)"));
+}
+
 }  // namespace
 
-std::vector<std::string> expandSetupFile(const std::vector<std::string>& args) {
+bool isPathKey(const std::string& key) { return kPathKeys.count(key) > 0; }
+
+std::vector<std::string> expandSetupFile(const std::vector<std::string>& args,
+                                         const SetupKeys* keys) {
   if (args.empty() || !endsWith(args[0], ".toml")) return args;
   const std::string file = args[0];
   const toml::table table = parseTomlFile(file, "setup file");
@@ -55,6 +83,7 @@ std::vector<std::string> expandSetupFile(const std::vector<std::string>& args) {
   for (const auto& [rawKey, node] : table) {
     std::string key(rawKey.str());
     std::replace(key.begin(), key.end(), '_', '-');
+    if (keys != nullptr) checkKey(file, rawKey, key, *keys);
     if (explicitKeys.count(key)) continue;
     std::string value;
     if (const toml::array* array = node.as_array()) {
@@ -62,6 +91,10 @@ std::vector<std::string> expandSetupFile(const std::vector<std::string>& args) {
         if (!value.empty()) value += ",";
         value += scalarText(element, file, key);
       }
+    } else if (node.is_boolean() && !*node.value<bool>()) {
+      // Every flag defaults to off: `forward = false` is the flag not given (passing
+      // `--forward=false` would still count as given for CLI11's `needs`).
+      continue;
     } else {
       value = scalarText(node, file, key);
       if (kPathKeys.count(key) && !value.empty() && fs::path(value).is_relative())

@@ -30,18 +30,20 @@ double calcMocoTrajectoryRms(const SampledTrajectory& a, const SampledTrajectory
   const double t1 = std::max(a.time.back(), b.time.back());
   const int n = static_cast<int>(std::max(a.time.size(), b.time.size()));
   const double h = (t1 - t0) / (n - 1);
+  const double slack = kTimeRangeSlack * (t1 - t0);
+  auto evaluate = [slack](const SplineSet& s, const SampledTrajectory& tr, double t,
+                          Eigen::VectorXd& y) {
+    if (tr.time.front() - slack <= t && t <= tr.time.back() + slack)
+      s.calcDerivatives(0, std::clamp(t, tr.time.front(), tr.time.back()), y);
+    else
+      y.setZero();
+  };
   Eigen::VectorXd ya(C), yb(C);
   double integral = 0.0;
   for (int i = 0; i < n; ++i) {
     const double t = i == n - 1 ? t1 : t0 + i * h;  // the last time exactly, never past it
-    if (a.time.front() <= t && t <= a.time.back())
-      sa.calcDerivatives(0, t, ya);
-    else
-      ya.setZero();
-    if (b.time.front() <= t && t <= b.time.back())
-      sb.calcDerivatives(0, t, yb);
-    else
-      yb.setZero();
+    evaluate(sa, a, t, ya);
+    evaluate(sb, b, t, yb);
     integral += (i == 0 || i == n - 1 ? 0.5 : 1.0) * h * (ya - yb).squaredNorm();
   }
   return std::sqrt(integral / (t1 - t0) / static_cast<double>(C));

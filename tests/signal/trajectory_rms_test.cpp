@@ -46,6 +46,18 @@ TEST(MocoTrajectoryRms, OutsideItsRangeATrajectoryCountsAsZero) {
   EXPECT_NEAR(rms, std::sqrt(1.0 / 24.0 - 0.005 * 0.25 + 1e-4 / 12), 1e-12);
 }
 
+TEST(MocoTrajectoryRms, EndsDifferingByPrintingPrecisionStillMatch) {
+  // OpenSim prints times to 8 decimals: the same frames recomputed differ by up to 5e-9 s. Moco
+  // would count the whole first sample of one table as 0; within kTimeRangeSlack it counts.
+  const SampledTrajectory a = makeTable(151, 0.0, 2.5, 0.0);
+  SampledTrajectory b = a;
+  b.time.front() -= 4e-9;
+  b.time.back() += 4e-9;
+  EXPECT_LT(calcMocoTrajectoryRms(a, b), 1e-9);
+  b.time.front() -= 1e-2;  // beyond the slack: charged as Moco charges it
+  EXPECT_GT(calcMocoTrajectoryRms(a, b), 1e-3);
+}
+
 TEST(MocoTrajectoryRms, MismatchedSizesNameTheTrajectory) {
   const SampledTrajectory a = makeTable(10, 0, 1, 0);
   SampledTrajectory b = column(makeTable(10, 0, 1, 0), 0);

@@ -5,6 +5,7 @@ set(MUSCO_FUZZ_TARGETS table external_loads osim_model force_set setup_file)
 foreach(target ${MUSCO_FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_main.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
                                 ${PROJECT_SOURCE_DIR}/src/cli/setup_file.cpp
+                                ${PROJECT_SOURCE_DIR}/src/cli/did_you_mean.cpp
                                 ${PROJECT_SOURCE_DIR}/src/cli/argument_checks.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE MUSCO_FUZZ_TARGET="${target}")
   # setup_file.cpp reads TOML through solve/toml_table (musco_solve).
