@@ -13,6 +13,8 @@ packages=(
   # worker threads, and BLAS threads on top of them would oversubscribe the cores (measured: the
   # pthread build makes the rajagopal80 inverse slower, 0.88 s against 0.71 s, 5 interleaved runs).
   libopenblas0-serial
+  # Headless Chromium renders `musco report`'s HTML page in the test suite (and a font for it).
+  chromium fonts-dejavu-core
 )
 missing=()
 for p in "${packages[@]}"; do

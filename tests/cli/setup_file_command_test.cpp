@@ -45,7 +45,7 @@ std::set<std::string> keysInSetup(const std::string& text) {
 TEST(SetupFileCommand, WriteSetupWritesEveryOptionOfEveryCommand) {
   TempDir dir;
   for (const std::string command : {"info", "id", "geometry", "fit-paths", "inverse",
-                                    "static-optimization", "verify", "compare"}) {
+                                    "static-optimization", "verify", "compare", "report"}) {
     const std::string file = dir.file(command + ".toml");
     const MuscoRun run = runMusco(command + " --write-setup " + file);
     ASSERT_EQ(run.exitCode, 0) << command << "\n" << run.out << run.err;

@@ -1,0 +1,24 @@
+#pragma once
+// `musco report`: one self-contained HTML page (no script, no network, no external file: it
+// opens from a USB stick) of a solution and, optionally, its verification report:
+//   1. summary: the file, its time range and rows, and every header line (solver status,
+//      iterations, objective and its terms, solver time);
+//   2. figures (solution_figures.hpp), each an inline <svg> inside a <figure class="plot">,
+//      muscles of a right/left pair side by side in a two-column grid;
+//   3. with a verification report (`musco verify --output`): its verdict and failures, the
+//      replay errors (overall and per muscle, CVODES and IDAS), the joint-moment errors against
+//      the net moments, and the forward simulation's drift per state, as tables.
+#include <string>
+#include <vector>
+
+#include "io/table.hpp"
+#include "report/solution_figures.hpp"
+
+namespace musco {
+
+/// `verifyJson` empty: no verification section. Throws InputError naming `verifyPath` when the
+/// text is not a JSON object.
+std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigure>& figures,
+                             const std::string& verifyPath, const std::string& verifyJson);
+
+}  // namespace musco

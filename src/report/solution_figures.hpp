@@ -1,0 +1,29 @@
+#pragma once
+// The figures of a solution table (Moco's layout: `/forceset/<m>/activation`,
+// `/forceset/<m>/normalized_tendon_force`, controls `/forceset/<m>` and `/forceset/<actuator>`),
+// all over the solution's own time (s), so small multiples share one time axis:
+//   - per muscle, activation a_m(t) (solid) and excitation e_m(t) (dashed), dimensionless;
+//     muscles ordered so that `<name>_r` and `<name>_l` sit side by side (`paired`);
+//   - per muscle with a tendon state, the normalised tendon force F_T/F_max (dimensionless);
+//   - one figure of the other actuators' controls (reserves and residuals; dimensionless, the
+//     actuator's force is control × optimal force), solid and dashed alternating (and swapped
+//     after each run through the 10-colour palette) so that no two lines look alike and they
+//     stay distinguishable in greyscale.
+#include <string>
+#include <vector>
+
+#include "io/table.hpp"
+#include "verify/svg_plot.hpp"
+
+namespace musco {
+
+struct ReportFigure {
+  std::string section;  ///< "activations", "tendon-forces" or "actuators"
+  std::string pairKey;  ///< the muscle name without `_r`/`_l`: figures of one pair share it
+  PlotFigure figure;
+};
+
+/// Throws InputError naming the file when the table has no `/forceset/` column at all.
+std::vector<ReportFigure> makeSolutionFigures(const Table& solution);
+
+}  // namespace musco

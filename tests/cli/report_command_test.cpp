@@ -1,0 +1,133 @@
+// `musco report` (issue 15, item 1): the rajagopal18 preset's solution and its verification as
+// one self-contained HTML page, rendered by headless Chromium (Debian's `chromium`, installed by
+// tools/install-deps.sh): the rendered DOM holds one <svg> per muscle for activations and
+// excitations, one per compliant tendon and one for the actuators, and the screenshot is a
+// page-sized PNG that is not blank. Bad input is exit 2 with nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "io/table_reader.hpp"
+#include "run_musco.hpp"
+
+namespace musco {
+namespace {
+
+using test::MuscoRun;
+using test::runMusco;
+using test::slurp;
+using test::sourcePath;
+using test::TempDir;
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+/// Big-endian 32-bit integer at `at`.
+uint32_t be32(const std::string& s, size_t at) {
+  return (uint32_t(uint8_t(s[at])) << 24) | (uint32_t(uint8_t(s[at + 1])) << 16) |
+         (uint32_t(uint8_t(s[at + 2])) << 8) | uint32_t(uint8_t(s[at + 3]));
+}
+
+const char* kChromium = "/usr/bin/chromium";
+const char* kChromiumFlags = " --headless=new --no-sandbox --disable-gpu --hide-scrollbars";
+
+TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
+  ASSERT_TRUE(std::filesystem::exists(kChromium))
+      << "headless Chromium is needed: run tools/install-deps.sh";
+  TempDir dir;
+  const std::string solution = dir.file("sol.sto"), verify = dir.file("verify.json"),
+                    html = dir.file("report.html");
+  const std::string setup = sourcePath("examples/rajagopal18_inverse.toml");
+  const MuscoRun solve =
+      runMusco("inverse " + setup + " --output " + solution + " --verify " + verify + " --quiet");
+  ASSERT_EQ(solve.exitCode, 0) << solve.out << solve.err;
+  const MuscoRun run = runMusco("report " + solution + " --verify " + verify + " --output " + html);
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+
+  // The expected figures, counted from the solution itself.
+  const Table sol = readTable(solution);
+  int muscles = 0, tendons = 0;
+  for (const std::string& label : sol.labels) {
+    muscles += std::regex_match(label, std::regex("/forceset/[^/]+/activation"));
+    tendons += std::regex_match(label, std::regex("/forceset/[^/]+/normalized_tendon_force"));
+  }
+  EXPECT_EQ(muscles, 18);
+  EXPECT_EQ(tendons, 10);
+  const int figures = muscles + tendons + 1;  // + the actuators
+  const std::string page = slurp(html);
+  EXPECT_EQ(count(page, "<svg "), figures);
+  EXPECT_EQ(count(page, "<figure class=\"plot"), figures);
+  // Self-contained: no script, no external resource.
+  EXPECT_EQ(page.find("<script"), std::string::npos);
+  EXPECT_EQ(page.find("src="), std::string::npos);
+  EXPECT_EQ(page.find("<link"), std::string::npos);
+  EXPECT_NE(page.find("Verdict: <strong>pass</strong>"), std::string::npos);
+  EXPECT_NE(page.find("<td>soleus_r</td>"), std::string::npos);  // the per-muscle replay table
+
+  // Chromium's rendered DOM has every figure, each with its polylines drawn.
+  const std::string dom = dir.file("dom.html");
+  ASSERT_EQ(std::system((std::string(kChromium) + kChromiumFlags + " --dump-dom file://" + html +
+                         " > " + dom + " 2>/dev/null")
+                            .c_str()),
+            0);
+  const std::string rendered = slurp(dom);
+  EXPECT_EQ(count(rendered, "<svg "), figures);
+  EXPECT_EQ(count(rendered, "data-label=\"activation\""), muscles);
+  EXPECT_EQ(count(rendered, "data-label=\"excitation\""), muscles);
+  EXPECT_EQ(count(rendered, "data-label=\"activation\" points=\"\""), 0);  // none empty
+
+  // A screenshot of the page's first 1200 × 1600 pixels: a PNG of that size, not blank (a blank
+  // white page compresses to well under 10 kB; the figures and tables to far more).
+  const std::string png = dir.file("report.png");
+  ASSERT_EQ(std::system((std::string(kChromium) + kChromiumFlags +
+                         " --window-size=1200,1600 --screenshot=" + png + " file://" + html +
+                         " > /dev/null 2>&1")
+                            .c_str()),
+            0);
+  const std::string image = slurp(png);
+  ASSERT_GT(image.size(), 24u);
+  EXPECT_EQ(image.substr(1, 3), "PNG");
+  EXPECT_EQ(be32(image, 16), 1200u);
+  EXPECT_EQ(be32(image, 20), 1600u);
+  std::printf("report: %d figures, %zu bytes of HTML, screenshot %zu bytes\n", figures, page.size(),
+              image.size());
+  EXPECT_GT(image.size(), 50000u);
+}
+
+TEST(ReportCommand, BadInputIsExitTwoWithNothingWritten) {
+  TempDir dir;
+  const std::string html = dir.file("report.html");
+  const std::string notJson = dir.write("verify.json", "{ not json");
+  const std::string noPass = dir.write("other.json", "{\"a\": 1}");
+  const std::string moco =
+      sourcePath("data/rajagopal18/reference/std_testMocoInverse_subject_18musc_solution.sto");
+  const std::string id = sourcePath("data/gait10dof18musc/reference/subject01_walk_ID.sto");
+  struct Case {
+    std::string arguments, message;
+  };
+  const Case cases[] = {
+      {dir.file("missing.sto"), "missing.sto"},
+      {id, "subject01_walk_ID.sto: no /forceset/<muscle>/activation"},
+      {moco + " --verify " + notJson, "verify.json: not a JSON verification report"},
+      {moco + " --verify " + noPass, "other.json: not a verification report of musco verify"},
+      {moco + " --verify " + dir.file("none.json"), "none.json: cannot open the file"},
+  };
+  for (const Case& c : cases) {
+    const MuscoRun run = runMusco("report " + c.arguments + " --output " + html);
+    EXPECT_EQ(run.exitCode, 2) << c.arguments << "\n" << run.out << run.err;
+    EXPECT_NE(run.err.find(c.message), std::string::npos) << c.arguments << "\n" << run.err;
+    EXPECT_FALSE(std::filesystem::exists(html)) << c.arguments;
+  }
+  // Moco's own solution file is a solution too.
+  const MuscoRun run = runMusco("report " + moco + " --output " + html);
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_EQ(count(slurp(html), "<svg "), 18 + 10 + 1);
+}
+
+}  // namespace
+}  // namespace musco
