@@ -1,6 +1,7 @@
-// `musco report SOLUTION [--verify REPORT.json] --output report.html`: one self-contained HTML
-// page of a solution (summary, activations and excitations, tendon forces, actuator controls)
-// and its verification report (report/html_report.hpp).
+// `musco report SOLUTION [--outputs OUTPUTS.sto] [--verify REPORT.json] --output report.html`:
+// one self-contained HTML page of a solution (summary, activations and excitations, tendon
+// forces, actuator controls), its derived outputs (fiber lengths, net generalized forces and
+// who supplies them, residuals) and its verification report (report/html_report.hpp).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -19,7 +20,7 @@ namespace musco::cli {
 namespace {
 
 struct ReportOptions {
-  std::string solution, verify, output;
+  std::string solution, outputs, verify, output;
 };
 
 std::string readText(const std::string& path) {
@@ -33,7 +34,11 @@ std::string readText(const std::string& path) {
 int runReport(const ReportOptions& o) {
   checkOutputPath(o.output);
   const Table solution = readTable(o.solution);
-  const std::vector<ReportFigure> figures = makeSolutionFigures(solution);
+  std::vector<ReportFigure> figures = makeSolutionFigures(solution);
+  if (!o.outputs.empty()) {
+    const std::vector<ReportFigure> more = makeOutputsFigures(readTable(o.outputs));
+    figures.insert(figures.end(), more.begin(), more.end());
+  }
   const std::string verify = o.verify.empty() ? std::string() : readText(o.verify);
   writeFileAtomically(o.output, renderHtmlReport(solution, figures, o.verify, verify));
   fmt::print("report of {} ({} rows): {} figures{}\n", o.solution, solution.numRows(),
@@ -50,6 +55,9 @@ void addReportCommand(CLI::App& app) {
       "summary, activations and excitations, tendon forces, actuator controls, replay errors");
   c->add_option("solution,--solution", o->solution, "Solution table (.sto) of inverse or solve")
       ->required();
+  c->add_option("--outputs", o->outputs,
+                "Outputs table (.sto) of musco inverse --outputs: fiber lengths, net generalized "
+                "forces against the actuators, force-balance residuals");
   c->add_option("--verify", o->verify, "Verification report (.json) of musco verify");
   c->add_option("--output", o->output, "The HTML page to write (written whole)")->required();
   c->callback([o] { setExitCode(runReport(*o)); });

@@ -179,25 +179,34 @@ std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigu
   const struct {
     const char* id;
     const char* title;
-  } sections[] = {{"activations", "Activations (solid) and excitations (dashed)"},
-                  {"tendon-forces", "Normalised tendon forces"},
-                  {"actuators", "Reserve and residual actuators"}};
+  } sections[] = {
+      {"activations", "Activations (solid) and excitations (dashed)"},
+      {"tendon-forces", "Normalised tendon forces"},
+      {"fiber-lengths", "Normalised fiber lengths"},
+      {"actuators", "Reserve and residual actuators"},
+      {"moments",
+       "Net generalized forces (solid black), the actuators' share (dashed) and the muscles' "
+       "(solid blue)"},
+      {"residuals", "Force-balance residuals"}};
   int index = 0;
   for (const auto& section : sections) {
     std::string body;
+    int column = 0;  // of the two-column grid, where the next figure lands
     for (size_t i = 0; i < figures.size(); ++i) {
       const ReportFigure& f = figures[i];
       if (f.section != section.id) continue;
       const bool wide = f.pairKey.empty();
+      const bool pairStarts = i + 1 < figures.size() && figures[i + 1].section == f.section &&
+                              figures[i + 1].pairKey == f.pairKey && !wide;
+      // A right/left pair starts a row of its own.
+      if ((wide || pairStarts) && column == 1) {
+        body += "<div></div>\n";
+        column = 0;
+      }
       body += fmt::format("<figure class=\"plot{}\" id=\"figure-{}\">\n{}</figure>\n",
                           wide ? " wide" : "", index, inlineSvg(f.figure, index));
       ++index;
-      // A muscle without its other side keeps the next pair on a row of its own.
-      const bool pairedNext = i + 1 < figures.size() && figures[i + 1].section == f.section &&
-                              figures[i + 1].pairKey == f.pairKey;
-      const bool pairedPrevious =
-          i > 0 && figures[i - 1].section == f.section && figures[i - 1].pairKey == f.pairKey;
-      if (!wide && !pairedNext && !pairedPrevious) body += "<div></div>\n";
+      column = wide ? 0 : 1 - column;
     }
     if (!body.empty())
       html += fmt::format(

@@ -3,8 +3,9 @@
 // opens from a USB stick) of a solution and, optionally, its verification report:
 //   1. summary: the file, its time range and rows, and every header line (solver status,
 //      iterations, objective and its terms, solver time);
-//   2. figures (solution_figures.hpp), each an inline <svg> inside a <figure class="plot">,
-//      muscles of a right/left pair side by side in a two-column grid;
+//   2. figures (solution_figures.hpp: of the solution and, when given, of its outputs table),
+//      each an inline <svg> inside a <figure class="plot">, muscles and coordinates of a
+//      right/left pair side by side in a two-column grid;
 //   3. with a verification report (`musco verify --output`): its verdict and failures, the
 //      replay errors (overall and per muscle, CVODES and IDAS), the joint-moment errors against
 //      the net moments, and the forward simulation's drift per state, as tables.

@@ -24,6 +24,17 @@ std::pair<std::string, int> sideOf(const std::string& muscle) {
   return {muscle, 2};
 }
 
+/// Pairs in order of first appearance, right before left.
+void orderInPairs(std::vector<std::string>& names) {
+  std::map<std::string, size_t> firstSeen;
+  for (size_t i = 0; i < names.size(); ++i) firstSeen.emplace(sideOf(names[i]).first, i);
+  std::stable_sort(names.begin(), names.end(), [&](const auto& a, const auto& b) {
+    const auto sa = sideOf(a), sb = sideOf(b);
+    const size_t fa = firstSeen[sa.first], fb = firstSeen[sb.first];
+    return fa != fb ? fa < fb : sa.second < sb.second;
+  });
+}
+
 }  // namespace
 
 std::vector<ReportFigure> makeSolutionFigures(const Table& solution) {
@@ -46,14 +57,7 @@ std::vector<ReportFigure> makeSolutionFigures(const Table& solution) {
                      "no /forceset/<muscle>/activation or /forceset/<actuator> column: not a "
                      "solution of musco inverse, musco solve or Moco");
 
-  // Pairs in order of first appearance, right before left.
-  std::map<std::string, size_t> firstSeen;
-  for (size_t i = 0; i < muscles.size(); ++i) firstSeen.emplace(sideOf(muscles[i]).first, i);
-  std::stable_sort(muscles.begin(), muscles.end(), [&](const auto& a, const auto& b) {
-    const auto sa = sideOf(a), sb = sideOf(b);
-    const size_t fa = firstSeen[sa.first], fb = firstSeen[sb.first];
-    return fa != fb ? fa < fb : sa.second < sb.second;
-  });
+  orderInPairs(muscles);
 
   std::vector<ReportFigure> figures;
   const std::vector<double>& t = solution.time;
@@ -88,6 +92,69 @@ std::vector<ReportFigure> makeSolutionFigures(const Table& solution) {
     }
     figures.push_back({"actuators", "", std::move(f)});
   }
+  return figures;
+}
+
+std::vector<ReportFigure> makeOutputsFigures(const Table& outputs) {
+  const std::string prefix = "/forceset/";
+  std::vector<std::string> muscles, coordinates, actuators;
+  for (const std::string& label : outputs.labels) {
+    const size_t bar = label.find('|');
+    if (bar == std::string::npos) continue;
+    const std::string owner = label.substr(0, bar), quantity = label.substr(bar + 1);
+    if (quantity == "normalized_fiber_length" && owner.rfind(prefix, 0) == 0)
+      muscles.push_back(owner.substr(prefix.size()));
+    else if (quantity == "net_generalized_force")
+      coordinates.push_back(owner);
+    else if (quantity == "actuation" && owner.rfind(prefix, 0) == 0)
+      actuators.push_back(owner.substr(prefix.size()));
+  }
+  if (muscles.empty() && coordinates.empty())
+    throw InputError(outputs.sourceFile, 0,
+                     "no /forceset/<muscle>|normalized_fiber_length or "
+                     "<coordinate>|net_generalized_force column: not a table of musco inverse "
+                     "--outputs");
+  orderInPairs(muscles);
+  std::vector<std::string> ordered = coordinates;
+  orderInPairs(ordered);
+  std::vector<ReportFigure> figures;
+  const std::vector<double>& t = outputs.time;
+  for (const std::string& m : muscles) {
+    PlotFigure f{m, "time (s)", "fiber length / optimal fiber length (–)", {}};
+    f.series.push_back(
+        {"normalized fiber length", t,
+         columnOf(outputs, outputs.columnIndex(prefix + m + "|normalized_fiber_length")),
+         PlotSeries::Style::Line, "#9467bd", false});
+    figures.push_back({"fiber-lengths", sideOf(m).first, std::move(f)});
+  }
+  PlotFigure residuals{
+      "force-balance residual per coordinate", "time (s)", "residual (N·m or N)", {}};
+  for (size_t k = 0; k < ordered.size(); ++k) {
+    const std::string& q = ordered[k];
+    const Eigen::VectorXd net = outputs.column(q + "|net_generalized_force");
+    Eigen::VectorXd muscles = net;
+    PlotFigure f{q, "time (s)", "generalized force (N·m or N)", {}};
+    f.series.push_back({"net (muscles + actuators)", t,
+                        std::vector<double>(net.data(), net.data() + net.size()),
+                        PlotSeries::Style::Line, "#000000", false});
+    for (const std::string& a : actuators)
+      if (a == q || endsWith(a, "_" + q)) {
+        const Eigen::VectorXd v = outputs.column(prefix + a + "|actuation");
+        muscles -= v;
+        f.series.push_back({a, t, std::vector<double>(v.data(), v.data() + v.size()),
+                            PlotSeries::Style::Line, "#d62728", true});
+      }
+    if (const auto r = outputs.findColumn(q + "|force_balance_residual")) {
+      muscles -= outputs.data.col(*r);
+      residuals.series.push_back(
+          {q, t, columnOf(outputs, *r), PlotSeries::Style::Line, "", (k + k / 10) % 2 == 1});
+    }
+    f.series.push_back({"muscles", t,
+                        std::vector<double>(muscles.data(), muscles.data() + muscles.size()),
+                        PlotSeries::Style::Line, "#1f77b4", false});
+    figures.push_back({"moments", sideOf(q).first, std::move(f)});
+  }
+  if (!residuals.series.empty()) figures.push_back({"residuals", "", std::move(residuals)});
   return figures;
 }
 

@@ -26,4 +26,15 @@ struct ReportFigure {
 /// Throws InputError naming the file when the table has no `/forceset/` column at all.
 std::vector<ReportFigure> makeSolutionFigures(const Table& solution);
 
+/// The figures of an outputs table (`musco inverse --outputs`), over its own time (s):
+///   - per muscle, the normalised fiber length l_M/l_opt (dimensionless; section
+///     "fiber-lengths", paired as above);
+///   - per balanced coordinate, the net generalized force τ_net (what muscles and actuators
+///     must supply, solid), the actuation of every actuator whose name ends in `_<coordinate>`
+///     (its reserve or residual, dashed red) and what the muscles supply, τ_net − Σ actuation −
+///     residual (solid blue), in N·m (rotational) or N (translational); section "moments";
+///   - one figure of every coordinate's force-balance residual (section "residuals").
+/// Throws InputError naming the file when it has none of these columns.
+std::vector<ReportFigure> makeOutputsFigures(const Table& outputs);
+
 }  // namespace musco

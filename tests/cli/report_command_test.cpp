@@ -43,10 +43,12 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   const std::string solution = dir.file("sol.sto"), verify = dir.file("verify.json"),
                     html = dir.file("report.html");
   const std::string setup = sourcePath("examples/rajagopal18_inverse.toml");
-  const MuscoRun solve =
-      runMusco("inverse " + setup + " --output " + solution + " --verify " + verify + " --quiet");
+  const std::string outputs = dir.file("outputs.sto");
+  const MuscoRun solve = runMusco("inverse " + setup + " --output " + solution + " --outputs " +
+                                  outputs + " --verify " + verify + " --quiet");
   ASSERT_EQ(solve.exitCode, 0) << solve.out << solve.err;
-  const MuscoRun run = runMusco("report " + solution + " --verify " + verify + " --output " + html);
+  const MuscoRun run = runMusco("report " + solution + " --outputs " + outputs + " --verify " +
+                                verify + " --output " + html);
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
 
   // The expected figures, counted from the solution itself.
@@ -58,7 +60,16 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   }
   EXPECT_EQ(muscles, 18);
   EXPECT_EQ(tendons, 10);
-  const int figures = muscles + tendons + 1;  // + the actuators
+  const Table out = readTable(outputs);
+  int fibers = 0, coordinates = 0;
+  for (const std::string& label : out.labels) {
+    fibers += std::regex_match(label, std::regex("/forceset/[^|]+\\|normalized_fiber_length"));
+    coordinates += std::regex_match(label, std::regex("[^|]+\\|net_generalized_force"));
+  }
+  EXPECT_EQ(fibers, 18);
+  EXPECT_EQ(coordinates, 19);  // 23 less the welded subtalar and mtp joints
+  // + the actuators' controls and the residuals of every coordinate
+  const int figures = muscles + tendons + 1 + fibers + coordinates + 1;
   const std::string page = slurp(html);
   EXPECT_EQ(count(page, "<svg "), figures);
   EXPECT_EQ(count(page, "<figure class=\"plot"), figures);
@@ -80,6 +91,9 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   EXPECT_EQ(count(rendered, "data-label=\"activation\""), muscles);
   EXPECT_EQ(count(rendered, "data-label=\"excitation\""), muscles);
   EXPECT_EQ(count(rendered, "data-label=\"activation\" points=\"\""), 0);  // none empty
+  EXPECT_EQ(count(rendered, "data-label=\"muscles\""), coordinates);
+  // reserve_pelvis_tilt: in its controls' figure and in pelvis_tilt's
+  EXPECT_EQ(count(rendered, "data-label=\"reserve_pelvis_tilt\""), 2);
 
   // A screenshot of the page's first 1200 × 1600 pixels: a PNG of that size, not blank (a blank
   // white page compresses to well under 10 kB; the figures and tables to far more).
