@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/html_report_file.hpp"
 #include "cli/inverse_cli.hpp"
 #include "cli/solve_failure.hpp"
 #include "cli/verification.hpp"
@@ -16,6 +17,7 @@
 #include "common/log.hpp"
 #include "inverse/inverse_pipeline.hpp"
 #include "inverse/solution_tables.hpp"
+#include "io/atomic_file.hpp"
 #include "io/table_writer.hpp"
 
 namespace musco::cli {
@@ -23,7 +25,7 @@ namespace {
 
 struct InverseCommandOptions {
   InverseProblemOptions problem;
-  std::string output, outputs, verify, plots;
+  std::string output, outputs, verify, plots, report;
   ForwardCliOptions forward;
   bool quiet = false;
 };
@@ -59,6 +61,7 @@ int runInverse(InverseCommandOptions& o) {
   InverseOptions& in = o.problem.inverse;
   in.progress = !o.quiet;
   if (o.output.empty()) throw InputError("--output is required");
+  if (!o.report.empty()) checkOutputPath(o.report);
   resolveInverseProblemOptions(o.problem);
   const auto inverseCase = prepareInverse(in);
   const InverseCase& c = *inverseCase;
@@ -70,8 +73,15 @@ int runInverse(InverseCommandOptions& o) {
 
   const InverseSolution solution = solveInverse(c);
   const auto writeStart = std::chrono::steady_clock::now();
-  writeTable(o.output, makeSolutionTable(c, solution));
-  if (!o.outputs.empty()) writeTable(o.outputs, makeOutputsTable(c, solution));
+  Table solutionTable = makeSolutionTable(c, solution);
+  solutionTable.sourceFile = o.output;  // names it in the report
+  writeTable(o.output, solutionTable);
+  Table outputsTable;
+  if (!o.outputs.empty() || !o.report.empty()) {
+    outputsTable = makeOutputsTable(c, solution);
+    outputsTable.sourceFile = o.outputs;
+  }
+  if (!o.outputs.empty()) writeTable(o.outputs, outputsTable);
   const double writeSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
 
@@ -118,6 +128,13 @@ int runInverse(InverseCommandOptions& o) {
       r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0, writeSeconds);
   fmt::print("output: {}\n", o.output);
   if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
+  // The page is written whatever the verdict: a failed solve or verification is worth a look.
+  const auto writeReport = [&](int code) {
+    if (o.report.empty()) return code;
+    writeHtmlReport(o.report, solutionTable, &outputsTable, r.success ? o.verify : "");
+    fmt::print("report: {}\n", o.report);
+    return code;
+  };
   if (!r.success) {
     std::string message =
         describeSolveFailure(r, {"--max-iterations", "--max-time"}, in.maxIterations, in.maxTime);
@@ -136,11 +153,11 @@ int runInverse(InverseCommandOptions& o) {
                                            c.options.constraintTolerance,
                                            "path '" + c.problem->getForceBalance().getName() + "'");
     std::fprintf(stderr, "error: %s\n", message.c_str());
-    return kFailed;
+    return writeReport(kFailed);
   }
   if (!o.verify.empty())
-    return runVerification(c, solution.trajectory, o.verify, o.forward, o.plots);
-  return kSuccess;
+    return writeReport(runVerification(c, solution.trajectory, o.verify, o.forward, o.plots));
+  return writeReport(kSuccess);
 }
 
 void addInverseCommand(CLI::App& app) {
@@ -158,6 +175,9 @@ void addInverseCommand(CLI::App& app) {
                       "After solving, verify by forward integration and write this report (.json)");
   addForwardOptions(cmd, o->forward, verify);
   addPlotsOption(cmd, o->plots, verify);
+  cmd->add_option("--report", o->report,
+                  "Also write the HTML page of `musco report` (the solution, its outputs and, "
+                  "with --verify, the verification)");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runInverse(*o)); });
 }

@@ -5,16 +5,13 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <memory>
-#include <sstream>
+#include <optional>
 
 #include "cli/command_registry.hpp"
-#include "common/error.hpp"
+#include "cli/html_report_file.hpp"
 #include "io/atomic_file.hpp"
 #include "io/table_reader.hpp"
-#include "report/html_report.hpp"
-#include "report/solution_figures.hpp"
 
 namespace musco::cli {
 namespace {
@@ -23,26 +20,14 @@ struct ReportOptions {
   std::string solution, outputs, verify, output;
 };
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 int runReport(const ReportOptions& o) {
   checkOutputPath(o.output);
   const Table solution = readTable(o.solution);
-  std::vector<ReportFigure> figures = makeSolutionFigures(solution);
-  if (!o.outputs.empty()) {
-    const std::vector<ReportFigure> more = makeOutputsFigures(readTable(o.outputs));
-    figures.insert(figures.end(), more.begin(), more.end());
-  }
-  const std::string verify = o.verify.empty() ? std::string() : readText(o.verify);
-  writeFileAtomically(o.output, renderHtmlReport(solution, figures, o.verify, verify));
-  fmt::print("report of {} ({} rows): {} figures{}\n", o.solution, solution.numRows(),
-             figures.size(), o.verify.empty() ? "" : ", verification " + o.verify);
+  std::optional<Table> outputs;
+  if (!o.outputs.empty()) outputs = readTable(o.outputs);
+  const int figures = writeHtmlReport(o.output, solution, outputs ? &*outputs : nullptr, o.verify);
+  fmt::print("report of {} ({} rows): {} figures{}\n", o.solution, solution.numRows(), figures,
+             o.verify.empty() ? "" : ", verification " + o.verify);
   fmt::print("output:    {}\n", o.output);
   return kSuccess;
 }

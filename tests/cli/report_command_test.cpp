@@ -113,6 +113,40 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   EXPECT_GT(image.size(), 50000u);
 }
 
+TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
+  TempDir dir;
+  const std::string setup = sourcePath("examples/rajagopal18_inverse.toml");
+  const std::string solution = dir.file("sol.sto"), verify = dir.file("verify.json");
+  const MuscoRun run = runMusco("inverse " + setup + " --output " + solution + " --verify " +
+                                verify + " --report " + dir.file("inverse.html") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("report: " + dir.file("inverse.html")), std::string::npos) << run.out;
+  // The same page from the written files (outputs recomputed by --outputs in a second run).
+  const std::string outputs = dir.file("outputs.sto");
+  ASSERT_EQ(runMusco("inverse " + setup + " --output " + dir.file("again.sto") + " --outputs " +
+                     outputs + " --quiet")
+                .exitCode,
+            0);
+  ASSERT_EQ(runMusco("report " + solution + " --outputs " + outputs + " --verify " + verify +
+                     " --output " + dir.file("report.html"))
+                .exitCode,
+            0);
+  const std::string fromInverse = slurp(dir.file("inverse.html"));
+  const std::string fromReport = slurp(dir.file("report.html"));
+  EXPECT_EQ(count(fromInverse, "<svg "), 67);
+  EXPECT_EQ(count(fromInverse, "<svg "), count(fromReport, "<svg "));
+  // Every figure is the same, line for line (the summaries differ: the file's header has more).
+  const auto figures = [](const std::string& page) {
+    return page.substr(page.find("<section id=\"activations\">"));
+  };
+  EXPECT_EQ(figures(fromInverse), figures(fromReport));
+  // A report path in a missing folder fails before the solve.
+  const MuscoRun bad = runMusco("inverse " + setup + " --output " + dir.file("x.sto") +
+                                " --report " + dir.file("none/r.html") + " --quiet");
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.sto")));
+}
+
 TEST(ReportCommand, BadInputIsExitTwoWithNothingWritten) {
   TempDir dir;
   const std::string html = dir.file("report.html");

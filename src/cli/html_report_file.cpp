@@ -1,0 +1,36 @@
+#include "cli/html_report_file.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "io/atomic_file.hpp"
+#include "report/html_report.hpp"
+#include "report/solution_figures.hpp"
+
+namespace musco::cli {
+namespace {
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+int writeHtmlReport(const std::string& path, const Table& solution, const Table* outputs,
+                    const std::string& verifyPath) {
+  std::vector<ReportFigure> figures = makeSolutionFigures(solution);
+  if (outputs != nullptr) {
+    const std::vector<ReportFigure> more = makeOutputsFigures(*outputs);
+    figures.insert(figures.end(), more.begin(), more.end());
+  }
+  const std::string verify = verifyPath.empty() ? std::string() : readText(verifyPath);
+  writeFileAtomically(path, renderHtmlReport(solution, figures, verifyPath, verify));
+  return static_cast<int>(figures.size());
+}
+
+}  // namespace musco::cli

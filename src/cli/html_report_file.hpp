@@ -1,0 +1,16 @@
+#pragma once
+// Writes the HTML page of `musco report` (report/html_report.hpp) for a solution table, its
+// outputs table (may be null) and a verification report file (may be empty): shared by
+// `musco report` and `musco inverse --report`. Written whole or not at all.
+#include <string>
+
+#include "io/table.hpp"
+
+namespace musco::cli {
+
+/// Returns the number of figures. Throws InputError naming the file on a bad verification
+/// report or a table without the columns a report draws.
+int writeHtmlReport(const std::string& path, const Table& solution, const Table* outputs,
+                    const std::string& verifyPath);
+
+}  // namespace musco::cli
