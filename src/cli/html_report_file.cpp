@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "io/atomic_file.hpp"
+#include "report/emg_overlay.hpp"
 #include "report/html_report.hpp"
 #include "report/solution_figures.hpp"
 
@@ -22,8 +23,10 @@ std::string readText(const std::string& path) {
 }  // namespace
 
 int writeHtmlReport(const std::string& path, const Table& solution, const Table* outputs,
-                    const std::string& verifyPath) {
+                    const std::string& verifyPath, const Table* emg, const std::string& emgMap) {
   std::vector<ReportFigure> figures = makeSolutionFigures(solution);
+  if (emg != nullptr)
+    addEmgOverlays(figures, *emg, matchEmgChannels(*emg, activationFigureMuscles(figures), emgMap));
   if (outputs != nullptr) {
     const std::vector<ReportFigure> more = makeOutputsFigures(*outputs);
     figures.insert(figures.end(), more.begin(), more.end());

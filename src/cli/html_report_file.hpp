@@ -10,7 +10,10 @@ namespace musco::cli {
 
 /// Returns the number of figures. Throws InputError naming the file on a bad verification
 /// report or a table without the columns a report draws.
+/// `emg` (may be null) is overlaid on the activations as report/emg_overlay.hpp pairs them with
+/// `emgMap`.
 int writeHtmlReport(const std::string& path, const Table& solution, const Table* outputs,
-                    const std::string& verifyPath);
+                    const std::string& verifyPath, const Table* emg = nullptr,
+                    const std::string& emgMap = "");
 
 }  // namespace musco::cli

@@ -1,4 +1,5 @@
-// `musco report SOLUTION [--outputs OUTPUTS.sto] [--verify REPORT.json] --output report.html`:
+// `musco report SOLUTION [--outputs OUTPUTS.sto] [--verify REPORT.json] [--emg EMG.sto
+// [--emg-map CHANNEL=MUSCLE,…]] --output report.html`:
 // one self-contained HTML page of a solution (summary, activations and excitations, tendon
 // forces, actuator controls), its derived outputs (fiber lengths, net generalized forces and
 // who supplies them, residuals) and its verification report (report/html_report.hpp).
@@ -10,6 +11,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/html_report_file.hpp"
+#include "common/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/table_reader.hpp"
 
@@ -17,7 +19,7 @@ namespace musco::cli {
 namespace {
 
 struct ReportOptions {
-  std::string solution, outputs, verify, output;
+  std::string solution, outputs, verify, output, emg, emgMap;
 };
 
 int runReport(const ReportOptions& o) {
@@ -25,7 +27,11 @@ int runReport(const ReportOptions& o) {
   const Table solution = readTable(o.solution);
   std::optional<Table> outputs;
   if (!o.outputs.empty()) outputs = readTable(o.outputs);
-  const int figures = writeHtmlReport(o.output, solution, outputs ? &*outputs : nullptr, o.verify);
+  std::optional<Table> emg;
+  if (!o.emg.empty()) emg = readTable(o.emg);
+  if (!o.emgMap.empty() && !emg) throw InputError("--emg-map needs --emg EMG.sto");
+  const int figures = writeHtmlReport(o.output, solution, outputs ? &*outputs : nullptr, o.verify,
+                                      emg ? &*emg : nullptr, o.emgMap);
   fmt::print("report of {} ({} rows): {} figures{}\n", o.solution, solution.numRows(), figures,
              o.verify.empty() ? "" : ", verification " + o.verify);
   fmt::print("output:    {}\n", o.output);
@@ -44,6 +50,12 @@ void addReportCommand(CLI::App& app) {
                 "Outputs table (.sto) of musco inverse --outputs: fiber lengths, net generalized "
                 "forces against the actuators, force-balance residuals");
   c->add_option("--verify", o->verify, "Verification report (.json) of musco verify");
+  c->add_option("--emg", o->emg,
+                "EMG table (.sto/.mot): each channel named as a muscle (or paired by --emg-map) "
+                "drawn over its activation, scaled to the activation's peak");
+  c->add_option("--emg-map", o->emgMap,
+                "CHANNEL=MUSCLE,…: which muscle each EMG channel goes with (e.g. "
+                "soleus=soleus_r,gastrocnemius=gasmed_r)");
   c->add_option("--output", o->output, "The HTML page to write (written whole)")->required();
   c->callback([o] { setExitCode(runReport(*o)); });
 }

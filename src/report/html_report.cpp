@@ -44,7 +44,8 @@ std::string inlineSvg(const PlotFigure& figure, int index) {
   std::string svg = renderSvg(figure);
   if (svg.rfind("<?xml", 0) == 0) svg.erase(0, svg.find('\n') + 1);
   replaceAll(svg, "plot-area", fmt::format("plot-area-{}", index));
-  replaceAll(svg, "marker-", fmt::format("marker-{}-", index));
+  replaceAll(svg, "id=\"marker-", fmt::format("id=\"marker-{}-", index));
+  replaceAll(svg, "url(#marker-", fmt::format("url(#marker-{}-", index));
   return svg;
 }
 
@@ -180,7 +181,9 @@ std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigu
     const char* id;
     const char* title;
   } sections[] = {
-      {"activations", "Activations (solid) and excitations (dashed)"},
+      {"activations",
+       "Activations (solid) and excitations (dashed); EMG, where given, as circles scaled to the "
+       "activation's peak"},
       {"tendon-forces", "Normalised tendon forces"},
       {"fiber-lengths", "Normalised fiber lengths"},
       {"actuators", "Reserve and residual actuators"},

@@ -157,7 +157,7 @@ std::vector<HostileCase> commandCases() {
                 setup + "weld = " + std::string(100000, '[') + std::string(100000, ']') + "\n",
                 true, {"invalid TOML"}),
       setupCase("SetupTableValue", setup + "[section]\nkey = 1\n", false, {"'section'"}),
-      setupCase("SetupUnknownKey", setup + "bogus = 1\n", false, {"bogus"}),
+      setupCase("SetupUnknownKey", setup + "bogus = 1\n", true, {"unknown key 'bogus'"}),
       optionCase("WindowShorterThanOneMeshInterval",
                  kInverse + " --t0 0.1 --t1 0.11 --mesh-interval 0.05",
                  {"--mesh-interval", "window"}),

@@ -5,11 +5,14 @@
 // page-sized PNG that is not blank. Bad input is exit 2 with nothing written.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "io/table_reader.hpp"
+#include "io/table_writer.hpp"
 #include "run_musco.hpp"
 
 namespace musco {
@@ -145,6 +148,78 @@ TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
                                 " --report " + dir.file("none/r.html") + " --quiet");
   EXPECT_EQ(bad.exitCode, 2) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.sto")));
+}
+
+/// The smallest y pixel (the highest point) of the polyline whose label starts with `label`,
+/// in the figure titled `title`.
+double highestPoint(const std::string& page, const std::string& title, const std::string& label) {
+  const size_t begin = page.find("<title>" + title + "</title>");
+  const std::string svg = page.substr(begin, page.find("</svg>", begin) - begin);
+  const size_t at = svg.find("data-label=\"" + label);
+  EXPECT_NE(at, std::string::npos) << title << ": " << label;
+  if (at == std::string::npos) return NAN;
+  const size_t p = svg.find("points=\"", at) + 8;
+  std::istringstream points(svg.substr(p, svg.find('"', p) - p));
+  double lowest = INFINITY, x, y;
+  char comma;
+  while (points >> x >> comma >> y) lowest = std::min(lowest, y);
+  return lowest;
+}
+
+TEST(ReportCommand, EmgIsDrawnOverItsMuscleScaledToTheActivationsPeak) {
+  TempDir dir;
+  const std::string moco =
+      sourcePath("data/rajagopal18/reference/std_testMocoInverse_subject_18musc_solution.sto");
+  Table emg;  // 1000 Hz over more than the solution's 0.45–1 s
+  emg.labels = {"soleus", "tib_ant_l", "other"};
+  emg.data.resize(701, 3);
+  for (int i = 0; i <= 700; ++i) {
+    const double t = 0.4 + 0.001 * i;
+    emg.time.push_back(t);
+    emg.data(i, 0) = 3 + std::sin(20 * t);
+    emg.data(i, 1) = 5 * std::exp(-std::pow((t - 0.7) / 0.05, 2));
+    emg.data(i, 2) = 0;  // silent
+  }
+  const std::string emgFile = dir.file("emg.sto"), html = dir.file("r.html");
+  writeTable(emgFile, emg);
+  const MuscoRun run = runMusco("report " + moco + " --emg " + emgFile +
+                                " --emg-map soleus=soleus_r --output " + html);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const std::string page = slurp(html);
+  EXPECT_EQ(count(page, "data-label=\"EMG soleus\""), 1);
+  EXPECT_EQ(count(page, "data-label=\"EMG tib_ant_l"), 1);  // named as the muscle
+  EXPECT_EQ(count(page, "data-label=\"EMG other"), 0);
+  // Every url(#id) the page uses (clip paths, the EMG's circle markers) names an element of it.
+  const std::regex reference(R"(url\(#([^)]+)\))");
+  int references = 0;
+  for (std::sregex_iterator it(page.begin(), page.end(), reference), end; it != end; ++it) {
+    ++references;
+    EXPECT_NE(page.find("id=\"" + (*it)[1].str() + "\""), std::string::npos) << (*it)[1];
+  }
+  EXPECT_GE(references, 29 + 2 * 3);  // a clip path per figure, 3 markers per EMG series
+  EXPECT_EQ(count(page, "marker-mid=\"url(#marker-"), 2);
+  for (const char* m : {"soleus_r", "tib_ant_l"}) {
+    const double activation = highestPoint(page, m, "activation");
+    const double overlay = highestPoint(page, m, "EMG");
+    EXPECT_NEAR(overlay, activation, 0.011) << m;  // pixels, printed to 2 decimals
+  }
+  struct Case {
+    std::string arguments, message;
+  };
+  const Case cases[] = {
+      {" --emg-map nosuch=soleus_r", "emg.sto: channel 'nosuch': not in the EMG table"},
+      {" --emg-map soleus=nosuch", "--emg-map 'soleus=nosuch': the solution has no muscle"},
+      {" --emg-map soleus", "--emg-map 'soleus': expected CHANNEL=MUSCLE"},
+      {" --emg-map other=soleus_l", "emg.sto: channel 'other': no positive value"},
+  };
+  for (const Case& c : cases) {
+    std::filesystem::remove(html);
+    const MuscoRun bad =
+        runMusco("report " + moco + " --emg " + emgFile + c.arguments + " --output " + html);
+    EXPECT_EQ(bad.exitCode, 2) << c.arguments << "\n" << bad.err;
+    EXPECT_NE(bad.err.find(c.message), std::string::npos) << c.arguments << "\n" << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(html)) << c.arguments;
+  }
 }
 
 TEST(ReportCommand, BadInputIsExitTwoWithNothingWritten) {
