@@ -73,3 +73,9 @@ if(BUILD_TESTING)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+# The Python package (python/, docs/python.md): pybind11-dev and Debian's python3.
+option(MUSCO_PYTHON "Build the Python package musco into build/python (pybind11)" ON)
+if(MUSCO_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -14,7 +14,7 @@ InputError::InputError(const std::string& file, int line, const std::string& mes
 
 InputError::InputError(const std::string& file, const std::string& element,
                        const std::string& message)
-    : Error(located(file, 0, element + ": " + message)), file_(file) {}
+    : Error(located(file, 0, element + ": " + message)), file_(file), element_(element) {}
 
 void assertionFailed(const char* expr, const char* file, int line) {
   throw Error(std::string("internal error (a bug in musco): ") + expr + " failed at " + file +

@@ -24,10 +24,13 @@ public:
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
+  /// The element or column the second constructor was given (empty otherwise).
+  const std::string& element() const { return element_; }
 
 private:
   std::string file_;
   int line_ = 0;
+  std::string element_;
 };
 
 [[noreturn]] void assertionFailed(const char* expr, const char* file, int line);

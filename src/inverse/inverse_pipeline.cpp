@@ -127,6 +127,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
 
   c->spec = readOsim(o.model);
   if (!o.functionBasedPaths.empty()) applyFunctionBasedPathSet(o.functionBasedPaths, c->spec);
+  if (!o.removeMuscles.empty()) removeMuscles(c->spec, o.removeMuscles);
   // Actuators before welds: the weld then drops (with a warning) a file's reserves on the
   // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuators(c->spec, o.actuators);
@@ -229,7 +230,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   return c;
 }
 
-InverseSolution solveInverse(const InverseCase& c) {
+InverseSolution solveInverse(const InverseCase& c, const IterationCallback& onIteration) {
   const Clock::time_point start = Clock::now();
   Eigen::MatrixXd guess;
   if (c.options.initialGuess == "bounds")
@@ -250,6 +251,7 @@ InverseSolution solveInverse(const InverseCase& c) {
     ipopt.objectiveScaling = *c.options.objectiveScaling;
   }
   ipopt.progress = c.options.progress;
+  ipopt.onIteration = onIteration;
   InverseSolution s;
   s.result = solveWithIpopt(*c.transcription, c.transcription->packTrajectory(guess), ipopt);
   s.trajectory = c.transcription->unpackTrajectory(s.result.x.data());

@@ -9,6 +9,7 @@
 #include "inverse/inverse_options.hpp"
 #include "inverse/muscle_redundancy_problem.hpp"
 #include "io/model_spec.hpp"
+#include "nlp/ipopt_solver.hpp"
 #include "nlp/solve_result.hpp"
 #include "transcription/transcription.hpp"
 
@@ -50,7 +51,10 @@ struct InverseSolution {
   double solveSeconds = 0;
 };
 
-InverseSolution solveInverse(const InverseCase& inverseCase);
+/// `onIteration` (optional) is called after every Ipopt iteration; returning false stops the
+/// solve at that iterate (SolveStatus::UserStop).
+InverseSolution solveInverse(const InverseCase& inverseCase,
+                             const IterationCallback& onIteration = {});
 
 /// The force-balance residual c(z) at every grid point (G × E, N·m or N).
 Eigen::MatrixXd calcForceBalanceResiduals(const InverseCase& inverseCase,

@@ -192,6 +192,7 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
   Ipopt::SmartPtr<internal::TranscriptionTnlp> tnlp =
       new internal::TranscriptionTnlp(transcription, guess, options.progress, result);
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = Ipopt::GetRawPtr(tnlp);
+  tnlp->setIterationCallback(&options.onIteration);
   const auto start = std::chrono::steady_clock::now();
   if (options.maxWallTime > 0)
     tnlp->setDeadline(start +

@@ -7,6 +7,7 @@
 // MUMPS is the only linear solver (trap 4). mumps_mem_percent 10 measured ~25 % faster here
 // (platform.md "Cost figures"); the pivot order is chosen by NLP size (IpoptOptions).
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,6 +16,21 @@
 #include "transcription/transcription.hpp"
 
 namespace musco {
+
+/// One Ipopt iteration as its intermediate callback reports it (the figures of the progress line).
+struct IterationInfo {
+  int iteration = 0;
+  bool restoration = false;        ///< in Ipopt's restoration phase
+  double objective = 0;            ///< Ipopt's objective at this iterate
+  double primalInfeasibility = 0;  ///< inf_pr (constraint violation)
+  double dualInfeasibility = 0;    ///< inf_du
+  double barrierParameter = 0;     ///< mu
+};
+
+/// Called on the solving thread after every iteration; returning false stops Ipopt at that
+/// iterate (SolveStatus::UserStop, the last iterate kept). Used by the Python bindings for
+/// progress bars and KeyboardInterrupt.
+using IterationCallback = std::function<bool(const IterationInfo&)>;
 
 struct IpoptOptions {
   double tolerance = 1e-3;            // tol (MocoInverse default)
@@ -26,6 +42,8 @@ struct IpoptOptions {
   /// time; this is checked in every iteration's intermediate callback, which then stops Ipopt:
   /// status SolveStatus::MaximumTime, "Maximum_WallTime_Exceeded", the last iterate kept.
   double maxWallTime = 0;
+  /// Optional; see IterationCallback.
+  IterationCallback onIteration;
   /// mumps_pivot_order; kAutomaticPivotOrder = SCOTCH (3), the fastest on the three benchmark
   /// cases with OpenBLAS (measurements in ipopt_solver.cpp).
   int mumpsPivotOrder = kAutomaticPivotOrder;

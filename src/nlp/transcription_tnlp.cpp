@@ -119,6 +119,9 @@ bool TranscriptionTnlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::
     deadlinePassed_ = true;
     return false;  // Ipopt stops with User_Requested_Stop at this iterate
   }
+  if (onIteration_ && *onIteration_)
+    return (*onIteration_)(
+        {iter, mode == Ipopt::RestorationPhaseMode, obj_value, inf_pr, inf_du, mu});
   return true;
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <optional>
 
+#include "nlp/ipopt_solver.hpp"
 #include "nlp/solve_result.hpp"
 #include "transcription/transcription.hpp"
 
@@ -19,6 +20,8 @@ class TranscriptionTnlp : public Ipopt::TNLP {
   /// Stop (intermediate_callback returns false) once this time has passed.
   void setDeadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
   bool deadlinePassed() const { return deadlinePassed_; }
+  /// Called after every iteration; false stops Ipopt (User_Requested_Stop). Not owned.
+  void setIterationCallback(const IterationCallback* callback) { onIteration_ = callback; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -62,6 +65,7 @@ class TranscriptionTnlp : public Ipopt::TNLP {
   SolveResult& result_;
   std::optional<std::chrono::steady_clock::time_point> deadline_;
   bool deadlinePassed_ = false;
+  const IterationCallback* onIteration_ = nullptr;
 };
 
 }  // namespace musco::internal
