@@ -7,6 +7,9 @@ packages=(
   libsimbody-dev coinor-libipopt-dev libscotch-dev libeigen3-dev libsundials-dev
   libpugixml-dev libcli11-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev googletest
+  # The Python package (python/, docs/python.md), built for and tested with Debian's
+  # /usr/bin/python3, the interpreter these packages install for.
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest python3-matplotlib
   # OpenBLAS for libblas.so.3/liblapack.so.3 (Debian's alternatives pick it over the reference
   # BLAS, which is the default): MUMPS spends about half of Ipopt's time in dgemm, and the
   # rajagopal80 study solves in 1.1 s instead of 1.7 s. The serial build: musco runs its own

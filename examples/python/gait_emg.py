@@ -60,6 +60,8 @@ def main():
     worst = (report.activations["cvodes"] - report.activations["solution"]).abs().max().max()
     print(f"verification: {'pass' if report.passed else 'FAIL'}; worst CVODES activation "
           f"difference {worst:.2e}")
+    for failure in report.failures:
+        print(f"  {failure}")
 
     # 4. Activations against EMG, over the solved window.
     emg = musco.read_table(ROOT / "data" / "rajagopal80" / "electromyography.sto")

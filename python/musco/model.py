@@ -4,7 +4,7 @@ import os
 
 import pandas as pd
 
-from . import _musco
+from . import _musco, tables
 
 
 class Model:
@@ -111,6 +111,35 @@ class Model:
     def actuators(self):
         return _frame(self._loaded.actuators())
 
+    # --- computations on the model ---
+    def inverse_dynamics(self, kinematics, external_loads=None, filter=None, t0=None, t1=None,
+                         allow_extra_columns=False):
+        """Inverse dynamics as OpenSim's InverseDynamicsTool (``musco id``): gravity and
+        external loads applied, muscles and actuators excluded. ``kinematics``: a coordinates
+        table path or DataFrame; ``filter``: low-pass cut-off (Hz) of the whole table before
+        the window; ``t0``, ``t1`` (s). Returns a DataFrame indexed by time (s) with one
+        ``<coord>_moment`` (N·m) or ``<coord>_force`` (N) column per coordinate."""
+        raw = _musco.inverse_dynamics(
+            self._loaded, _coordinates(kinematics),
+            external_loads=os.fspath(external_loads) if external_loads else "",
+            filter=-1.0 if filter is None else float(filter), t0=t0, t1=t1,
+            allow_extra_columns=allow_extra_columns)
+        return tables.dict_to_frame(raw)
+
+    def geometry(self, kinematics, moment_arms=True, moment_arm_definition="derivative",
+                 filter=None, allow_extra_columns=False):
+        """Muscle-tendon lengths and moment arms at the frames of ``kinematics`` (``musco
+        geometry``). Returns ``(lengths, moment_arms)``: DataFrames indexed by time (s), columns
+        ``/forceset/<muscle>|length`` (m) and ``/forceset/<muscle>|moment_arm_<coordinate>`` (m,
+        or dimensionless for translations); ``moment_arms`` is None when not asked for.
+        ``moment_arm_definition``: "derivative" (−∂lMT/∂q) or "opensim" (computeMomentArm)."""
+        lengths, arms = _musco.geometry(
+            self._loaded, _coordinates(kinematics), moment_arms=moment_arms,
+            moment_arm_definition=moment_arm_definition,
+            filter=-1.0 if filter is None else float(filter),
+            allow_extra_columns=allow_extra_columns)
+        return tables.dict_to_frame(lengths), (tables.dict_to_frame(arms) if arms else None)
+
     def inverse_options(self):
         """The ``musco.inverse`` options this model stands for."""
         options = {"model": self.path}
@@ -123,6 +152,14 @@ class Model:
         return (f"<musco.Model '{self.name}' from {self.path}: {len(self._loaded.bodies()) - 1} "
                 f"bodies, {len(self._loaded.coordinates())} coordinates, "
                 f"{len(self._loaded.muscles())} muscles>")
+
+
+def _coordinates(kinematics):
+    """A table dict for the compiled module: read from a path (messages name the file) or
+    converted from a DataFrame."""
+    if isinstance(kinematics, pd.DataFrame):
+        return tables.frame_to_dict(kinematics)
+    return _musco.read_table(os.fspath(kinematics))
 
 
 def _names(items):

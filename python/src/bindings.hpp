@@ -10,5 +10,7 @@ void bindTables(pybind11::module_& m);
 void bindModel(pybind11::module_& m);
 void bindInverse(pybind11::module_& m);
 void bindVerify(pybind11::module_& m);
+void bindAnalysis(pybind11::module_& m);
+void bindStaticOptimization(pybind11::module_& m);
 
 }  // namespace musco::python

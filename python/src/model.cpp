@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "bindings.hpp"
+#include "loaded_model.hpp"
 #include "io/function_based_paths.hpp"
 #include "io/model_edits.hpp"
 #include "io/model_spec.hpp"
@@ -59,11 +60,6 @@ const char* toString(JointSpec::Type t) {
   }
   return "?";
 }
-
-struct LoadedModel {
-  ModelSpec spec;
-  std::vector<std::string> notes;  ///< what the edits did (reserves added, actuators skipped)
-};
 
 py::list bodies(const ModelSpec& s) {
   py::list out;

@@ -11,4 +11,6 @@ PYBIND11_MODULE(_musco, m) {
   musco::python::bindModel(m);
   musco::python::bindInverse(m);
   musco::python::bindVerify(m);
+  musco::python::bindAnalysis(m);
+  musco::python::bindStaticOptimization(m);
 }

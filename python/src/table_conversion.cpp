@@ -1,6 +1,7 @@
 #include "table_conversion.hpp"
 
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 namespace py = pybind11;
@@ -14,7 +15,7 @@ py::dict tableToDict(const Table& t) {
   d["dialect"] = toString(t.dialect);
   d["in_degrees"] = t.inDegrees;
   d["metadata"] = t.metadata;
-  d["time"] = Eigen::Map<const Eigen::VectorXd>(t.time.data(), t.numRows());
+  d["time"] = py::array_t<double>(static_cast<py::ssize_t>(t.time.size()), t.time.data());
   d["labels"] = t.labels;
   d["data"] = t.data;
   return d;
@@ -23,6 +24,7 @@ py::dict tableToDict(const Table& t) {
 Table tableFromDict(const py::dict& d) {
   Table t;
   if (d.contains("name")) t.name = d["name"].cast<std::string>();
+  if (d.contains("source_file")) t.sourceFile = d["source_file"].cast<std::string>();
   if (d.contains("metadata"))
     t.metadata = d["metadata"].cast<std::vector<std::pair<std::string, std::string>>>();
   if (d.contains("in_degrees")) t.inDegrees = d["in_degrees"].cast<bool>();

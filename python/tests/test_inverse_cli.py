@@ -11,14 +11,24 @@ from conftest import rajagopal18_setup, without_duration
 
 def test_rajagopal18_preset_equals_the_cli(source, exe, tmp_path):
     cli_sol, cli_out = tmp_path / "cli.sto", tmp_path / "cli_outputs.sto"
+    cli_verify = tmp_path / "cli_verify.json"
     subprocess.run([exe, "inverse", str(source / "examples" / "rajagopal18_inverse.toml"),
-                    "--output", str(cli_sol), "--outputs", str(cli_out), "--quiet"],
-                   check=True, capture_output=True)
+                    "--output", str(cli_sol), "--outputs", str(cli_out), "--verify",
+                    str(cli_verify), "--quiet"], check=True, capture_output=True)
     solution = musco.inverse(**rajagopal18_setup())
     assert solution.success
     solution.write(tmp_path / "py.sto", outputs=tmp_path / "py_outputs.sto")
     assert without_duration((tmp_path / "py.sto").read_text()) == without_duration(cli_sol.read_text())
     assert (tmp_path / "py_outputs.sto").read_text() == cli_out.read_text()
+
+    # musco.verify writes the report `--verify` writes.
+    report = musco.verify(solution)
+    report.write(tmp_path / "py_verify.json")
+    assert (tmp_path / "py_verify.json").read_text() == cli_verify.read_text()
+    assert report.passed == report.report["pass"]
+    replay = report.activations
+    assert set(replay.columns.get_level_values(0)) == {"solution", "cvodes", "idas"}
+    assert replay.shape[0] == len(solution.table)
 
     # The pieces are the table's columns, by the header's counts.
     t = solution.table

@@ -8,10 +8,13 @@ RAJAGOPAL18 = "models/rajagopal18/subject_walk_armless_18musc.osim"
 
 
 def osim_names(path, tag):
-    """The names of the <tag name="..."> elements of an .osim file, read here with ElementTree."""
+    """The names of the <tag name="..."> elements of an .osim file outside its <defaults>, read
+    here with ElementTree."""
     import xml.etree.ElementTree as ET
 
-    return [e.get("name") for e in ET.parse(path).getroot().iter(tag)]
+    root = ET.parse(path).getroot()
+    defaults = {id(e) for d in root.iter("defaults") for e in d.iter()}
+    return [e.get("name") for e in root.iter(tag) if id(e) not in defaults]
 
 
 def test_components_match_the_file(source):
@@ -21,7 +24,8 @@ def test_components_match_the_file(source):
         path, "Millard2012EquilibriumMuscle") + osim_names(path, "Thelen2003Muscle")
     assert sorted(model.muscles.index) == sorted(muscles)
     assert sorted(model.coordinates.index) == sorted(osim_names(path, "Coordinate"))
-    assert sorted(model.bodies.index) == sorted(["ground"] + osim_names(path, "Body"))
+    assert set(model.bodies.index) == {"ground"} | set(osim_names(path, "Body"))
+    assert model.bodies.index[0] == "ground"
     assert (model.bodies.drop(index="ground")["mass"] > 0).all()
     assert (model.muscles["max_isometric_force"] > 0).all()
     assert set(model.coordinates["motion_type"]) <= {"rotational", "translational", "coupled"}
@@ -37,8 +41,8 @@ def test_edits_return_new_models(source):
     assert "mtp_angle_r" not in welded.coordinates.index
     assert welded.joints.loc["subtalar_r", "type"] == "WeldJoint"
 
-    removed = model.remove_muscles("soleus_r", "tibant_r")
-    assert set(model.muscles.index) - set(removed.muscles.index) == {"soleus_r", "tibant_r"}
+    removed = model.remove_muscles("soleus_r", "tib_ant_r")
+    assert set(model.muscles.index) - set(removed.muscles.index) == {"soleus_r", "tib_ant_r"}
 
     reserved = welded.add_reserves(10, bound=2)
     added = reserved.actuators.drop(index=welded.actuators.index)
