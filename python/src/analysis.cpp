@@ -24,8 +24,8 @@ namespace py = pybind11;
 namespace musco::python {
 namespace {
 
-cli::CoordinatesOptions coordinatesOptions(const ModelSpec& spec, const Table& table,
-                                           double filter, bool allowExtraColumns) {
+cli::CoordinatesOptions coordinatesOptions(const ModelSpec& spec, const Table& table, double filter,
+                                           bool allowExtraColumns) {
   cli::CoordinatesOptions o;
   o.model = spec.file;
   o.kinematics = table.sourceFile.empty() ? "kinematics" : table.sourceFile;
@@ -38,14 +38,15 @@ cli::CoordinatesOptions coordinatesOptions(const ModelSpec& spec, const Table& t
 Table inverseDynamics(const ModelSpec& spec, const Table& coordinates,
                       const std::string& externalLoads, double filter, std::optional<double> t0,
                       std::optional<double> t1, bool allowExtraColumns) {
-  const cli::CoordinatesOptions o = coordinatesOptions(spec, coordinates, filter, allowExtraColumns);
+  const cli::CoordinatesOptions o =
+      coordinatesOptions(spec, coordinates, filter, allowExtraColumns);
   const SimbodyModel model(spec);
   const PrescribedKinematics kinematics = cli::prescribeCoordinates(coordinates, spec, o);
   std::unique_ptr<AppliedLoads> loads;
   if (!externalLoads.empty())
     loads = std::make_unique<AppliedLoads>(readExternalLoads(externalLoads), spec);
-  const std::vector<int> frames = kinematics.selectFrames(
-      t0.value_or(kinematics.fileStartTime()), t1.value_or(kinematics.fileEndTime()));
+  const std::vector<int> frames = kinematics.selectFrames(t0.value_or(kinematics.fileStartTime()),
+                                                          t1.value_or(kinematics.fileEndTime()));
   if (loads && (kinematics.rowTimes()[frames.front()] < loads->startTime() ||
                 kinematics.rowTimes()[frames.back()] > loads->endTime()))
     warning("{}: the external loads cover [{:.6g}, {:.6g}] s only; they are extrapolated",
@@ -53,8 +54,8 @@ Table inverseDynamics(const ModelSpec& spec, const Table& coordinates,
   return solveInverseDynamics(model, kinematics, loads.get(), frames);
 }
 
-std::pair<Table, Table> geometry(const ModelSpec& spec, const Table& coordinates,
-                                 bool withArms, const std::string& definitionName, double filter,
+std::pair<Table, Table> geometry(const ModelSpec& spec, const Table& coordinates, bool withArms,
+                                 const std::string& definitionName, double filter,
                                  bool allowExtraColumns) {
   if (definitionName != "derivative" && definitionName != "opensim")
     throw InputError("moment_arm_definition '" + definitionName +
@@ -62,7 +63,8 @@ std::pair<Table, Table> geometry(const ModelSpec& spec, const Table& coordinates
   const MomentArmDefinition definition = definitionName == "opensim"
                                              ? MomentArmDefinition::UnitTension
                                              : MomentArmDefinition::LengthDerivative;
-  const cli::CoordinatesOptions o = coordinatesOptions(spec, coordinates, filter, allowExtraColumns);
+  const cli::CoordinatesOptions o =
+      coordinatesOptions(spec, coordinates, filter, allowExtraColumns);
   const SimbodyModel model(spec);
   const MuscleGeometry geometry(spec, definition);
   if (geometry.numMuscles() == 0)
@@ -83,7 +85,8 @@ std::pair<Table, Table> geometry(const ModelSpec& spec, const Table& coordinates
   lengths.name = "muscle-tendon lengths";
   lengths.time = coordinates.time;
   lengths.data = g.length;
-  for (const MuscleSpec& m : spec.muscles) lengths.labels.push_back("/forceset/" + m.name + "|length");
+  for (const MuscleSpec& m : spec.muscles)
+    lengths.labels.push_back("/forceset/" + m.name + "|length");
   Table arms;
   if (withArms) {
     arms.name = definitionName == "opensim" ? "moment arms (OpenSim computeMomentArm)"
@@ -112,8 +115,8 @@ void bindAnalysis(py::module_& m) {
         Table tau;
         {
           py::gil_scoped_release release;
-          tau = inverseDynamics(model->spec, table, externalLoads, filter, t0, t1,
-                                allowExtraColumns);
+          tau =
+              inverseDynamics(model->spec, table, externalLoads, filter, t0, t1, allowExtraColumns);
         }
         return tableToDict(tau);
       },

@@ -106,8 +106,8 @@ void bindInverse(py::module_& m) {
       .def_property_readonly("notes", [](const PreparedCase& p) { return p.c->notes; })
       .def_property_readonly("t0", [](const PreparedCase& p) { return p.c->t0; })
       .def_property_readonly("t1", [](const PreparedCase& p) { return p.c->t1; })
-      .def_property_readonly("num_variables",
-                             [](const PreparedCase& p) { return p.c->transcription->numVariables(); })
+      .def_property_readonly(
+          "num_variables", [](const PreparedCase& p) { return p.c->transcription->numVariables(); })
       .def_property_readonly(
           "num_constraints",
           [](const PreparedCase& p) { return p.c->transcription->numConstraints(); })
@@ -115,8 +115,7 @@ void bindInverse(py::module_& m) {
       .def_property_readonly("precompute_seconds",
                              [](const PreparedCase& p) { return p.c->precomputeSeconds; });
 
-  py::class_<InverseRun, std::shared_ptr<InverseRun>>(m, "InverseRun",
-                                                       "A solved inverse problem.")
+  py::class_<InverseRun, std::shared_ptr<InverseRun>>(m, "InverseRun", "A solved inverse problem.")
       .def_property_readonly("result",
                              [](const InverseRun& r) { return resultToDict(r.solution.result); })
       .def_property_readonly("solve_seconds",

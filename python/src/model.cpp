@@ -8,11 +8,11 @@
 #include <optional>
 
 #include "bindings.hpp"
-#include "loaded_model.hpp"
 #include "io/function_based_paths.hpp"
 #include "io/model_edits.hpp"
 #include "io/model_spec.hpp"
 #include "io/osim_reader.hpp"
+#include "loaded_model.hpp"
 #include "model/joint_welds.hpp"
 
 namespace py = pybind11;
@@ -22,41 +22,58 @@ namespace {
 
 const char* toString(CoordinateSpec::MotionType t) {
   switch (t) {
-    case CoordinateSpec::MotionType::Rotational: return "rotational";
-    case CoordinateSpec::MotionType::Translational: return "translational";
-    case CoordinateSpec::MotionType::Coupled: return "coupled";
+    case CoordinateSpec::MotionType::Rotational:
+      return "rotational";
+    case CoordinateSpec::MotionType::Translational:
+      return "translational";
+    case CoordinateSpec::MotionType::Coupled:
+      return "coupled";
   }
   return "?";
 }
 
 const char* toString(MuscleSpec::Type t) {
   switch (t) {
-    case MuscleSpec::Type::Millard2012Equilibrium: return "Millard2012EquilibriumMuscle";
-    case MuscleSpec::Type::Thelen2003: return "Thelen2003Muscle";
-    case MuscleSpec::Type::DeGrooteFregly2016: return "DeGrooteFregly2016Muscle";
+    case MuscleSpec::Type::Millard2012Equilibrium:
+      return "Millard2012EquilibriumMuscle";
+    case MuscleSpec::Type::Thelen2003:
+      return "Thelen2003Muscle";
+    case MuscleSpec::Type::DeGrooteFregly2016:
+      return "DeGrooteFregly2016Muscle";
   }
   return "?";
 }
 
 const char* toString(ActuatorSpec::Type t) {
   switch (t) {
-    case ActuatorSpec::Type::Coordinate: return "CoordinateActuator";
-    case ActuatorSpec::Type::Point: return "PointActuator";
-    case ActuatorSpec::Type::Torque: return "TorqueActuator";
+    case ActuatorSpec::Type::Coordinate:
+      return "CoordinateActuator";
+    case ActuatorSpec::Type::Point:
+      return "PointActuator";
+    case ActuatorSpec::Type::Torque:
+      return "TorqueActuator";
   }
   return "?";
 }
 
 const char* toString(JointSpec::Type t) {
   switch (t) {
-    case JointSpec::Type::Custom: return "CustomJoint";
-    case JointSpec::Type::Pin: return "PinJoint";
-    case JointSpec::Type::Weld: return "WeldJoint";
-    case JointSpec::Type::Universal: return "UniversalJoint";
-    case JointSpec::Type::Ball: return "BallJoint";
-    case JointSpec::Type::Planar: return "PlanarJoint";
-    case JointSpec::Type::Slider: return "SliderJoint";
-    case JointSpec::Type::Free: return "FreeJoint";
+    case JointSpec::Type::Custom:
+      return "CustomJoint";
+    case JointSpec::Type::Pin:
+      return "PinJoint";
+    case JointSpec::Type::Weld:
+      return "WeldJoint";
+    case JointSpec::Type::Universal:
+      return "UniversalJoint";
+    case JointSpec::Type::Ball:
+      return "BallJoint";
+    case JointSpec::Type::Planar:
+      return "PlanarJoint";
+    case JointSpec::Type::Slider:
+      return "SliderJoint";
+    case JointSpec::Type::Free:
+      return "FreeJoint";
   }
   return "?";
 }
@@ -128,10 +145,10 @@ py::list muscles(const ModelSpec& s) {
     d["deactivation_time_constant"] = m.deactivationTimeConstant;
     d["min_control"] = m.minControl;
     d["max_control"] = m.maxControl;
-    d["path"] = m.functionBasedPath ? std::string("FunctionBasedPath")
-                                    : "GeometryPath " + std::to_string(m.path.points.size()) +
-                                          " points, " + std::to_string(m.path.wraps.size()) +
-                                          " wraps";
+    d["path"] = m.functionBasedPath
+                    ? std::string("FunctionBasedPath")
+                    : "GeometryPath " + std::to_string(m.path.points.size()) + " points, " +
+                          std::to_string(m.path.wraps.size()) + " wraps";
     out.append(d);
   }
   return out;
@@ -147,8 +164,7 @@ py::list actuators(const ModelSpec& s) {
     d["optimal_force"] = a.optimalForce;
     d["min_control"] = a.minControl;
     d["max_control"] = a.maxControl;
-    d["coordinate"] =
-        a.coordinate >= 0 ? s.coordinates[a.coordinate].name : std::string();
+    d["coordinate"] = a.coordinate >= 0 ? s.coordinates[a.coordinate].name : std::string();
     out.append(d);
   }
   return out;
@@ -158,7 +174,7 @@ py::list actuators(const ModelSpec& s) {
 
 void bindModel(py::module_& m) {
   py::class_<LoadedModel, std::shared_ptr<LoadedModel>>(m, "LoadedModel",
-                                                         "A model read and edited (model.cpp).")
+                                                        "A model read and edited (model.cpp).")
       .def_property_readonly("name", [](const LoadedModel& l) { return l.spec.name; })
       .def_property_readonly("file", [](const LoadedModel& l) { return l.spec.file; })
       .def_property_readonly("gravity", [](const LoadedModel& l) { return l.spec.gravity; })

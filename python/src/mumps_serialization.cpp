@@ -6,8 +6,10 @@
 // through the one C entry point dmumps_c; this module defines dmumps_c itself (exported), and
 // since Python loads the module with its dependencies as one group, Ipopt's reference binds to
 // this definition first, which takes a mutex and forwards to libdmumps_seq's.
-// SCOTCH's random generator is global too (nlp/deterministic_ordering.hpp): it is reset before
-// every analysis, inside the lock, so that each ordering is the one a lone solve computes.
+// SCOTCH's random generator is global too (nlp/deterministic_ordering.hpp): the lock is that
+// file's orderingMutex(), which every solve's reset also takes, and the generator is reset
+// before every analysis inside it, so that each ordering is the one a lone solve computes
+// (without this, 2 of 6 four-thread runs differed from serial runs in the last bit).
 // The cost: the MUMPS part of concurrent solves (most of Ipopt's time) runs one at a time;
 // the rest (precompute, function and derivative evaluations) runs in parallel. docs/python.md.
 #include <dlfcn.h>
@@ -18,6 +20,10 @@
 #include <mutex>
 
 #include "nlp/deterministic_ordering.hpp"
+
+extern "C" {
+#include <scotch/scotch.h>
+}
 
 namespace {
 
@@ -36,17 +42,12 @@ DmumpsEntry findMumps() {
   return reinterpret_cast<DmumpsEntry>(entry);
 }
 
-std::mutex& mumpsMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) void dmumps_c(DMUMPS_STRUC_C* id) {
   static const DmumpsEntry mumps = findMumps();
-  std::lock_guard<std::mutex> lock(mumpsMutex());
+  const std::lock_guard<std::mutex> lock(musco::orderingMutex());
   // job 1: analysis; 4: analysis + factorization; 6: analysis + factorization + solve.
-  if (id->job == 1 || id->job == 4 || id->job == 6) musco::makeOrderingDeterministic();
+  if (id->job == 1 || id->job == 4 || id->job == 6) SCOTCH_randomReset();
   mumps(id);
 }

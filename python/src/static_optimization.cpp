@@ -1,6 +1,8 @@
 // musco.static_optimization: OpenSim's Static Optimization per frame (`musco
 // static-optimization`, static_optimization/static_optimization.hpp) on a loaded model, the
 // GIL released. The option checks and their messages are the command line's.
+#include "static_optimization/static_optimization.hpp"
+
 #include <fmt/format.h>
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
@@ -17,7 +19,6 @@
 #include "model/simbody_model.hpp"
 #include "nlp/solver_heap.hpp"
 #include "static_optimization/frame_kinematics.hpp"
-#include "static_optimization/static_optimization.hpp"
 #include "table_conversion.hpp"
 
 namespace py = pybind11;

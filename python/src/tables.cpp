@@ -19,14 +19,15 @@ void bindTables(py::module_& m) {
       "(table_conversion.hpp). Raises musco.InputError naming the file and line.");
   m.def(
       "write_table",
-      [](const std::string& path, const py::dict& table) { writeTable(path, tableFromDict(table)); },
+      [](const std::string& path, const py::dict& table) {
+        writeTable(path, tableFromDict(table));
+      },
       py::arg("path"), py::arg("table"),
       "Writes a table dict as STO v3, exactly as the command line writes its tables (a "
       "temporary file renamed at the end).");
   m.def(
-      "format_table",
-      [](const py::dict& table) { return formatTable(tableFromDict(table)); }, py::arg("table"),
-      "The text write_table would write.");
+      "format_table", [](const py::dict& table) { return formatTable(tableFromDict(table)); },
+      py::arg("table"), "The text write_table would write.");
 }
 
 }  // namespace musco::python

@@ -11,9 +11,15 @@ extern "C" {
 
 namespace musco {
 
+std::mutex& orderingMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 void makeOrderingDeterministic() {
   static std::once_flag environment;
   std::call_once(environment, [] { setenv("SCOTCH_PTHREAD_NUMBER", "1", /*overwrite=*/0); });
+  const std::lock_guard<std::mutex> lock(orderingMutex());
   SCOTCH_randomReset();
 }
 

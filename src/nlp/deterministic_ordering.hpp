@@ -9,10 +9,19 @@
 // (read by SCOTCH from the environment; left alone if the user has set it) and the generator
 // reset to its fixed seed before every solve. Cost: ~65 ms of the 0.6 s rajagopal80 study (one
 // ordering thread instead of two).
+#include <mutex>
+
 namespace musco {
 
 /// Call right before each Ipopt solve, from the thread that runs it (setenv is not thread-safe:
 /// the first call sets the variable, before any worker thread reads the environment).
 void makeOrderingDeterministic();
+
+/// The generator is global: a reset while another thread's solve is ordering would change that
+/// ordering. makeOrderingDeterministic() resets under this mutex; code that runs MUMPS analyses
+/// from several threads at once (the Python bindings, python/src/mumps_serialization.cpp) holds
+/// it around each analysis and resets the generator first, so every ordering starts from the
+/// seed as in a lone solve.
+std::mutex& orderingMutex();
 
 }  // namespace musco
