@@ -119,5 +119,8 @@ def inverse(model, kinematics, *, progress=None, raise_on_failure=True, **option
                         outputs=tables.dict_to_frame(run.outputs_table()), notes=case.notes,
                         force_balance_residuals=run.force_balance_residuals(), case=case)
     if not solution.success and raise_on_failure:
-        raise SolverError(run.failure_message(), solution)
+        message = run.failure_message().replace(
+            "the last iterate was written with success=false",
+            "the last iterate is attached as the error's .solution (success=False)")
+        raise SolverError(message, solution)
     return solution

@@ -44,6 +44,13 @@ class Solution:
         self.objective_terms = {k[len("objective_"):]: float(v) for k, v in a.items()
                                 if k.startswith("objective_")}
 
+    def __getstate__(self):
+        # The prepared problem stays in its process (a pickled solution, e.g. from a
+        # ProcessPoolExecutor, is verified with the problem's options: musco.verify).
+        state = dict(self.__dict__)
+        state["_case"] = None
+        return state
+
     def write(self, path, outputs=None):
         """Writes the solution table (the file ``musco inverse --output`` writes) and, if
         ``outputs`` is a path, the derived quantities (``--outputs``)."""

@@ -1,6 +1,7 @@
 """musco.inverse gives the command line's solution, bit for bit (the whole file but its
 solver_duration line, a wall-clock time)."""
 
+import pickle
 import subprocess
 
 import numpy as np
@@ -57,3 +58,7 @@ def test_a_model_object_and_a_dataframe_give_the_same_solution(source):
     solution = musco.inverse(model, kinematics, **setup)
     assert np.array_equal(solution.table.to_numpy(), reference.table.to_numpy())
     assert solution.objective == reference.objective
+    # Picklable (a ProcessPoolExecutor returns solutions pickled), without the problem handle.
+    copy = pickle.loads(pickle.dumps(solution))
+    assert copy.table.equals(solution.table) and copy.outputs.equals(solution.outputs)
+    assert copy.objective_terms == solution.objective_terms

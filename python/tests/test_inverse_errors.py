@@ -57,5 +57,7 @@ def test_infeasible_problem_raises_solver_error(source):
                       source / "data" / "gait10dof18musc" / "subject01_walk_IK.mot",
                       external_loads=source / "data" / "gait10dof18musc" / "subject01_walk_grf.xml",
                       t0=0.7, t1=0.8, mesh_interval=0.05, max_iterations=200)
+    assert info.value.status == "Infeasible_Problem_Detected"
     assert not info.value.solution.success
-    assert "pelvis" in str(info.value)
+    assert "error's .solution" in str(info.value)
+    assert "path 'force balance' pelvis_tx" in str(info.value)

@@ -6,7 +6,7 @@ Two figures:
 1. thread-pool speed-up: 4 trials of the rajagopal18 preset (examples/rajagopal18_inverse.toml)
    run one after another, then from a ThreadPoolExecutor of --workers threads (default: the
    cores); speed-up = serial wall time / pool wall time (near the worker count if the GIL is
-   released and the solves scale).
+   released and the solves scale), and the same from a ProcessPoolExecutor.
 2. calling overhead: the wall time of `musco.inverse(**preset)` (model and data loading
    included, the interpreter already running and musco imported) against the wall time of the
    command `musco inverse examples/rajagopal18_inverse.toml --output ... --quiet` (process
@@ -22,7 +22,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "build", "python"))
@@ -36,6 +36,12 @@ def solve_python():
     solution = musco.inverse(**musco.read_setup(PRESET))
     assert solution.success
     return time.perf_counter() - start
+
+
+def solve_in_process(_):
+    solution = musco.inverse(**musco.read_setup(PRESET))
+    assert solution.success
+    return solution
 
 
 def solve_cli(exe):
@@ -68,6 +74,16 @@ def main():
     s, p = statistics.median(serial), statistics.median(pooled)
     print(f"4 trials: serial {s:.3f} s, thread pool of {args.workers} {p:.3f} s: "
           f"speed-up {s / p:.2f}x (medians of {args.runs})")
+    processes = []
+    with ProcessPoolExecutor(max_workers=args.workers) as pool:
+        list(pool.map(solve_in_process, range(args.workers)))  # start and warm the workers
+        for _ in range(args.runs):
+            start = time.perf_counter()
+            list(pool.map(solve_in_process, range(4)))
+            processes.append(time.perf_counter() - start)
+    r = statistics.median(processes)
+    print(f"4 trials: process pool of {args.workers} {r:.3f} s: speed-up {s / r:.2f}x "
+          f"(solutions returned pickled)")
 
     py, cli = [], []
     for _ in range(args.runs):
