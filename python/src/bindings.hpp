@@ -12,5 +12,6 @@ void bindInverse(pybind11::module_& m);
 void bindVerify(pybind11::module_& m);
 void bindAnalysis(pybind11::module_& m);
 void bindStaticOptimization(pybind11::module_& m);
+void bindSolve(pybind11::module_& m);
 
 }  // namespace musco::python

@@ -2,15 +2,12 @@
 // solve_inverse (Ipopt), both with the GIL released so that trials in a thread pool run in
 // parallel. Options arrive as the command line's long names with '_' for '-', and are checked
 // by the command line's own code (cli/inverse_cli.cpp), so messages and defaults are the same.
-// Progress: after every Ipopt iteration the GIL is taken back briefly to call the Python
-// callback and PyErr_CheckSignals(); an exception there (KeyboardInterrupt included) stops Ipopt
-// at that iterate and is raised from solve_inverse.
+// Progress: python_progress.hpp (the Python callback and Ctrl-C after every Ipopt iteration).
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <exception>
 #include <memory>
 
 #include "bindings.hpp"
@@ -19,6 +16,7 @@
 #include "inverse/inverse_pipeline.hpp"
 #include "inverse/solution_tables.hpp"
 #include "prepared_case.hpp"
+#include "python_progress.hpp"
 #include "table_conversion.hpp"
 
 namespace py = pybind11;
@@ -150,32 +148,13 @@ void bindInverse(py::module_& m) {
       [](const std::shared_ptr<PreparedCase>& prepared, const py::object& callback) {
         auto run = std::make_shared<InverseRun>();
         run->prepared = prepared;
-        std::exception_ptr stopped;
-        const IterationCallback onIteration = [&](const IterationInfo& info) {
-          py::gil_scoped_acquire acquire;
-          try {
-            if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-            if (!callback.is_none()) {
-              py::dict d;
-              d["iteration"] = info.iteration;
-              d["restoration"] = info.restoration;
-              d["objective"] = info.objective;
-              d["primal_infeasibility"] = info.primalInfeasibility;
-              d["dual_infeasibility"] = info.dualInfeasibility;
-              d["barrier_parameter"] = info.barrierParameter;
-              callback(d);
-            }
-            return true;
-          } catch (...) {
-            stopped = std::current_exception();
-            return false;
-          }
-        };
+        PythonProgress progress(callback);
+        const IterationCallback onIteration = progress.callback();
         {
           py::gil_scoped_release release;
           run->solution = solveInverse(*prepared->c, onIteration);
         }
-        if (stopped) std::rethrow_exception(stopped);
+        progress.rethrowIfStopped();
         return run;
       },
       py::arg("case"), py::arg("callback") = py::none(),

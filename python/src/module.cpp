@@ -13,4 +13,5 @@ PYBIND11_MODULE(_musco, m) {
   musco::python::bindVerify(m);
   musco::python::bindAnalysis(m);
   musco::python::bindStaticOptimization(m);
+  musco::python::bindSolve(m);
 }

@@ -113,7 +113,7 @@ std::unique_ptr<SolveCase> prepareSolve(const ProblemFile& p) {
   return c;
 }
 
-SolveSolution solveCase(const SolveCase& c, bool progress) {
+SolveSolution solveCase(const SolveCase& c, bool progress, const IterationCallback& onIteration) {
   const auto start = std::chrono::steady_clock::now();
   IpoptOptions ipopt;
   ipopt.tolerance = c.problem.tolerance;
@@ -122,6 +122,7 @@ SolveSolution solveCase(const SolveCase& c, bool progress) {
   ipopt.maxWallTime = c.problem.maxTime;
   ipopt.hessianApproximation = c.problem.hessian;
   ipopt.progress = progress;
+  ipopt.onIteration = onIteration;
   const Transcription& tr = *c.transcription;
   SolveSolution s;
   s.result = solveWithIpopt(tr, tr.packTrajectory(c.guess), ipopt);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dynamics/musculoskeletal_problem.hpp"
+#include "nlp/ipopt_solver.hpp"
 #include "nlp/solve_result.hpp"
 #include "ocp/ocp_problem.hpp"
 #include "solve/problem_file.hpp"
@@ -46,6 +47,8 @@ struct SolveSolution {
   double seconds = 0;          ///< wall time of the solve
 };
 
-SolveSolution solveCase(const SolveCase& prepared, bool progress);
+/// `onIteration` (optional) is called after every Ipopt iteration; false stops the solve there.
+SolveSolution solveCase(const SolveCase& prepared, bool progress,
+                        const IterationCallback& onIteration = {});
 
 }  // namespace musco
