@@ -10,15 +10,16 @@ import musco
 def test_read_table_indexes_by_time_with_the_header_in_attrs(source):
     path = source / "data" / "rajagopal18" / "subject_walk_armless_coordinates.mot"
     df = musco.read_table(path)
-    text = path.read_text()
-    labels = next(l for l in text.splitlines() if l.startswith("time")).split("\t")[1:]
-    assert list(df.columns) == labels
+    lines = path.read_text().splitlines()
+    labels_at = lines.index("endheader") + 1  # the label line, then the data rows
+    assert list(df.columns) == lines[labels_at].split("\t")[1:]
     assert df.index.name == "time"
     assert df.index.is_monotonic_increasing
     assert df.attrs["inDegrees"] in ("yes", "no")
-    first = next(l for l in text.splitlines()[text.splitlines().index("endheader") + 2:])
-    assert df.iloc[0].tolist() == [float(v) for v in first.split()[1:]]
-    assert df.index[0] == float(first.split()[0])
+    first = [float(v) for v in lines[labels_at + 1].split()]
+    assert df.index[0] == first[0]
+    assert df.iloc[0].tolist() == first[1:]
+    assert len(df) == len(lines) - labels_at - 1
 
 
 def test_write_then_read_is_exact(tmp_path):
