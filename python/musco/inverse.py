@@ -53,6 +53,8 @@ def _options(model, kinematics, options, scratch):
     if unknown:
         raise TypeError(f"unknown option(s) {', '.join(unknown)}; expected one of "
                         f"{', '.join(INVERSE_OPTIONS)}")
+    if isinstance(options.get("weld"), str):
+        options["weld"] = [options["weld"]]
     if isinstance(model, Model):
         merged = model.inverse_options()
         merged["weld"] = merged.get("weld", []) + list(options.pop("weld", []))

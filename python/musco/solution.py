@@ -21,6 +21,7 @@ class Solution:
 
     def __init__(self, table, outputs=None, notes=(), force_balance_residuals=None, case=None):
         self._case = case  # the prepared problem (musco.verify), None when read from a file
+        self.source = ""  # the file it was read from
         self.table = table
         self.outputs = outputs
         self.notes = list(notes)
@@ -63,7 +64,9 @@ class Solution:
     @classmethod
     def read(cls, path):
         """Reads a solution table written by ``Solution.write`` or ``musco inverse``."""
-        return cls(tables.read_table(path))
+        solution = cls(tables.read_table(path))
+        solution.source = str(path)
+        return solution
 
     @property
     def activations(self):

@@ -32,14 +32,15 @@ def dict_to_frame(table):
     return frame
 
 
-def frame_to_dict(frame):
-    """The table dict the compiled module writes (internal)."""
+def frame_to_dict(frame, source=""):
+    """The table dict the compiled module writes (internal); ``source`` names it in messages."""
     if not isinstance(frame, pd.DataFrame):
         raise TypeError(f"expected a pandas DataFrame indexed by time, got {type(frame).__name__}")
     attrs = dict(frame.attrs)
     name = str(attrs.pop("name", ""))
     in_degrees = str(attrs.get("inDegrees", "no")).lower() in ("yes", "true", "1")
     return {
+        "source_file": source,
         "name": name,
         "metadata": [(str(k), str(v)) for k, v in attrs.items()],
         "in_degrees": in_degrees,

@@ -62,4 +62,5 @@ def verify(solution, **options):
                             "options it was solved with (model=..., kinematics=..., ...)")
         from .inverse import prepare
         case = prepare(**options)
-    return VerifyReport(_musco.verify_inverse(case, tables.frame_to_dict(solution.table)))
+    source = solution.source or "the solution"
+    return VerifyReport(_musco.verify_inverse(case, tables.frame_to_dict(solution.table, source)))

@@ -61,3 +61,20 @@ def test_infeasible_problem_raises_solver_error(source):
     assert not info.value.solution.success
     assert "error's .solution" in str(info.value)
     assert "path 'force balance' pelvis_tx" in str(info.value)
+
+
+def test_option_of_the_wrong_type_names_it():
+    setup = rajagopal18_setup()
+    with pytest.raises(TypeError, match=r"mesh_interval='fine': expected a number"):
+        musco.inverse(**dict(setup, mesh_interval="fine"))
+    with pytest.raises(TypeError, match=r"weld=\['subtalar_r', 3\]: expected a list of strings"):
+        musco.inverse(**dict(setup, weld=["subtalar_r", 3]))
+
+
+def test_a_solution_of_another_problem_is_an_input_error(tmp_path):
+    setup = rajagopal18_setup()
+    short = musco.inverse(**dict(setup, t1=0.6))
+    short.write(tmp_path / "short.sto")
+    rows = len(short.table)
+    with pytest.raises(musco.InputError, match=f"short.sto: has {rows} rows but the problem's grid"):
+        musco.verify(musco.Solution.read(tmp_path / "short.sto"), **setup)
