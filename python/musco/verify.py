@@ -16,13 +16,16 @@ class VerifyReport:
       --output`` writes); ``summary``: the command line's summary text;
     - ``activations``: a DataFrame indexed by time (s) with columns (source, muscle), source
       one of ``solution``, ``cvodes``, ``idas``; ``tendon_forces`` the same for the
-      normalized tendon forces (dimensionless; empty columns for rigid tendons).
+      normalized tendon forces (dimensionless; empty columns for rigid tendons);
+    - with ``forward=True``: ``report["forward"]`` (the drift of every coordinate) and
+      ``forward_failure`` ("" unless the integration stopped before the end).
     """
 
     def __init__(self, raw):
         self.json = raw["json"]
         self.report = json.loads(raw["json"])
         self.summary = raw["summary"]
+        self.forward_failure = raw["forward_failure"]  # "" unless the simulation stopped early
         self.passed = bool(raw["pass"])
         self.failures = list(raw["failures"])
         index = pd.Index(raw["times"], name="time")
@@ -47,13 +50,16 @@ class VerifyReport:
         return f"<musco.VerifyReport {'pass' if self.passed else 'FAIL'}: {len(self.failures)} failure(s)>"
 
 
-def verify(solution, **options):
+def verify(solution, *, forward=False, track_gains=None, **options):
     """Verifies an inverse solution (``musco.Solution``) by forward integration.
 
     A solution returned by ``musco.inverse`` carries its problem; a solution read from a file
     needs the inverse options it was solved with (the keyword arguments of ``musco.inverse``:
     ``model``, ``kinematics``, ...). Returns a ``VerifyReport``; raises ``musco.InputError``
     when the solution does not belong to the problem (another window, mesh or transcription).
+    ``forward=True`` adds the multibody forward simulation driven by the solution's controls
+    (``--forward``: the report's "forward" section, each coordinate's drift in rad or m);
+    ``track_gains=(KP, KD)`` adds PD tracking forces (N·m/rad, N·m·s/rad; ``--track-gains``).
     """
     case = solution._case if not options else None
     if case is None:
@@ -63,4 +69,7 @@ def verify(solution, **options):
         from .inverse import prepare
         case = prepare(**options)
     source = solution.source or "the solution"
-    return VerifyReport(_musco.verify_inverse(case, tables.frame_to_dict(solution.table, source)))
+    raw = _musco.verify_inverse(case, tables.frame_to_dict(solution.table, source),
+                                forward=forward,
+                                track_gains=tuple(track_gains) if track_gains else None)
+    return VerifyReport(raw)

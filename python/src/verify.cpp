@@ -5,10 +5,16 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <utility>
+
 #include "bindings.hpp"
+#include "common/error.hpp"
 #include "inverse/solution_tables.hpp"
 #include "prepared_case.hpp"
 #include "table_conversion.hpp"
+#include "verify/forward_simulation.hpp"
+#include "verify/inverse_forward_problem.hpp"
 #include "verify/verify_report.hpp"
 
 namespace py = pybind11;
@@ -18,18 +24,39 @@ namespace musco::python {
 void bindVerify(py::module_& m) {
   m.def(
       "verify_inverse",
-      [](const std::shared_ptr<PreparedCase>& prepared, const py::dict& solutionTable) {
+      [](const std::shared_ptr<PreparedCase>& prepared, const py::dict& solutionTable, bool forward,
+         std::optional<std::pair<double, double>> trackGains) {
         const Table table = tableFromDict(solutionTable);
         VerifyReport report;
+        std::string json, summary, forwardFailure;
         {
           py::gil_scoped_release release;
           const InverseCase& c = *prepared->c;
           const Eigen::MatrixXd trajectory = readSolutionTrajectory(c, table);
           report = verifySolution(*c.problem, trajectory, c.transcriptionOptions);
+          json = toJson(report);
+          summary = formatSummary(report);
+          // As cli/verification.cpp: --forward, or --track-gains KP,KD (which implies it).
+          if (forward || trackGains) {
+            ForwardOptions options;
+            if (trackGains) {
+              if (!(trackGains->first >= 0 && trackGains->second >= 0))
+                throw InputError("track_gains: expected two non-negative numbers (KP, KD)");
+              options.track = true;
+              options.trackKp = trackGains->first;
+              options.trackKd = trackGains->second;
+            }
+            const ForwardReport fr =
+                simulateForward(makeInverseForwardProblem(c, trajectory), options);
+            json = addForwardJson(json, fr);
+            summary += formatSummary(fr);
+            if (!fr.succeeded()) forwardFailure = fr.failure;
+          }
         }
         py::dict d;
-        d["json"] = toJson(report) + "\n";
-        d["summary"] = formatSummary(report);
+        d["json"] = json + "\n";
+        d["summary"] = summary;
+        d["forward_failure"] = forwardFailure;
         d["pass"] = report.pass;
         d["failures"] = report.failures;
         d["times"] = report.times;
@@ -42,8 +69,11 @@ void bindVerify(py::module_& m) {
         d["idas_tendon_force"] = report.idas.states.normTendonForce;
         return d;
       },
-      py::arg("case"), py::arg("solution_table"),
-      "Replays a solution table of this case with CVODES and IDAS (musco verify).");
+      py::arg("case"), py::arg("solution_table"), py::arg("forward") = false,
+      py::arg("track_gains") = py::none(),
+      "Replays a solution table of this case with CVODES and IDAS (musco verify); with "
+      "`forward` (or `track_gains` (KP, KD)) also the multibody forward simulation "
+      "(--forward, --track-gains).");
 }
 
 }  // namespace musco::python
