@@ -61,19 +61,23 @@ def main():
     print(f"cores {os.cpu_count()}, load average before {os.getloadavg()[0]:.2f}")
 
     solve_python()  # warm-up: first-touch of the solver heap, file cache
-    serial, pooled = [], []
+    serial, pooled, serial_cpu, pooled_cpu = [], [], [], []
     for _ in range(args.runs):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         for _ in range(4):
             solve_python()
         serial.append(time.perf_counter() - start)
-        start = time.perf_counter()
+        serial_cpu.append((time.process_time() - cpu) / serial[-1])
+        start, cpu = time.perf_counter(), time.process_time()
         with ThreadPoolExecutor(max_workers=args.workers) as pool:
             list(pool.map(lambda _: solve_python(), range(4)))
         pooled.append(time.perf_counter() - start)
+        pooled_cpu.append((time.process_time() - cpu) / pooled[-1])
     s, p = statistics.median(serial), statistics.median(pooled)
     print(f"4 trials: serial {s:.3f} s, thread pool of {args.workers} {p:.3f} s: "
-          f"speed-up {s / p:.2f}x (medians of {args.runs})")
+          f"speed-up {s / p:.2f}x (medians of {args.runs}); cores busy on average (process CPU "
+          f"time / wall time): serial {statistics.median(serial_cpu):.2f}, pool "
+          f"{statistics.median(pooled_cpu):.2f}")
     processes = []
     with ProcessPoolExecutor(max_workers=args.workers) as pool:
         list(pool.map(solve_in_process, range(args.workers)))  # start and warm the workers
