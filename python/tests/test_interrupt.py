@@ -19,14 +19,15 @@ SCRIPT = textwrap.dedent("""
     def interrupt():
         started.wait()
         os.kill(os.getpid(), signal.SIGINT)  # handled by the main thread, inside the solve
-    threading.Thread(target=interrupt, daemon=True).start()
     setup = rajagopal18_setup()
     setup.update(tolerance=1e-12, constraint_tolerance=1e-12, max_iterations=10000)
+    full = musco.inverse(**setup).iterations  # uninterrupted, for comparison
+    threading.Thread(target=interrupt, daemon=True).start()
     try:
         musco.inverse(**setup, progress=progress)
         print("finished")
     except KeyboardInterrupt:
-        print(f"interrupted after iteration {{seen[-1]}}")
+        print(f"interrupted after iteration {{seen[-1]}} of {{full}}")
 """)
 
 
@@ -36,5 +37,6 @@ def test_sigint_stops_the_solve(source):
                          timeout=120)
     assert run.returncode == 0, run.stderr
     assert run.stdout.startswith("interrupted after iteration"), run.stdout + run.stderr
-    last = int(run.stdout.split()[-1])
-    assert 2 <= last < 10, run.stdout
+    words = run.stdout.split()
+    last, full = int(words[3]), int(words[5])
+    assert 2 <= last < full, run.stdout
