@@ -65,7 +65,7 @@ cli::InverseProblemOptions inverseOptionsFrom(const py::dict& d) {
   take(d, "external_loads", in.externalLoads);
   take(d, "actuators", in.actuators);
   take(d, "function_based_paths", in.functionBasedPaths);
-  take(d, "remove_muscles", in.removeMuscles);
+  take(d, "remove_muscles", in.removedMuscles);
   take(d, "t0", in.t0);
   take(d, "t1", in.t1);
   take(d, "mesh_interval", in.meshInterval);

@@ -15,9 +15,9 @@ enum class TendonChoice { Model, Rigid, Implicit };
 struct InverseOptions {
   std::string model, kinematics, externalLoads, actuators;
   std::string functionBasedPaths;  ///< a FunctionBasedPathSet file replacing muscle paths
-  /// Muscles removed from the model, after the function-based paths (the Python API's
+  /// Muscles removed by name, after the function-based paths (the Python API's
   /// Model.remove_muscles; no command-line option).
-  std::vector<std::string> removeMuscles;
+  std::vector<std::string> removedMuscles;
   std::optional<double> t0, t1;
   double meshInterval = 0.02;
   Scheme scheme = Scheme::HermiteSimpson;

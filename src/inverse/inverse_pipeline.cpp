@@ -127,7 +127,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
 
   c->spec = readOsim(o.model);
   if (!o.functionBasedPaths.empty()) applyFunctionBasedPathSet(o.functionBasedPaths, c->spec);
-  if (!o.removeMuscles.empty()) removeMuscles(c->spec, o.removeMuscles);
+  if (!o.removedMuscles.empty()) removeMuscles(c->spec, o.removedMuscles);
   // Actuators before welds: the weld then drops (with a warning) a file's reserves on the
   // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuators(c->spec, o.actuators);
