@@ -11,6 +11,7 @@
 #include "inverse/muscle_redundancy_problem.hpp"
 #include "io/model_spec.hpp"
 #include "io/table_reader.hpp"
+#include "muscle/muscle_output_columns.hpp"
 #include "nlp/ipopt_solver.hpp"
 #include "solve/solve_guess.hpp"
 #include "solve/solve_solution.hpp"
@@ -141,6 +142,47 @@ SolveSolution solveTrack(const TrackCase& c, bool progress) {
 
 Table makeTrackSolutionTable(const TrackCase& c, const SolveSolution& s) {
   return makeSolutionTable(*c.problem.ocp, c.problem.costNames, s, "musco track solution");
+}
+
+Table makeTrackOutputsTable(const TrackCase& c, const SolveSolution& s) {
+  const MusculoskeletalProblem& d = *c.problem.dynamics;
+  const MusculoskeletalModel& m = d.model();
+  const int G = static_cast<int>(s.times.size()), M = static_cast<int>(m.muscles.size());
+  const int A = static_cast<int>(m.actuators.size()), n = d.numCoordinates();
+  constexpr int kPerMuscle = static_cast<int>(kMuscleOutputNames.size());
+  Table t;
+  t.name = "musco track outputs";
+  t.inDegrees = false;
+  t.time = s.times;
+  for (const DeGrooteFregly2016Muscle& muscle : m.muscles)
+    for (const char* o : kMuscleOutputNames)
+      t.labels.push_back("/forceset/" + muscle.getName() + "|" + o);
+  for (int a = 0; a < A; ++a)
+    t.labels.push_back("/forceset/" + m.spec->actuators[m.actuators[a]].name + "|actuation");
+  for (int i = 0; i < n; ++i)
+    t.labels.push_back(coordinatePath(*m.spec, m.coordinates[i]) + "|tracking_error");
+  t.data.resize(G, static_cast<Eigen::Index>(t.labels.size()));
+  MultibodyEvaluator e =
+      d.makeEvaluator(*c.problem.ocp, MusculoskeletalProblem::Extras(), /*withConstraints=*/false);
+  for (int k = 0; k < G; ++k) {
+    const Eigen::VectorXd z = s.trajectory.row(k).transpose();
+    if (M > 0) e.setState(s.times[k], z.data(), /*withMomentArms=*/false);
+    for (int j = 0; j < M; ++j) {
+      const MuscleColumns& col = d.muscleColumns(j);
+      const bool compliant = col.normTendonForce >= 0;
+      const auto values =
+          calcMuscleOutputColumns(m.muscles[j], e.muscles()->length(j), e.muscles()->speed(j),
+                                  z[col.activation], compliant ? z[col.normTendonForce] : 0,
+                                  compliant ? z[col.tendonForceDerivative] : 0, compliant);
+      for (int v = 0; v < kPerMuscle; ++v) t.data(k, kPerMuscle * j + v) = values[v];
+    }
+    for (int a = 0; a < A; ++a)
+      t.data(k, kPerMuscle * M + a) =
+          z[d.actuatorColumn(a)] * m.spec->actuators[m.actuators[a]].optimalForce;
+    for (int i = 0; i < n; ++i)
+      t.data(k, kPerMuscle * M + A + i) = z[d.qColumn(i)] - c.problem.referenceValues(k, i);
+  }
+  return t;
 }
 
 std::vector<TrackingError> calcTrackingErrors(const TrackCase& c, const Eigen::MatrixXd& z) {

@@ -122,14 +122,27 @@ TEST(TrackCommand, MuscleDrivenGaitTracksWithin2DegreesAndTightlyGivesTheInverse
   // MocoTrack's weights: converges within 2° of the reference.
   MuscoRun run = runMusco("track " + gaitMuscles() + reference +
                           " --tracking-weight 10 --track-speeds --dynamics implicit --output " +
-                          dir.file("track.sto") + " --verify " + dir.file("track.json") +
-                          " --track-gains 1000,100");
+                          dir.file("track.sto") + " --outputs " + dir.file("outputs.sto") +
+                          " --verify " + dir.file("track.json") + " --track-gains 1000,100");
   ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
   std::cout << run.out;
   EXPECT_NE(run.out.find("verification: pass"), std::string::npos);
   const auto [degrees, cm] = worstTrackingError(run.out);
   EXPECT_LT(degrees, 0.2);  // measured 0.151° (acceptance: 2°)
   EXPECT_LT(cm, 0.65);      // measured 0.575 cm (pelvis translation)
+  {  // The outputs agree with the solution: F_T = Fmax F̃T, and the summary's tracking error.
+    const Table sol = readTable(dir.file("track.sto")), out = readTable(dir.file("outputs.sto"));
+    const auto ft = out.findColumn("/forceset/soleus_r|tendon_force");
+    const auto nft = sol.findColumn("/forceset/soleus_r/normalized_tendon_force");
+    const auto tx = out.findColumn("/jointset/ground_pelvis/pelvis_tx|tracking_error");
+    ASSERT_TRUE(ft && nft && tx);
+    ASSERT_EQ(out.numRows(), sol.numRows());
+    const double fmax = out.data(0, *ft) / sol.data(0, *nft);
+    for (Eigen::Index k = 0; k < out.data.rows(); ++k)
+      EXPECT_NEAR(out.data(k, *ft), fmax * sol.data(k, *nft), 1e-9 * fmax);
+    EXPECT_NEAR(fmax, 5137.0, 1e-6);  // soleus_r's max_isometric_force in subject01.osim
+    EXPECT_NEAR(100 * out.data.col(*tx).cwiseAbs().maxCoeff(), cm, 1e-4);
+  }
   // The inverse on the same data and grid.
   run = runMusco("inverse " + gaitMuscles() + " --kinematics " + d + "subject01_walk_IK.mot" +
                  " --output " + dir.file("inverse.sto"));
@@ -167,6 +180,42 @@ TEST(TrackCommand, Rajagopal18PresetTracksWithin2Degrees) {
   EXPECT_NE(run.out.find("verification: pass"), std::string::npos);
   EXPECT_LT(degrees, 0.01);  // measured 0.0056° (acceptance: 2°)
   EXPECT_LT(cm, 0.08);       // measured 0.0658 cm
+}
+
+TEST(TrackCommand, SetupFileWeightsAndAPreviousSolutionAsGuess) {
+  TempDir dir;
+  // The bundled setup file is the command line of the torque-driven test.
+  MuscoRun run = runMusco("track " + source("examples/gait10dof_torque_track.toml") +
+                          " --quiet --output " + dir.file("file.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  run = runMusco(torqueDriven() + " --output " + dir.file("args.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table file = readTable(dir.file("file.sto")), args = readTable(dir.file("args.sto"));
+  EXPECT_EQ(headerNumber(file, "objective"), headerNumber(args, "objective"));
+  const double iterations = headerNumber(args, "num_iterations");
+  // A weight of 100 on pelvis_tx's value tracks it closer than the default 1.
+  const auto pelvisTx = [](const std::string& out) {
+    std::smatch m;
+    const std::regex re("pelvis_tx +RMS +([0-9.]+) cm");
+    return std::regex_search(out, m, re) ? std::stod(m[1]) : 1e9;
+  };
+  const double before = pelvisTx(run.out);
+  run = runMusco(torqueDriven() + " --weight /jointset/ground_pelvis/pelvis_tx/value=100" +
+                 " --output " + dir.file("weighted.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const double after = pelvisTx(run.out);
+  std::printf("pelvis_tx RMS tracking error: weight 1 %.4f cm, 100 %.4f cm\n", before, after);
+  EXPECT_LT(after, 0.5 * before);
+  // The solution as the guess of the same problem: in no more iterations, to the same optimum
+  // within what tolerance 1e-4 leaves (measured: 3.6e-4 relative lower from the warm start).
+  run = runMusco(torqueDriven() + " --initial-guess " + dir.file("args.sto") + " --output " +
+                 dir.file("again.sto"));
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  const Table again = readTable(dir.file("again.sto"));
+  EXPECT_LE(headerNumber(again, "num_iterations"), iterations);
+  const double relative = headerNumber(again, "objective") / headerNumber(args, "objective") - 1;
+  std::printf("warm start: objective %+.2e relative\n", relative);
+  EXPECT_LT(std::abs(relative), 1e-3);
 }
 
 TEST(TrackCommand, BadOptionsExit2AndWriteNothing) {
