@@ -5,6 +5,7 @@
 
 #include "common/error.hpp"
 #include "io/atomic_file.hpp"
+#include "report/convergence_figures.hpp"
 #include "report/emg_overlay.hpp"
 #include "report/html_report.hpp"
 #include "report/solution_figures.hpp"
@@ -23,12 +24,17 @@ std::string readText(const std::string& path) {
 }  // namespace
 
 int writeHtmlReport(const std::string& path, const Table& solution, const Table* outputs,
-                    const std::string& verifyPath, const Table* emg, const std::string& emgMap) {
+                    const std::string& verifyPath, const Table* emg, const std::string& emgMap,
+                    const std::vector<IterationRecord>* history) {
   std::vector<ReportFigure> figures = makeSolutionFigures(solution);
   if (emg != nullptr)
     addEmgOverlays(figures, *emg, matchEmgChannels(*emg, activationFigureMuscles(figures), emgMap));
   if (outputs != nullptr) {
     const std::vector<ReportFigure> more = makeOutputsFigures(*outputs);
+    figures.insert(figures.end(), more.begin(), more.end());
+  }
+  if (history != nullptr) {
+    const std::vector<ReportFigure> more = makeConvergenceFigures(*history);
     figures.insert(figures.end(), more.begin(), more.end());
   }
   const std::string verify = verifyPath.empty() ? std::string() : readText(verifyPath);

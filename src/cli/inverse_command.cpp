@@ -131,7 +131,8 @@ int runInverse(InverseCommandOptions& o) {
   // The page is written whatever the verdict: a failed solve or verification is worth a look.
   const auto writeReport = [&](int code) {
     if (o.report.empty()) return code;
-    writeHtmlReport(o.report, solutionTable, &outputsTable, r.success ? o.verify : "");
+    writeHtmlReport(o.report, solutionTable, &outputsTable, r.success ? o.verify : "", nullptr, "",
+                    &r.history);
     fmt::print("report: {}\n", o.report);
     return code;
   };

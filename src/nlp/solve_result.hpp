@@ -26,6 +26,13 @@ enum class SolveStatus {
 
 const char* toString(SolveStatus status);
 
+/// One line of Ipopt's iteration log, as its intermediate callback reports it.
+struct IterationRecord {
+  int iteration = 0;
+  bool restoration = false;  ///< in the restoration phase
+  double objective = 0, primalInfeasibility = 0, dualInfeasibility = 0, mu = 0;
+};
+
 struct SolveResult {
   SolveStatus status = SolveStatus::InternalError;
   std::string statusText;  // Ipopt's name, e.g. "Solve_Succeeded"
@@ -39,6 +46,7 @@ struct SolveResult {
   Eigen::VectorXd x;            // final iterate (the guess if Ipopt never produced one)
   Eigen::VectorXd lambda;       // constraint multipliers at the final iterate
   std::vector<std::pair<std::string, double>> objectiveTerms;  // w_c ∫ L_c per cost
+  std::vector<IterationRecord> history;  // every iteration, 0 (the starting point) included
 };
 
 }  // namespace musco

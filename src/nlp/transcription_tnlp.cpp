@@ -111,6 +111,9 @@ bool TranscriptionTnlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::
   result_.iterations = iter;
   result_.primalInfeasibility = inf_pr;
   result_.dualInfeasibility = inf_du;
+  // Once per iteration, not per evaluation: the one growing allocation of a solve.
+  result_.history.push_back(
+      {iter, mode == Ipopt::RestorationPhaseMode, obj_value, inf_pr, inf_du, mu});
   if (progress_)
     progress("iter {:4d}{} objective {:.8e}  inf_pr {:.2e}  inf_du {:.2e}  lg(mu) {:.1f}", iter,
              mode == Ipopt::RestorationPhaseMode ? "r" : " ", obj_value, inf_pr, inf_du,

@@ -190,7 +190,8 @@ std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigu
       {"moments",
        "Net generalized forces (solid black), the actuators' share (dashed) and the muscles' "
        "(solid blue)"},
-      {"residuals", "Force-balance residuals"}};
+      {"residuals", "Force-balance residuals"},
+      {"convergence", "Ipopt's convergence"}};
   int index = 0;
   for (const auto& section : sections) {
     std::string body;

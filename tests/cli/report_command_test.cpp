@@ -136,13 +136,25 @@ TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
             0);
   const std::string fromInverse = slurp(dir.file("inverse.html"));
   const std::string fromReport = slurp(dir.file("report.html"));
-  EXPECT_EQ(count(fromInverse, "<svg "), 67);
-  EXPECT_EQ(count(fromInverse, "<svg "), count(fromReport, "<svg "));
-  // Every figure is the same, line for line (the summaries differ: the file's header has more).
-  const auto figures = [](const std::string& page) {
+  EXPECT_EQ(count(fromReport, "<svg "), 67);
+  EXPECT_EQ(count(fromInverse, "<svg "), 67 + 2);  // + Ipopt's convergence, in memory only
+  // Every other figure is the same, line for line (the summaries differ: the file's header has
+  // more lines), and so is the verification.
+  const auto figures = [](std::string page) {
+    const size_t convergence = page.find("<section id=\"convergence\">");
+    if (convergence != std::string::npos)
+      page.erase(convergence, page.find("</section>", convergence) + 11 - convergence);
     return page.substr(page.find("<section id=\"activations\">"));
   };
   EXPECT_EQ(figures(fromInverse), figures(fromReport));
+  // One point per iteration, the starting point included.
+  const int iterations = std::stoi(readTable(solution).metadataValue("num_iterations").value());
+  const std::string objective = "data-label=\"objective\" points=\"";
+  const size_t at = fromInverse.find(objective);
+  ASSERT_NE(at, std::string::npos);
+  const size_t begin = at + objective.size();
+  const std::string points = fromInverse.substr(begin, fromInverse.find('"', begin) - begin);
+  EXPECT_EQ(count(points, ","), iterations + 1) << points;
   // A report path in a missing folder fails before the solve.
   const MuscoRun bad = runMusco("inverse " + setup + " --output " + dir.file("x.sto") +
                                 " --report " + dir.file("none/r.html") + " --quiet");
