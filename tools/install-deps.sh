@@ -13,8 +13,9 @@ packages=(
   # worker threads, and BLAS threads on top of them would oversubscribe the cores (measured: the
   # pthread build makes the rajagopal80 inverse slower, 0.88 s against 0.71 s, 5 interleaved runs).
   libopenblas0-serial
-  # Headless Chromium renders `musco report`'s HTML page in the test suite (and a font for it).
-  chromium fonts-dejavu-core
+  # Headless Chromium renders `musco report`'s HTML page in the test suite (and a font for it);
+  # librsvg's rsvg-convert draws its figures as PNGs (`musco report --png`).
+  chromium fonts-dejavu-core librsvg2-bin
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/png_export.hpp"
 #include "common/error.hpp"
 #include "io/atomic_file.hpp"
 #include "report/convergence_figures.hpp"
@@ -23,22 +24,22 @@ std::string readText(const std::string& path) {
 
 }  // namespace
 
-int writeHtmlReport(const std::string& path, const Table& solution, const Table* outputs,
-                    const std::string& verifyPath, const Table* emg, const std::string& emgMap,
-                    const std::vector<IterationRecord>* history) {
+int writeHtmlReport(const std::string& path, const Table& solution, const ReportSources& sources) {
   std::vector<ReportFigure> figures = makeSolutionFigures(solution);
-  if (emg != nullptr)
-    addEmgOverlays(figures, *emg, matchEmgChannels(*emg, activationFigureMuscles(figures), emgMap));
-  if (outputs != nullptr) {
-    const std::vector<ReportFigure> more = makeOutputsFigures(*outputs);
+  if (sources.emg != nullptr)
+    addEmgOverlays(
+        figures, *sources.emg,
+        matchEmgChannels(*sources.emg, activationFigureMuscles(figures), sources.emgMap));
+  const auto append = [&](const std::vector<ReportFigure>& more) {
     figures.insert(figures.end(), more.begin(), more.end());
-  }
-  if (history != nullptr) {
-    const std::vector<ReportFigure> more = makeConvergenceFigures(*history);
-    figures.insert(figures.end(), more.begin(), more.end());
-  }
-  const std::string verify = verifyPath.empty() ? std::string() : readText(verifyPath);
-  writeFileAtomically(path, renderHtmlReport(solution, figures, verifyPath, verify));
+  };
+  if (sources.outputs != nullptr) append(makeOutputsFigures(*sources.outputs));
+  if (sources.history != nullptr) append(makeConvergenceFigures(*sources.history));
+  const std::string verify =
+      sources.verifyPath.empty() ? std::string() : readText(sources.verifyPath);
+  const std::string html = renderHtmlReport(solution, figures, sources.verifyPath, verify);
+  if (!sources.pngDir.empty()) writePngFigures(sources.pngDir, figures);
+  writeFileAtomically(path, html);
   return static_cast<int>(figures.size());
 }
 

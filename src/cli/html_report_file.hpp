@@ -1,21 +1,27 @@
 #pragma once
-// Writes the HTML page of `musco report` (report/html_report.hpp) for a solution table, its
-// outputs table (may be null) and a verification report file (may be empty): shared by
-// `musco report` and `musco inverse --report`. Written whole or not at all.
+// Writes the HTML page of `musco report` (report/html_report.hpp), and optionally each of its
+// figures as a PNG (png_export.hpp): shared by `musco report` and `musco inverse --report`.
+// Written whole or not at all.
 #include <string>
+#include <vector>
 
 #include "io/table.hpp"
 #include "nlp/solve_result.hpp"
 
 namespace musco::cli {
 
+/// What a report is drawn from besides the solution; every member may be empty or null.
+struct ReportSources {
+  const Table* outputs = nullptr;  ///< `inverse --outputs`: fiber lengths, moments, residuals
+  std::string verifyPath;          ///< a verification report (.json)
+  const Table* emg = nullptr;      ///< EMG over the activations (report/emg_overlay.hpp) …
+  std::string emgMap;              ///< … paired by this `CHANNEL=MUSCLE,…` map
+  const std::vector<IterationRecord>* history = nullptr;  ///< Ipopt's convergence
+  std::string pngDir;  ///< also every figure as a PNG in this folder
+};
+
 /// Returns the number of figures. Throws InputError naming the file on a bad verification
 /// report or a table without the columns a report draws.
-/// `emg` (may be null) is overlaid on the activations as report/emg_overlay.hpp pairs them with
-/// `emgMap`; `history` (may be null) adds Ipopt's convergence (report/convergence_figures.hpp).
-int writeHtmlReport(const std::string& path, const Table& solution, const Table* outputs,
-                    const std::string& verifyPath, const Table* emg = nullptr,
-                    const std::string& emgMap = "",
-                    const std::vector<IterationRecord>* history = nullptr);
+int writeHtmlReport(const std::string& path, const Table& solution, const ReportSources& sources);
 
 }  // namespace musco::cli

@@ -131,8 +131,11 @@ int runInverse(InverseCommandOptions& o) {
   // The page is written whatever the verdict: a failed solve or verification is worth a look.
   const auto writeReport = [&](int code) {
     if (o.report.empty()) return code;
-    writeHtmlReport(o.report, solutionTable, &outputsTable, r.success ? o.verify : "", nullptr, "",
-                    &r.history);
+    ReportSources sources;
+    sources.outputs = &outputsTable;
+    sources.verifyPath = r.success ? o.verify : "";
+    sources.history = &r.history;
+    writeHtmlReport(o.report, solutionTable, sources);
     fmt::print("report: {}\n", o.report);
     return code;
   };

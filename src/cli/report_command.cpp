@@ -19,7 +19,7 @@ namespace musco::cli {
 namespace {
 
 struct ReportOptions {
-  std::string solution, outputs, verify, output, emg, emgMap;
+  std::string solution, outputs, verify, output, emg, emgMap, png;
 };
 
 int runReport(const ReportOptions& o) {
@@ -30,10 +30,16 @@ int runReport(const ReportOptions& o) {
   std::optional<Table> emg;
   if (!o.emg.empty()) emg = readTable(o.emg);
   if (!o.emgMap.empty() && !emg) throw InputError("--emg-map needs --emg EMG.sto");
-  const int figures = writeHtmlReport(o.output, solution, outputs ? &*outputs : nullptr, o.verify,
-                                      emg ? &*emg : nullptr, o.emgMap);
+  ReportSources sources;
+  sources.outputs = outputs ? &*outputs : nullptr;
+  sources.verifyPath = o.verify;
+  sources.emg = emg ? &*emg : nullptr;
+  sources.emgMap = o.emgMap;
+  sources.pngDir = o.png;
+  const int figures = writeHtmlReport(o.output, solution, sources);
   fmt::print("report of {} ({} rows): {} figures{}\n", o.solution, solution.numRows(), figures,
              o.verify.empty() ? "" : ", verification " + o.verify);
+  if (!o.png.empty()) fmt::print("png:       {} ({} files)\n", o.png, figures);
   fmt::print("output:    {}\n", o.output);
   return kSuccess;
 }
@@ -56,6 +62,9 @@ void addReportCommand(CLI::App& app) {
   c->add_option("--emg-map", o->emgMap,
                 "CHANNEL=MUSCLE,…: which muscle each EMG channel goes with (e.g. "
                 "soleus=soleus_r,gastrocnemius=gasmed_r)");
+  c->add_option("--png", o->png,
+                "Folder (created if missing) for every figure as a PNG too, <section>_<name>.png, "
+                "drawn by rsvg-convert (librsvg2-bin)");
   c->add_option("--output", o->output, "The HTML page to write (written whole)")->required();
   c->callback([o] { setExitCode(runReport(*o)); });
 }

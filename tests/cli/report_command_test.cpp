@@ -234,6 +234,37 @@ TEST(ReportCommand, EmgIsDrawnOverItsMuscleScaledToTheActivationsPeak) {
   }
 }
 
+TEST(ReportCommand, PngWritesEveryFigureAsAnImage) {
+  TempDir dir;
+  const std::string moco =
+      sourcePath("data/rajagopal18/reference/std_testMocoInverse_subject_18musc_solution.sto");
+  const std::string png = dir.file("png"), html = dir.file("r.html");
+  const MuscoRun run = runMusco("report " + moco + " --png " + png + " --output " + html);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(png)) {
+    ++files;
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.rfind(".musco-", 0), std::string::npos) << "a temporary file is left";
+    const std::string image = slurp(entry.path().string());
+    ASSERT_GT(image.size(), 24u) << name;
+    EXPECT_EQ(image.substr(1, 3), "PNG") << name;
+    EXPECT_EQ(be32(image, 16), 760u) << name;  // the SVG's own width
+    EXPECT_GT(image.size(), 5000u) << name;    // axes, labels and lines, not a blank image
+  }
+  EXPECT_EQ(files, count(slurp(html), "<svg "));
+  for (const char* name :
+       {"activations_soleus_r.png", "tendon-forces_soleus_r.png", "actuators.png"})
+    EXPECT_TRUE(std::filesystem::exists(png + "/" + name)) << name;
+  // A file where the folder should be: exit 2, nothing written.
+  const std::string notFolder = dir.write("file", "x");
+  std::filesystem::remove(html);
+  const MuscoRun bad = runMusco("report " + moco + " --png " + notFolder + " --output " + html);
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--png " + notFolder + ": not a folder"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(html));
+}
+
 TEST(ReportCommand, BadInputIsExitTwoWithNothingWritten) {
   TempDir dir;
   const std::string html = dir.file("report.html");
