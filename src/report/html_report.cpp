@@ -186,7 +186,8 @@ std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigu
        "activation's peak"},
       {"tendon-forces", "Normalised tendon forces"},
       {"fiber-lengths", "Normalised fiber lengths"},
-      {"actuators", "Reserve and residual actuators"},
+      {"coordinates", "Coordinates"},
+      {"actuators", "Actuator controls (reserves, residuals and other actuators)"},
       {"moments",
        "Net generalized forces (solid black), the actuators' share (dashed) and the muscles' "
        "(solid blue)"},

@@ -78,6 +78,20 @@ std::vector<ReportFigure> makeSolutionFigures(const Table& solution) {
                           PlotSeries::Style::Line, "#2ca02c", false});
       figures.push_back({"tendon-forces", sideOf(m).first, std::move(f)});
     }
+  std::vector<std::string> values;
+  for (const std::string& label : solution.labels)
+    if (label.rfind("/jointset/", 0) == 0 && endsWith(label, "/value")) values.push_back(label);
+  if (!values.empty()) {
+    PlotFigure f{"coordinate values", "time (s)", "value (rad or m)", {}};
+    for (size_t i = 0; i < values.size(); ++i) {
+      // /jointset/<joint>/<coordinate>/value → <coordinate>
+      const std::string path = values[i].substr(0, values[i].size() - 6);
+      f.series.push_back({path.substr(path.rfind('/') + 1), t,
+                          columnOf(solution, solution.columnIndex(values[i])),
+                          PlotSeries::Style::Line, "", (i + i / 10) % 2 == 1});
+    }
+    figures.push_back({"coordinates", "", std::move(f)});
+  }
   if (!actuators.empty()) {
     PlotFigure f{
         "actuator controls (force = control × optimal force)", "time (s)", "control (–)", {}};

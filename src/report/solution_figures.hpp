@@ -5,6 +5,8 @@
 //   - per muscle, activation a_m(t) (solid) and excitation e_m(t) (dashed), dimensionless;
 //     muscles ordered so that `<name>_r` and `<name>_l` sit side by side (`paired`);
 //   - per muscle with a tendon state, the normalised tendon force F_T/F_max (dimensionless);
+//   - one figure of the coordinates' values `/jointset/<joint>/<coordinate>/value` (rad or m;
+//     prescribed in an inverse solution, the result of a `solve`), lines styled as below;
 //   - one figure of the other actuators' controls (reserves and residuals; dimensionless, the
 //     actuator's force is control × optimal force), solid and dashed alternating (and swapped
 //     after each run through the 10-colour palette) so that no two lines look alike and they
@@ -18,7 +20,7 @@
 namespace musco {
 
 struct ReportFigure {
-  std::string section;  ///< "activations", "tendon-forces" or "actuators"
+  std::string section;  ///< "activations", "tendon-forces", "coordinates", "actuators", …
   std::string pairKey;  ///< the muscle name without `_r`/`_l`: figures of one pair share it
   PlotFigure figure;
 };

@@ -71,8 +71,8 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   }
   EXPECT_EQ(fibers, 18);
   EXPECT_EQ(coordinates, 19);  // 23 less the welded subtalar and mtp joints
-  // + the actuators' controls and the residuals of every coordinate
-  const int figures = muscles + tendons + 1 + fibers + coordinates + 1;
+  // + the coordinates' values, the actuators' controls and the residuals of every coordinate
+  const int figures = muscles + tendons + 1 + 1 + fibers + coordinates + 1;
   const std::string page = slurp(html);
   EXPECT_EQ(count(page, "<svg "), figures);
   EXPECT_EQ(count(page, "<figure class=\"plot"), figures);
@@ -136,8 +136,8 @@ TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
             0);
   const std::string fromInverse = slurp(dir.file("inverse.html"));
   const std::string fromReport = slurp(dir.file("report.html"));
-  EXPECT_EQ(count(fromReport, "<svg "), 67);
-  EXPECT_EQ(count(fromInverse, "<svg "), 67 + 2);  // + Ipopt's convergence, in memory only
+  EXPECT_EQ(count(fromReport, "<svg "), 68);
+  EXPECT_EQ(count(fromInverse, "<svg "), 68 + 2);  // + Ipopt's convergence, in memory only
   // Every other figure is the same, line for line (the summaries differ: the file's header has
   // more lines), and so is the verification.
   const auto figures = [](std::string page) {
@@ -208,7 +208,7 @@ TEST(ReportCommand, EmgIsDrawnOverItsMuscleScaledToTheActivationsPeak) {
     ++references;
     EXPECT_NE(page.find("id=\"" + (*it)[1].str() + "\""), std::string::npos) << (*it)[1];
   }
-  EXPECT_GE(references, 29 + 2 * 3);  // a clip path per figure, 3 markers per EMG series
+  EXPECT_GE(references, 30 + 2 * 3);  // a clip path per figure, 3 markers per EMG series
   EXPECT_EQ(count(page, "marker-mid=\"url(#marker-"), 2);
   for (const char* m : {"soleus_r", "tib_ant_l"}) {
     const double activation = highestPoint(page, m, "activation");
@@ -292,7 +292,7 @@ TEST(ReportCommand, BadInputIsExitTwoWithNothingWritten) {
   // Moco's own solution file is a solution too.
   const MuscoRun run = runMusco("report " + moco + " --output " + html);
   EXPECT_EQ(run.exitCode, 0) << run.err;
-  EXPECT_EQ(count(slurp(html), "<svg "), 18 + 10 + 1);
+  EXPECT_EQ(count(slurp(html), "<svg "), 18 + 10 + 1 + 1);
 }
 
 }  // namespace
