@@ -11,28 +11,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string escapeHtml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+/// HTML text and attribute values escape as SVG's do (verify/svg_plot.hpp).
+std::string escapeHtml(const std::string& text) { return escapeXml(text); }
 
 void replaceAll(std::string& s, const std::string& from, const std::string& to) {
   for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))

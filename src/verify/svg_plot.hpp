@@ -33,6 +33,9 @@ struct PlotFigure {
 /// The figure as a complete SVG document. Throws Error when a series' x and y sizes differ.
 MUSCO_VERIFY_API std::string renderSvg(const PlotFigure& figure);
 
+/// `text` with & < > " ' as XML character references (for SVG and HTML text and attributes).
+MUSCO_VERIFY_API std::string escapeXml(const std::string& text);
+
 /// Tick positions covering [lo, hi] with a step of 1, 2 or 5 × 10^k, at most about `target` + 1
 /// of them; the first ≤ lo and the last ≥ hi. lo < hi, both finite.
 MUSCO_VERIFY_API std::vector<double> calcNiceTicks(double lo, double hi, int target = 6);

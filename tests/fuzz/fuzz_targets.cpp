@@ -101,6 +101,9 @@ void fuzzSetupFile(const uint8_t* data, size_t size) {
     const std::vector<std::string> args = cli::expandSetupFile({path, "--quiet"});
     cli::rejectNaNValues(args);
   });
+  // Again with a command's keys: an unknown key is named with its line and closest key.
+  const cli::SetupKeys keys{"inverse", {"model", "kinematics", "mesh-interval", "weld", "quiet"}};
+  rejectingInputErrors([&] { cli::expandSetupFile({path, "--quiet"}, &keys); });
 }
 
 FuzzBody fuzzBody(const std::string& target) {

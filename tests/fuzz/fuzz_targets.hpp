@@ -20,7 +20,8 @@ void fuzzExternalLoads(const uint8_t* data, size_t size);
 void fuzzOsimModel(const uint8_t* data, size_t size);
 /// readForceSetActuators on the input against the tiny model.
 void fuzzForceSet(const uint8_t* data, size_t size);
-/// expandSetupFile on the input as a .toml setup file, then the command line's NaN check.
+/// expandSetupFile on the input as a .toml setup file, then the command line's NaN check, then
+/// expandSetupFile again with a command's keys (the unknown-key check and its suggestion).
 void fuzzSetupFile(const uint8_t* data, size_t size);
 
 /// The body for a target name ("table", "external_loads", "osim_model", "force_set",
