@@ -71,8 +71,8 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   }
   EXPECT_EQ(fibers, 18);
   EXPECT_EQ(coordinates, 19);  // 23 less the welded subtalar and mtp joints
-  // + the actuators' controls and the residuals of every coordinate
-  const int figures = muscles + tendons + 1 + fibers + coordinates + 1;
+  // + the coordinates' values, the actuators' controls and the residuals of every coordinate
+  const int figures = muscles + tendons + 1 + 1 + fibers + coordinates + 1;
   const std::string page = slurp(html);
   EXPECT_EQ(count(page, "<svg "), figures);
   EXPECT_EQ(count(page, "<figure class=\"plot"), figures);
@@ -136,13 +136,25 @@ TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
             0);
   const std::string fromInverse = slurp(dir.file("inverse.html"));
   const std::string fromReport = slurp(dir.file("report.html"));
-  EXPECT_EQ(count(fromInverse, "<svg "), 67);
-  EXPECT_EQ(count(fromInverse, "<svg "), count(fromReport, "<svg "));
-  // Every figure is the same, line for line (the summaries differ: the file's header has more).
-  const auto figures = [](const std::string& page) {
+  EXPECT_EQ(count(fromReport, "<svg "), 68);
+  EXPECT_EQ(count(fromInverse, "<svg "), 68 + 2);  // + Ipopt's convergence, in memory only
+  // Every other figure is the same, line for line (the summaries differ: the file's header has
+  // more lines), and so is the verification.
+  const auto figures = [](std::string page) {
+    const size_t convergence = page.find("<section id=\"convergence\">");
+    if (convergence != std::string::npos)
+      page.erase(convergence, page.find("</section>", convergence) + 11 - convergence);
     return page.substr(page.find("<section id=\"activations\">"));
   };
   EXPECT_EQ(figures(fromInverse), figures(fromReport));
+  // One point per iteration, the starting point included.
+  const int iterations = std::stoi(readTable(solution).metadataValue("num_iterations").value());
+  const std::string objective = "data-label=\"objective\" points=\"";
+  const size_t at = fromInverse.find(objective);
+  ASSERT_NE(at, std::string::npos);
+  const size_t begin = at + objective.size();
+  const std::string points = fromInverse.substr(begin, fromInverse.find('"', begin) - begin);
+  EXPECT_EQ(count(points, ","), iterations + 1) << points;
   // A report path in a missing folder fails before the solve.
   const MuscoRun bad = runMusco("inverse " + setup + " --output " + dir.file("x.sto") +
                                 " --report " + dir.file("none/r.html") + " --quiet");
@@ -196,7 +208,7 @@ TEST(ReportCommand, EmgIsDrawnOverItsMuscleScaledToTheActivationsPeak) {
     ++references;
     EXPECT_NE(page.find("id=\"" + (*it)[1].str() + "\""), std::string::npos) << (*it)[1];
   }
-  EXPECT_GE(references, 29 + 2 * 3);  // a clip path per figure, 3 markers per EMG series
+  EXPECT_GE(references, 30 + 2 * 3);  // a clip path per figure, 3 markers per EMG series
   EXPECT_EQ(count(page, "marker-mid=\"url(#marker-"), 2);
   for (const char* m : {"soleus_r", "tib_ant_l"}) {
     const double activation = highestPoint(page, m, "activation");
@@ -220,6 +232,37 @@ TEST(ReportCommand, EmgIsDrawnOverItsMuscleScaledToTheActivationsPeak) {
     EXPECT_NE(bad.err.find(c.message), std::string::npos) << c.arguments << "\n" << bad.err;
     EXPECT_FALSE(std::filesystem::exists(html)) << c.arguments;
   }
+}
+
+TEST(ReportCommand, PngWritesEveryFigureAsAnImage) {
+  TempDir dir;
+  const std::string moco =
+      sourcePath("data/rajagopal18/reference/std_testMocoInverse_subject_18musc_solution.sto");
+  const std::string png = dir.file("png"), html = dir.file("r.html");
+  const MuscoRun run = runMusco("report " + moco + " --png " + png + " --output " + html);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(png)) {
+    ++files;
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.rfind(".musco-", 0), std::string::npos) << "a temporary file is left";
+    const std::string image = slurp(entry.path().string());
+    ASSERT_GT(image.size(), 24u) << name;
+    EXPECT_EQ(image.substr(1, 3), "PNG") << name;
+    EXPECT_EQ(be32(image, 16), 760u) << name;  // the SVG's own width
+    EXPECT_GT(image.size(), 5000u) << name;    // axes, labels and lines, not a blank image
+  }
+  EXPECT_EQ(files, count(slurp(html), "<svg "));
+  for (const char* name :
+       {"activations_soleus_r.png", "tendon-forces_soleus_r.png", "actuators.png"})
+    EXPECT_TRUE(std::filesystem::exists(png + "/" + name)) << name;
+  // A file where the folder should be: exit 2, nothing written.
+  const std::string notFolder = dir.write("file", "x");
+  std::filesystem::remove(html);
+  const MuscoRun bad = runMusco("report " + moco + " --png " + notFolder + " --output " + html);
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--png " + notFolder + ": not a folder"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(html));
 }
 
 TEST(ReportCommand, BadInputIsExitTwoWithNothingWritten) {
@@ -249,7 +292,7 @@ TEST(ReportCommand, BadInputIsExitTwoWithNothingWritten) {
   // Moco's own solution file is a solution too.
   const MuscoRun run = runMusco("report " + moco + " --output " + html);
   EXPECT_EQ(run.exitCode, 0) << run.err;
-  EXPECT_EQ(count(slurp(html), "<svg "), 18 + 10 + 1);
+  EXPECT_EQ(count(slurp(html), "<svg "), 18 + 10 + 1 + 1);
 }
 
 }  // namespace
