@@ -5,7 +5,7 @@
     solution = musco.inverse(model, "coordinates.mot", external_loads="grf.xml", t0=0.45, t1=1.0)
     solution.states, solution.controls, solution.outputs   # pandas DataFrames indexed by time (s)
 
-Tables: ``read_table``, ``write_table``. Models: ``Model``. Problems: ``inverse``, ``static_optimization``, ``solve`` (and
+Tables: ``read_table``, ``write_table``. Models: ``Model``. Problems: ``inverse``, ``static_optimization``, ``solve``, ``track`` (and
 ``read_setup`` for the bundled ``examples/*.toml``). Checks: ``verify``. Errors: ``InputError``, ``SolverError``,
 ``MuscoError``. See docs/python.md.
 """
@@ -17,6 +17,7 @@ from .model import Model
 from .solution import Solution
 from .solve import solve
 from .static_optimization import StaticOptimizationResult, static_optimization
+from .track import track
 from .tables import format_table, read_table, write_table
 from .verify import VerifyReport, verify
 
@@ -24,5 +25,5 @@ __version__ = _musco.__version__
 
 __all__ = [
     "InputError", "Model", "MuscoError", "Solution", "SolverError", "format_table", "inverse",
-    "read_setup", "read_table", "solve", "static_optimization", "StaticOptimizationResult", "verify", "VerifyReport", "write_table",
+    "read_setup", "read_table", "solve", "static_optimization", "StaticOptimizationResult", "track", "verify", "VerifyReport", "write_table",
 ]

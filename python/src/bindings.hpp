@@ -13,5 +13,6 @@ void bindVerify(pybind11::module_& m);
 void bindAnalysis(pybind11::module_& m);
 void bindStaticOptimization(pybind11::module_& m);
 void bindSolve(pybind11::module_& m);
+void bindTrack(pybind11::module_& m);
 
 }  // namespace musco::python

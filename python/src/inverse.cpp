@@ -16,46 +16,13 @@
 #include "inverse/inverse_pipeline.hpp"
 #include "inverse/solution_tables.hpp"
 #include "prepared_case.hpp"
+#include "python_options.hpp"
 #include "python_progress.hpp"
 #include "table_conversion.hpp"
 
 namespace py = pybind11;
 
 namespace musco::python {
-namespace {
-
-/// What an option of type T takes, for messages.
-template <class T>
-struct Expected {
-  static constexpr const char* text = "a number";  // double, std::optional<double>
-};
-template <>
-struct Expected<int> {
-  static constexpr const char* text = "an integer";
-};
-template <>
-struct Expected<bool> {
-  static constexpr const char* text = "True or False";
-};
-template <>
-struct Expected<std::string> {
-  static constexpr const char* text = "a string";
-};
-template <>
-struct Expected<std::vector<std::string>> {
-  static constexpr const char* text = "a list of strings";
-};
-
-template <class T>
-void take(const py::dict& d, const char* key, T& target) {
-  if (!d.contains(key) || d[key].is_none()) return;
-  try {
-    target = d[key].cast<T>();
-  } catch (const py::cast_error&) {
-    throw py::type_error(std::string(key) + "=" + py::repr(d[key]).cast<std::string>() +
-                         ": expected " + Expected<T>::text);
-  }
-}
 
 cli::InverseProblemOptions inverseOptionsFrom(const py::dict& d) {
   cli::InverseProblemOptions o;
@@ -91,6 +58,8 @@ cli::InverseProblemOptions inverseOptionsFrom(const py::dict& d) {
   in.progress = false;  // progress goes to the Python callback instead of stderr
   return o;
 }
+
+namespace {
 
 struct InverseRun {
   std::shared_ptr<PreparedCase> prepared;

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_musco, m) {
   musco::python::bindAnalysis(m);
   musco::python::bindStaticOptimization(m);
   musco::python::bindSolve(m);
+  musco::python::bindTrack(m);
 }

@@ -120,7 +120,7 @@ std::unique_ptr<TrackCase> prepareTrack(const TrackOptions& o) {
   return c;
 }
 
-SolveSolution solveTrack(const TrackCase& c, bool progress) {
+SolveSolution solveTrack(const TrackCase& c, bool progress, IterationCallback onIteration) {
   const auto start = std::chrono::steady_clock::now();
   const InverseOptions& o = c.options.problem;
   IpoptOptions ipopt;
@@ -131,6 +131,7 @@ SolveSolution solveTrack(const TrackCase& c, bool progress) {
   if (o.objectiveScaling) ipopt.objectiveScaling = *o.objectiveScaling;
   ipopt.hessianApproximation = c.options.hessian == "exact-analytic" ? "exact" : c.options.hessian;
   ipopt.progress = progress;
+  ipopt.onIteration = std::move(onIteration);
   const Transcription& tr = *c.problem.transcription;
   SolveSolution s;
   s.result = solveWithIpopt(tr, tr.packTrajectory(c.problem.guess), ipopt);

@@ -19,6 +19,7 @@
 
 #include "inverse/inverse_options.hpp"
 #include "io/table.hpp"
+#include "nlp/ipopt_solver.hpp"
 #include "solve/solve_case.hpp"
 #include "track/kinematics_tracking_problem.hpp"
 
@@ -61,7 +62,9 @@ struct TrackCase {
 /// Throws InputError naming the option, file, column or element.
 std::unique_ptr<TrackCase> prepareTrack(const TrackOptions& options);
 
-SolveSolution solveTrack(const TrackCase& trackCase, bool progress);
+/// `onIteration` (optional): called after every Ipopt iteration (nlp/ipopt_solver.hpp).
+SolveSolution solveTrack(const TrackCase& trackCase, bool progress,
+                         IterationCallback onIteration = {});
 
 /// The solution in Moco's trajectory layout (solve/solve_solution.hpp).
 Table makeTrackSolutionTable(const TrackCase& trackCase, const SolveSolution& solution);

@@ -1,0 +1,101 @@
+"""``musco.track``: joint-kinematics tracking with real dynamics (``musco track``, MocoTrack's
+problem) from Python."""
+
+import os
+import tempfile
+
+import pandas as pd
+
+from . import _musco, tables
+from .errors import SolverError
+from .inverse import _log_progress, log
+from .model import Model
+from .solution import Solution
+
+# The keyword arguments of track(): the command line's long options, '-' as '_'.
+TRACK_OPTIONS = (
+    "external_loads", "actuators", "function_based_paths", "remove_muscles", "t0", "t1",
+    "mesh_interval", "transcription", "filter", "allow_extra_columns", "weld", "tendon",
+    "ignore_passive", "active_width_scale", "fiber_damping", "reserves",
+    "reserves_all_coordinates", "reserve_bound", "minimize_activations", "tolerance",
+    "constraint_tolerance", "max_iterations", "max_time", "objective_scaling", "tracking_weight",
+    "weights", "track_speeds", "control_weight", "implicit_derivative_weight", "dynamics",
+    "hessian", "initial_guess",
+)
+_PATHS = ("external_loads", "actuators", "function_based_paths")
+
+
+def track(model, states_reference, *, progress=None, raise_on_failure=True, **options):
+    """Tracks the coordinates of ``states_reference`` with the model's full dynamics, as
+    ``musco track`` does, and returns a ``musco.Solution`` (q and u as states; ``.outputs``
+    the derived quantities of ``--outputs``; ``.tracking_errors`` a DataFrame per coordinate
+    of the RMS and largest |q − q_ref| in rad or m).
+
+    ``model``: a ``musco.Model`` or an .osim path. ``states_reference``: a coordinates table path
+    or a DataFrame. Keyword arguments mirror the command line's long options (see
+    ``musco track --help``, docs/track.md): ``tracking_weight`` [1], ``weights`` (dict of state
+    path or coordinate name to weight), ``track_speeds``, ``control_weight`` [0.001],
+    ``implicit_derivative_weight`` [1e-5], ``minimize_activations``, ``dynamics``
+    ("explicit" | "implicit"), ``hessian`` ("exact-analytic" | "limited-memory" | "exact"),
+    ``initial_guess`` ("bounds" | "reference" | "inverse" | a solution file), ``remove_muscles``
+    (True for all, or a list of names), ``reserves``, ``reserve_bound``, ``external_loads``,
+    ``filter``, ``t0``, ``t1``, ``mesh_interval``, ``tolerance`` [0.01], ``constraint_tolerance``
+    [0.01], and the muscle options of ``musco.inverse``. ``progress``, Ctrl-C, the GIL and the
+    errors as for ``musco.inverse``.
+    """
+    unknown = sorted(set(options) - set(TRACK_OPTIONS))
+    if unknown:
+        raise TypeError(f"unknown option(s) {', '.join(unknown)}; expected one of "
+                        f"{', '.join(TRACK_OPTIONS)}")
+    options = dict(options)
+    options.setdefault("tolerance", 1e-2)  # MocoTrack's, as the command's defaults
+    options.setdefault("constraint_tolerance", 1e-2)
+    if options.get("remove_muscles") is True:
+        options["remove_all_muscles"] = True
+        del options["remove_muscles"]
+    elif options.get("remove_muscles") is False:
+        del options["remove_muscles"]
+    if isinstance(options.get("weld"), str):
+        options["weld"] = [options["weld"]]
+    if isinstance(options.get("weights"), dict):
+        options["weights"] = [(str(k), float(v)) for k, v in options["weights"].items()]
+    if isinstance(model, Model):
+        merged = model.inverse_options()
+        merged["weld"] = merged.get("weld", []) + list(options.pop("weld", []))
+        merged.update(options)
+        options = merged
+    else:
+        options["model"] = os.fspath(model)
+    for key in _PATHS:
+        if options.get(key) is not None:
+            options[key] = os.fspath(options[key])
+    if options.get("initial_guess") not in (None, "bounds", "reference", "inverse"):
+        options["initial_guess"] = os.fspath(options["initial_guess"])
+
+    def on_iteration(info):
+        _log_progress(info)
+        if progress is not None:
+            progress(info)
+
+    with tempfile.TemporaryDirectory(prefix="musco-") as scratch:
+        if isinstance(states_reference, pd.DataFrame):
+            path = os.path.join(scratch, "states_reference.sto")
+            tables.write_table(states_reference, path)
+            options["kinematics"] = path
+        else:
+            options["kinematics"] = os.fspath(states_reference)
+        raw = _musco.track_problem(options, on_iteration)
+    for note in raw["notes"]:
+        log.info("%s", note)
+    solution = Solution(tables.dict_to_frame(raw["table"]),
+                        outputs=tables.dict_to_frame(raw["outputs"]), notes=raw["notes"])
+    solution.tracking_errors = pd.DataFrame(
+        [(rms, worst, "rad" if rotational else "m") for _, rotational, rms, worst in
+         raw["tracking_errors"]],
+        index=[name for name, *_ in raw["tracking_errors"]], columns=["rms", "max", "unit"])
+    if not solution.success and raise_on_failure:
+        message = raw["failure"].replace(
+            "the last iterate was written with success=false",
+            "the last iterate is attached as the error's .solution (success=False)")
+        raise SolverError(message, solution)
+    return solution
