@@ -47,12 +47,14 @@ def _log_progress(info):
              info["primal_infeasibility"], info["dual_infeasibility"])
 
 
-def _options(model, kinematics, options, scratch):
-    """The compiled module's option dict for inverse() arguments."""
-    unknown = sorted(set(options) - set(INVERSE_OPTIONS))
+def _model_and_data_options(model, kinematics, options, known, paths, scratch):
+    """The compiled module's option dict for a problem on `model` (a Model, whose edits come
+    first, or an .osim path) and `kinematics` (a path, or a DataFrame written to `scratch`);
+    TypeError for an option not in `known`. Shared by inverse() and track()."""
+    unknown = sorted(set(options) - set(known))
     if unknown:
         raise TypeError(f"unknown option(s) {', '.join(unknown)}; expected one of "
-                        f"{', '.join(INVERSE_OPTIONS)}")
+                        f"{', '.join(known)}")
     if isinstance(options.get("weld"), str):
         options["weld"] = [options["weld"]]
     if isinstance(model, Model):
@@ -62,11 +64,9 @@ def _options(model, kinematics, options, scratch):
         options = merged
     else:
         options["model"] = os.fspath(model)
-    for key in _PATHS:
+    for key in paths:
         if options.get(key) is not None:
             options[key] = os.fspath(options[key])
-    if isinstance(options.get("weld"), str):
-        options["weld"] = [options["weld"]]
     if isinstance(kinematics, pd.DataFrame):
         path = os.path.join(scratch, "kinematics.sto")
         tables.write_table(kinematics, path)
@@ -74,6 +74,11 @@ def _options(model, kinematics, options, scratch):
     else:
         options["kinematics"] = os.fspath(kinematics)
     return options
+
+
+def _options(model, kinematics, options, scratch):
+    """The compiled module's option dict for inverse() arguments."""
+    return _model_and_data_options(model, kinematics, options, INVERSE_OPTIONS, _PATHS, scratch)
 
 
 def prepare(model, kinematics, **options):

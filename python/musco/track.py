@@ -8,8 +8,7 @@ import pandas as pd
 
 from . import _musco, tables
 from .errors import SolverError
-from .inverse import _log_progress, log
-from .model import Model
+from .inverse import _log_progress, _model_and_data_options, log
 from .solution import Solution
 
 # The keyword arguments of track(): the command line's long options, '-' as '_'.
@@ -43,10 +42,6 @@ def track(model, states_reference, *, progress=None, raise_on_failure=True, **op
     [0.01], and the muscle options of ``musco.inverse``. ``progress``, Ctrl-C, the GIL and the
     errors as for ``musco.inverse``.
     """
-    unknown = sorted(set(options) - set(TRACK_OPTIONS))
-    if unknown:
-        raise TypeError(f"unknown option(s) {', '.join(unknown)}; expected one of "
-                        f"{', '.join(TRACK_OPTIONS)}")
     options = dict(options)
     options.setdefault("tolerance", 1e-2)  # MocoTrack's, as the command's defaults
     options.setdefault("constraint_tolerance", 1e-2)
@@ -55,20 +50,8 @@ def track(model, states_reference, *, progress=None, raise_on_failure=True, **op
         del options["remove_muscles"]
     elif options.get("remove_muscles") is False:
         del options["remove_muscles"]
-    if isinstance(options.get("weld"), str):
-        options["weld"] = [options["weld"]]
     if isinstance(options.get("weights"), dict):
         options["weights"] = [(str(k), float(v)) for k, v in options["weights"].items()]
-    if isinstance(model, Model):
-        merged = model.inverse_options()
-        merged["weld"] = merged.get("weld", []) + list(options.pop("weld", []))
-        merged.update(options)
-        options = merged
-    else:
-        options["model"] = os.fspath(model)
-    for key in _PATHS:
-        if options.get(key) is not None:
-            options[key] = os.fspath(options[key])
     if options.get("initial_guess") not in (None, "bounds", "reference", "inverse"):
         options["initial_guess"] = os.fspath(options["initial_guess"])
 
@@ -78,12 +61,9 @@ def track(model, states_reference, *, progress=None, raise_on_failure=True, **op
             progress(info)
 
     with tempfile.TemporaryDirectory(prefix="musco-") as scratch:
-        if isinstance(states_reference, pd.DataFrame):
-            path = os.path.join(scratch, "states_reference.sto")
-            tables.write_table(states_reference, path)
-            options["kinematics"] = path
-        else:
-            options["kinematics"] = os.fspath(states_reference)
+        known = TRACK_OPTIONS + ("remove_all_muscles",)
+        options = _model_and_data_options(model, states_reference, options, known, _PATHS,
+                                          scratch)
         raw = _musco.track_problem(options, on_iteration)
     for note in raw["notes"]:
         log.info("%s", note)
