@@ -5,7 +5,7 @@
 // W_u = 0), Ipopt's exact mode with the exact part of the Hessian only (hessian =
 // "exact-analytic": Simbody's q/u second differences omitted; with q pinned, the reduced
 // Hessian in the muscle and control directions is exact). Measured here: Solve_Succeeded in 23
-// iterations (~53 s on this 2-core machine), muscle-state RMS 5.41e-3, objective 0.883977
+// iterations (19 s in CI on this 2-core machine), muscle-state RMS 5.41e-3, objective 0.883977
 // against the inverse's 0.876389 (+0.9 %: Hermite–Simpson's accelerations of the pinned q are
 // not the splines'). With limited-memory Ipopt the same problem does not converge in 130
 // iterations (dual infeasibility ~1e3); the full FD Hessian costs ~1 min per iteration.
