@@ -11,6 +11,7 @@
 #include "io/function_based_paths.hpp"
 #include "io/model_edits.hpp"
 #include "io/model_spec.hpp"
+#include "io/model_summary.hpp"
 #include "io/osim_reader.hpp"
 #include "loaded_model.hpp"
 #include "model/joint_welds.hpp"
@@ -19,64 +20,6 @@ namespace py = pybind11;
 
 namespace musco::python {
 namespace {
-
-const char* toString(CoordinateSpec::MotionType t) {
-  switch (t) {
-    case CoordinateSpec::MotionType::Rotational:
-      return "rotational";
-    case CoordinateSpec::MotionType::Translational:
-      return "translational";
-    case CoordinateSpec::MotionType::Coupled:
-      return "coupled";
-  }
-  return "?";
-}
-
-const char* toString(MuscleSpec::Type t) {
-  switch (t) {
-    case MuscleSpec::Type::Millard2012Equilibrium:
-      return "Millard2012EquilibriumMuscle";
-    case MuscleSpec::Type::Thelen2003:
-      return "Thelen2003Muscle";
-    case MuscleSpec::Type::DeGrooteFregly2016:
-      return "DeGrooteFregly2016Muscle";
-  }
-  return "?";
-}
-
-const char* toString(ActuatorSpec::Type t) {
-  switch (t) {
-    case ActuatorSpec::Type::Coordinate:
-      return "CoordinateActuator";
-    case ActuatorSpec::Type::Point:
-      return "PointActuator";
-    case ActuatorSpec::Type::Torque:
-      return "TorqueActuator";
-  }
-  return "?";
-}
-
-const char* toString(JointSpec::Type t) {
-  switch (t) {
-    case JointSpec::Type::Custom:
-      return "CustomJoint";
-    case JointSpec::Type::Pin:
-      return "PinJoint";
-    case JointSpec::Type::Weld:
-      return "WeldJoint";
-    case JointSpec::Type::Universal:
-      return "UniversalJoint";
-    case JointSpec::Type::Ball:
-      return "BallJoint";
-    case JointSpec::Type::Planar:
-      return "PlanarJoint";
-    case JointSpec::Type::Slider:
-      return "SliderJoint";
-    case JointSpec::Type::Free:
-      return "FreeJoint";
-  }
-  return "?";
-}
 
 py::list bodies(const ModelSpec& s) {
   py::list out;
@@ -99,7 +42,7 @@ py::list coordinates(const ModelSpec& s) {
     d["name"] = q.name;
     d["path"] = coordinatePath(s, static_cast<int>(c));
     d["joint"] = q.joint >= 0 ? s.joints[q.joint].name : std::string();
-    d["motion_type"] = toString(q.motionType);
+    d["motion_type"] = motionTypeName(q.motionType);
     d["default_value"] = q.defaultValue;
     d["default_speed"] = q.defaultSpeed;
     d["range_min"] = q.range[0];
@@ -117,7 +60,7 @@ py::list joints(const ModelSpec& s) {
   for (const JointSpec& j : s.joints) {
     py::dict d;
     d["name"] = j.name;
-    d["type"] = toString(j.type);
+    d["type"] = jointTypeName(j.type);
     d["parent"] = s.bodies[j.parentBody].name;
     d["child"] = s.bodies[j.childBody].name;
     std::vector<std::string> names;
@@ -133,7 +76,7 @@ py::list muscles(const ModelSpec& s) {
   for (const MuscleSpec& m : s.muscles) {
     py::dict d;
     d["name"] = m.name;
-    d["type"] = toString(m.type);
+    d["type"] = muscleTypeName(m.type);
     d["applies_force"] = m.appliesForce;
     d["max_isometric_force"] = m.maxIsometricForce;
     d["optimal_fiber_length"] = m.optimalFiberLength;
@@ -159,7 +102,7 @@ py::list actuators(const ModelSpec& s) {
   for (const ActuatorSpec& a : s.actuators) {
     py::dict d;
     d["name"] = a.name;
-    d["type"] = toString(a.type);
+    d["type"] = actuatorTypeName(a.type);
     d["applies_force"] = a.appliesForce;
     d["optimal_force"] = a.optimalForce;
     d["min_control"] = a.minControl;
