@@ -8,6 +8,7 @@
 
 #include "cli/setup_file.hpp"
 #include "io/atomic_file.hpp"
+#include "solve/problem_template.hpp"
 
 namespace musco::cli {
 namespace {
@@ -112,7 +113,21 @@ std::string formatSetupFile(CLI::App& command, const std::string& path) {
 
 void addWriteSetupOptions(CLI::App& app) {
   for (CLI::App* command : app.get_subcommands({})) {
-    if (command->get_name() == "solve") continue;
+    if (command->get_name() == "solve") {
+      // Its setup is a problem file of tables (docs/solve.md), not option names.
+      command
+          ->add_option_function<std::string>(
+              kWriteSetup,
+              [](const std::string& path) {
+                writeFileAtomically(path, problemFileTemplate("model.osim"));
+                fmt::print("setup:     {}\n", path);
+                throw CLI::Success();
+              },
+              "Write a problem file with every table and key, each with its default and a "
+              "comment ([model] file to fill in), and do nothing else")
+          ->type_name("FILE");
+      continue;
+    }
     // CLI11 runs option callbacks in the order the options were added, and all of them before
     // it checks the required options: this one, added last, sees every value parsed and ends
     // the run (CLI::Success: exit 0) before the command's own callback or any requirement.

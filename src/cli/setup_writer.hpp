@@ -11,8 +11,8 @@
 
 namespace musco::cli {
 
-/// Adds `--write-setup FILE` to every subcommand of `app` but `solve` (whose setup is its
-/// problem file, docs/solve.md).
+/// Adds `--write-setup FILE` to every subcommand of `app`; `solve`'s writes a problem file
+/// template (solve/problem_template.hpp), its setup being a problem file (docs/solve.md).
 void addWriteSetupOptions(CLI::App& app);
 
 /// The text of the setup file at `path` for `command`'s options as parsed.

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/html_report_file.hpp"
 #include "cli/solve_failure.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
@@ -20,7 +21,7 @@ namespace musco::cli {
 namespace {
 
 struct SolveCommandOptions {
-  std::string problem, output;
+  std::string problem, output, report;
   bool quiet = false;
 };
 
@@ -31,6 +32,7 @@ int runSolve(const SolveCommandOptions& o) {
   if (file.output.empty())
     throw InputError(o.problem, 0, "no output: give output.solution in the file or --output");
   checkOutputPath(file.output);
+  if (!o.report.empty()) checkOutputPath(o.report);
   const auto prepared = prepareSolve(file);
   const SolveCase& c = *prepared;
   for (const std::string& note : c.notes) progress("{}", note);
@@ -40,7 +42,9 @@ int runSolve(const SolveCommandOptions& o) {
            tr.getMesh().numGridPoints(), tr.numVariables(), tr.numConstraints());
 
   const SolveSolution s = solveCase(c, !o.quiet);
-  writeTable(file.output, makeSolveSolutionTable(c, s));
+  Table table = makeSolveSolutionTable(c, s);
+  table.sourceFile = file.output;  // names it in the report
+  writeTable(file.output, table);
 
   const SolveResult& r = s.result;
   fmt::print("musco solve: model '{}', {} coordinates ({} states), {} controls\n",
@@ -63,6 +67,13 @@ int runSolve(const SolveCommandOptions& o) {
   fmt::print("time: solve {:.3f} s ({:.2f} ms/iteration)\n", s.seconds,
              r.iterations ? 1e3 * r.solveTime / r.iterations : 0.0);
   fmt::print("output: {}\n", file.output);
+  // The page is written whatever the verdict, as `musco inverse --report` does.
+  if (!o.report.empty()) {
+    ReportSources sources;
+    sources.history = &r.history;
+    writeHtmlReport(o.report, table, sources);
+    fmt::print("report: {}\n", o.report);
+  }
   if (!r.success) {
     const std::string message =
         describeSolveFailure(r, {"[solver] max-iterations", "[solver] max-time"},
@@ -82,6 +93,9 @@ void addSolveCommand(CLI::App& app) {
       "states, CoordinateActuators as controls), from a problem file (docs/solve.md)");
   cmd->add_option("problem", o->problem, "Problem file (.toml)")->required();
   cmd->add_option("--output", o->output, "Solution table (.sto); overrides output.solution");
+  cmd->add_option("--report", o->report,
+                  "Also write the HTML page of `musco report` (the solution and Ipopt's "
+                  "convergence)");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runSolve(*o)); });
 }

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/command_registry.hpp"
+#include "cli/html_report_file.hpp"
 #include "cli/inverse_cli.hpp"
 #include "cli/solve_failure.hpp"
 #include "cli/solve_verification.hpp"
@@ -29,7 +30,7 @@ constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 struct TrackCommandOptions {
   InverseProblemOptions problem;
   TrackOptions track;
-  std::string dynamics = "explicit", output, outputs, verify, plots;
+  std::string dynamics = "explicit", output, outputs, verify, plots, report;
   ForwardCliOptions forward;
   double driftTolerance = kDefaultDriftTolerance;
   std::vector<std::string> weights;  ///< PATH=W
@@ -130,6 +131,7 @@ int runTrack(TrackCommandOptions& o) {
   if (o.output.empty()) throw InputError("--output is required");
   checkOutputPath(o.output);
   if (!o.outputs.empty()) checkOutputPath(o.outputs);
+  if (!o.report.empty()) checkOutputPath(o.report);
   if (!o.verify.empty()) {
     checkOutputPath(o.verify);
     checkDriftTolerance(o.driftTolerance);
@@ -149,21 +151,38 @@ int runTrack(TrackCommandOptions& o) {
            toString(c.inverse->options.scheme), tr.getMesh().numIntervals,
            tr.getMesh().numGridPoints(), tr.numVariables(), tr.numConstraints());
   const SolveSolution s = solveTrack(c, !o.quiet);
-  const Table table = makeTrackSolutionTable(c, s);
+  Table table = makeTrackSolutionTable(c, s);
+  table.sourceFile = o.output;  // names it in the report
   writeTable(o.output, table);
-  if (!o.outputs.empty()) writeTable(o.outputs, makeTrackOutputsTable(c, s));
+  Table outputsTable;
+  if (!o.outputs.empty() || !o.report.empty()) {
+    outputsTable = makeTrackOutputsTable(c, s);
+    outputsTable.sourceFile = o.outputs;
+  }
+  if (!o.outputs.empty()) writeTable(o.outputs, outputsTable);
   printSummary(c, s, o.output);
   if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
+  // The page is written whatever the verdict, as `musco inverse --report` does.
+  const auto writeReport = [&](int code) {
+    if (o.report.empty()) return code;
+    ReportSources sources;
+    sources.outputs = &outputsTable;
+    sources.verifyPath = s.result.success ? o.verify : "";
+    sources.history = &s.result.history;
+    writeHtmlReport(o.report, table, sources);
+    fmt::print("report: {}\n", o.report);
+    return code;
+  };
   if (!s.result.success) {
     const std::string message =
         describeSolveFailure(s.result, {"--max-iterations", "--max-time"},
                              o.track.problem.maxIterations, o.track.problem.maxTime) +
         describeViolatedConstraints(tr, s.result.x, o.track.problem.constraintTolerance);
     std::fprintf(stderr, "error: %s\n", message.c_str());
-    return kFailed;
+    return writeReport(kFailed);
   }
-  if (!o.verify.empty()) return verifyTrack(c, table, o);
-  return kSuccess;
+  if (!o.verify.empty()) return writeReport(verifyTrack(c, table, o));
+  return writeReport(kSuccess);
 }
 
 void addTrackCommand(CLI::App& app) {
@@ -227,6 +246,9 @@ void addTrackCommand(CLI::App& app) {
       ->needs(verify);
   addForwardOptions(cmd, o->forward, verify);
   addPlotsOption(cmd, o->plots, verify);
+  cmd->add_option("--report", o->report,
+                  "Also write the HTML page of `musco report` (the solution, its outputs, Ipopt's "
+                  "convergence and, with --verify, the forward replay)");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runTrack(*o)); });
 }

@@ -172,6 +172,8 @@ std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigu
        "Net generalized forces (solid black), the actuators' share (dashed) and the muscles' "
        "(solid blue)"},
       {"residuals", "Force-balance residuals"},
+      {"actuator-forces", "Actuator forces"},
+      {"tracking-errors", "Tracking errors (musco track)"},
       {"convergence", "Ipopt's convergence"}};
   int index = 0;
   for (const auto& section : sections) {

@@ -111,7 +111,7 @@ std::vector<ReportFigure> makeSolutionFigures(const Table& solution) {
 
 std::vector<ReportFigure> makeOutputsFigures(const Table& outputs) {
   const std::string prefix = "/forceset/";
-  std::vector<std::string> muscles, coordinates, actuators;
+  std::vector<std::string> muscles, coordinates, actuators, tracked;
   for (const std::string& label : outputs.labels) {
     const size_t bar = label.find('|');
     if (bar == std::string::npos) continue;
@@ -122,12 +122,14 @@ std::vector<ReportFigure> makeOutputsFigures(const Table& outputs) {
       coordinates.push_back(owner);
     else if (quantity == "actuation" && owner.rfind(prefix, 0) == 0)
       actuators.push_back(owner.substr(prefix.size()));
+    else if (quantity == "tracking_error")
+      tracked.push_back(owner);
   }
-  if (muscles.empty() && coordinates.empty())
+  if (muscles.empty() && coordinates.empty() && tracked.empty())
     throw InputError(outputs.sourceFile, 0,
-                     "no /forceset/<muscle>|normalized_fiber_length or "
-                     "<coordinate>|net_generalized_force column: not a table of musco inverse "
-                     "--outputs");
+                     "no /forceset/<muscle>|normalized_fiber_length, "
+                     "<coordinate>|net_generalized_force or <coordinate>|tracking_error column: "
+                     "not a table of musco inverse or musco track --outputs");
   orderInPairs(muscles);
   std::vector<std::string> ordered = coordinates;
   orderInPairs(ordered);
@@ -169,6 +171,27 @@ std::vector<ReportFigure> makeOutputsFigures(const Table& outputs) {
     figures.push_back({"moments", sideOf(q).first, std::move(f)});
   }
   if (!residuals.series.empty()) figures.push_back({"residuals", "", std::move(residuals)});
+  // A track table has no net forces to share out: its actuators' forces get a figure of their
+  // own, and its tracking errors another.
+  const auto lines = [&](PlotFigure f, const std::vector<std::string>& labels) {
+    for (size_t i = 0; i < labels.size(); ++i)
+      f.series.push_back({labels[i], t, columnOf(outputs, outputs.columnIndex(labels[i])),
+                          PlotSeries::Style::Line, "", (i + i / 10) % 2 == 1});
+    return f;
+  };
+  if (coordinates.empty() && !actuators.empty()) {
+    std::vector<std::string> labels;
+    for (const std::string& a : actuators) labels.push_back(prefix + a + "|actuation");
+    figures.push_back({"actuator-forces", "",
+                       lines({"actuator forces", "time (s)", "force (N·m or N)", {}}, labels)});
+  }
+  if (!tracked.empty()) {
+    std::vector<std::string> labels;
+    for (const std::string& q : tracked) labels.push_back(q + "|tracking_error");
+    figures.push_back(
+        {"tracking-errors", "",
+         lines({"q − q_ref per coordinate", "time (s)", "tracking error (rad or m)", {}}, labels)});
+  }
   return figures;
 }
 

@@ -35,8 +35,13 @@ std::vector<ReportFigure> makeSolutionFigures(const Table& solution);
 ///     must supply, solid), the actuation of every actuator whose name ends in `_<coordinate>`
 ///     (its reserve or residual, dashed red) and what the muscles supply, τ_net − Σ actuation −
 ///     residual (solid blue), in N·m (rotational) or N (translational); section "moments";
-///   - one figure of every coordinate's force-balance residual (section "residuals").
-/// Throws InputError naming the file when it has none of these columns.
+///   - one figure of every coordinate's force-balance residual (section "residuals");
+///   - of a `musco track --outputs` table: one figure of the actuators' forces control × optimal
+///     force (N·m or N; section "actuator-forces"), when there are no net forces to share them
+///     out, and one of every coordinate's tracking error q − q_ref (rad or m; section
+///     "tracking-errors").
+/// Throws InputError naming the file when it has none of the muscle, net-force or
+/// tracking-error columns.
 std::vector<ReportFigure> makeOutputsFigures(const Table& outputs);
 
 }  // namespace musco

@@ -116,6 +116,25 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   EXPECT_GT(image.size(), 50000u);
 }
 
+/// The page's figures after the summary (the summary names the file, which differs).
+std::string figuresOf(std::string page) {
+  const size_t convergence = page.find("<section id=\"convergence\">");
+  if (convergence != std::string::npos)
+    page.erase(convergence, page.find("</section>", convergence) + 11 - convergence);
+  const size_t summary = page.find("<section id=\"summary\">");
+  if (summary == std::string::npos) return page;
+  return page.substr(page.find("</section>", summary) + 10);
+}
+
+/// Points of the objective's convergence polyline, or -1 when there is none.
+int convergencePoints(const std::string& page) {
+  const std::string objective = "data-label=\"objective\" points=\"";
+  const size_t at = page.find(objective);
+  if (at == std::string::npos) return -1;
+  const size_t begin = at + objective.size();
+  return count(page.substr(begin, page.find('"', begin) - begin), ",");
+}
+
 TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
   TempDir dir;
   const std::string setup = sourcePath("examples/rajagopal18_inverse.toml");
@@ -140,24 +159,60 @@ TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
   EXPECT_EQ(count(fromInverse, "<svg "), 68 + 2);  // + Ipopt's convergence, in memory only
   // Every other figure is the same, line for line (the summaries differ: the file's header has
   // more lines), and so is the verification.
-  const auto figures = [](std::string page) {
-    const size_t convergence = page.find("<section id=\"convergence\">");
-    if (convergence != std::string::npos)
-      page.erase(convergence, page.find("</section>", convergence) + 11 - convergence);
-    return page.substr(page.find("<section id=\"activations\">"));
-  };
-  EXPECT_EQ(figures(fromInverse), figures(fromReport));
+  EXPECT_EQ(figuresOf(fromInverse), figuresOf(fromReport));
   // One point per iteration, the starting point included.
   const int iterations = std::stoi(readTable(solution).metadataValue("num_iterations").value());
-  const std::string objective = "data-label=\"objective\" points=\"";
-  const size_t at = fromInverse.find(objective);
-  ASSERT_NE(at, std::string::npos);
-  const size_t begin = at + objective.size();
-  const std::string points = fromInverse.substr(begin, fromInverse.find('"', begin) - begin);
-  EXPECT_EQ(count(points, ","), iterations + 1) << points;
+  EXPECT_EQ(convergencePoints(fromInverse), iterations + 1);
   // A report path in a missing folder fails before the solve.
   const MuscoRun bad = runMusco("inverse " + setup + " --output " + dir.file("x.sto") +
                                 " --report " + dir.file("none/r.html") + " --quiet");
+  EXPECT_EQ(bad.exitCode, 2) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.sto")));
+}
+
+TEST(ReportCommand, TrackAndSolveWriteThePageWithTheirConvergence) {
+  TempDir dir;
+  // `musco track` (the torque-driven example: a fraction of a second) with its forward replay.
+  const std::string track = dir.file("track.sto"), trackPage = dir.file("track.html");
+  const MuscoRun run = runMusco("track " + sourcePath("examples/gait10dof_torque_track.toml") +
+                                " --output " + track + " --outputs " + dir.file("outputs.sto") +
+                                " --verify " + dir.file("verify.json") +
+                                " --track-gains 1000,100 --report " + trackPage + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find("report: " + trackPage), std::string::npos) << run.out;
+  const std::string fromTrack = slurp(trackPage);
+  const int iterations = std::stoi(readTable(track).metadataValue("num_iterations").value());
+  EXPECT_EQ(convergencePoints(fromTrack), iterations + 1);
+  EXPECT_NE(fromTrack.find("drift"), std::string::npos);  // the replay's section
+  // Besides the convergence, the page `musco report` draws from the written files.
+  const MuscoRun again =
+      runMusco("report " + track + " --outputs " + dir.file("outputs.sto") + " --verify " +
+               dir.file("verify.json") + " --output " + dir.file("report.html"));
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  const std::string fromReport = slurp(dir.file("report.html"));
+  // No muscles: the coordinates, the actuators' controls and forces, the tracking errors.
+  EXPECT_EQ(count(fromReport, "<svg "), 4);
+  for (const char* section : {"coordinates", "actuators", "actuator-forces", "tracking-errors"})
+    EXPECT_NE(fromReport.find("<section id=\"" + std::string(section) + "\">"), std::string::npos)
+        << section;
+  EXPECT_EQ(count(fromTrack, "<svg "), count(fromReport, "<svg ") + 2);
+  EXPECT_EQ(figuresOf(fromTrack), figuresOf(fromReport));
+
+  // `musco solve`: the swing-up's states, control and convergence.
+  const std::string swing = dir.file("swing.sto"), solvePage = dir.file("solve.html");
+  const MuscoRun solved = runMusco("solve " + sourcePath("examples/pendulum_swing_up_solve.toml") +
+                                   " --output " + swing + " --report " + solvePage + " --quiet");
+  ASSERT_EQ(solved.exitCode, 0) << solved.out << solved.err;
+  const std::string fromSolve = slurp(solvePage);
+  EXPECT_EQ(convergencePoints(fromSolve),
+            std::stoi(readTable(swing).metadataValue("num_iterations").value()) + 1);
+  for (const char* section : {"coordinates", "actuators", "convergence"})
+    EXPECT_NE(fromSolve.find("<section id=\"" + std::string(section) + "\">"), std::string::npos)
+        << section;
+  // A report path in a missing folder fails before the solve, with nothing written.
+  const MuscoRun bad =
+      runMusco("solve " + sourcePath("examples/pendulum_swing_up_solve.toml") + " --output " +
+               dir.file("x.sto") + " --report " + dir.file("none/r.html") + " --quiet");
   EXPECT_EQ(bad.exitCode, 2) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.sto")));
 }
