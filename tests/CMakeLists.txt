@@ -57,3 +57,19 @@ if(TARGET test_solve)
   target_compile_definitions(test_solve PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
   add_dependencies(test_solve musco)
 endif()
+
+# The docs cannot rot: every ```sh and ```python block of README.md and docs/*.md is run, one
+# ctest test per page, each page in a scratch folder of its own (tools/check_doc_commands.py).
+file(GLOB doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/*.md)
+foreach(page ${doc_pages})
+  file(READ ${page} page_text)
+  if(NOT page_text MATCHES "\n```(sh|python)")
+    continue()
+  endif()
+  file(RELATIVE_PATH page_name ${PROJECT_SOURCE_DIR} ${page})
+  string(REGEX REPLACE "^docs/|[.]md$" "" page_name ${page_name})
+  add_test(NAME docs.${page_name}
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_doc_commands.py
+            --root ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR} ${page})
+  set_tests_properties(docs.${page_name} PROPERTIES LABELS docs TIMEOUT 900)
+endforeach()
