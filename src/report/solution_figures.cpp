@@ -173,25 +173,26 @@ std::vector<ReportFigure> makeOutputsFigures(const Table& outputs) {
   if (!residuals.series.empty()) figures.push_back({"residuals", "", std::move(residuals)});
   // A track table has no net forces to share out: its actuators' forces get a figure of their
   // own, and its tracking errors another.
-  const auto lines = [&](PlotFigure f, const std::vector<std::string>& labels) {
-    for (size_t i = 0; i < labels.size(); ++i)
-      f.series.push_back({labels[i], t, columnOf(outputs, outputs.columnIndex(labels[i])),
-                          PlotSeries::Style::Line, "", (i + i / 10) % 2 == 1});
+  // Each series is named by its owner's last path element (actuator, coordinate name), its
+  // column is prefix + owner + quantity.
+  const auto lines = [&](PlotFigure f, const std::vector<std::string>& owners,
+                         const std::string& ownerPrefix, const std::string& quantity) {
+    for (size_t i = 0; i < owners.size(); ++i)
+      f.series.push_back(
+          {owners[i].substr(owners[i].rfind('/') + 1), t,
+           columnOf(outputs, outputs.columnIndex(ownerPrefix + owners[i] + quantity)),
+           PlotSeries::Style::Line, "", (i + i / 10) % 2 == 1});
     return f;
   };
-  if (coordinates.empty() && !actuators.empty()) {
-    std::vector<std::string> labels;
-    for (const std::string& a : actuators) labels.push_back(prefix + a + "|actuation");
+  if (coordinates.empty() && !actuators.empty())
     figures.push_back({"actuator-forces", "",
-                       lines({"actuator forces", "time (s)", "force (N·m or N)", {}}, labels)});
-  }
-  if (!tracked.empty()) {
-    std::vector<std::string> labels;
-    for (const std::string& q : tracked) labels.push_back(q + "|tracking_error");
+                       lines({"actuator forces", "time (s)", "force (N·m or N)", {}}, actuators,
+                             prefix, "|actuation")});
+  if (!tracked.empty())
     figures.push_back(
         {"tracking-errors", "",
-         lines({"q − q_ref per coordinate", "time (s)", "tracking error (rad or m)", {}}, labels)});
-  }
+         lines({"q − q_ref per coordinate", "time (s)", "tracking error (rad or m)", {}}, tracked,
+               "", "|tracking_error")});
   return figures;
 }
 
