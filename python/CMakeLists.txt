@@ -18,6 +18,7 @@ pybind11_add_module(_musco MODULE NO_EXTRAS ${module_sources}
   # The command line's option checks and failure messages, so that Python reports the same.
   ${PROJECT_SOURCE_DIR}/src/cli/inverse_cli.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/coordinates_options.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/muscle_geometry_tables.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/solve_failure.cpp)
 target_include_directories(_musco PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(_musco PRIVATE CLI11::CLI11 musco_verify musco_track musco_solve musco_inverse

@@ -9,12 +9,12 @@
 
 #include "bindings.hpp"
 #include "cli/coordinates_options.hpp"
+#include "cli/muscle_geometry_tables.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "io/external_loads.hpp"
 #include "loaded_model.hpp"
 #include "model/applied_loads.hpp"
-#include "model/geometry_batch.hpp"
 #include "model/inverse_dynamics.hpp"
 #include "model/simbody_model.hpp"
 #include "table_conversion.hpp"
@@ -57,50 +57,10 @@ Table inverseDynamics(const ModelSpec& spec, const Table& coordinates,
 std::pair<Table, Table> geometry(const ModelSpec& spec, const Table& coordinates, bool withArms,
                                  const std::string& definitionName, double filter,
                                  bool allowExtraColumns) {
-  if (definitionName != "derivative" && definitionName != "opensim")
-    throw InputError("moment_arm_definition '" + definitionName +
-                     "': expected derivative or opensim");
-  const MomentArmDefinition definition = definitionName == "opensim"
-                                             ? MomentArmDefinition::UnitTension
-                                             : MomentArmDefinition::LengthDerivative;
-  const cli::CoordinatesOptions o =
-      coordinatesOptions(spec, coordinates, filter, allowExtraColumns);
-  const SimbodyModel model(spec);
-  const MuscleGeometry geometry(spec, definition);
-  if (geometry.numMuscles() == 0)
-    throw InputError(spec.file, 0, "the model has no muscles (expected at least one)");
-  const PrescribedKinematics kinematics = cli::prescribeCoordinates(coordinates, spec, o);
-  const int nf = static_cast<int>(coordinates.time.size());
-  const int nc = kinematics.numCoordinates();
-  Eigen::MatrixXd q(nf, nc), u(nf, nc);
-  Eigen::VectorXd qi, ui, udot;
-  for (int i = 0; i < nf; ++i) {
-    kinematics.calc(coordinates.time[i], qi, ui, udot);
-    q.row(i) = qi.transpose();
-    u.row(i) = ui.transpose();
-  }
-  const MuscleGeometryFrames g =
-      calcMuscleGeometry(model, geometry, coordinates.time, q, u, withArms);
-  Table lengths;
-  lengths.name = "muscle-tendon lengths";
-  lengths.time = coordinates.time;
-  lengths.data = g.length;
-  for (const MuscleSpec& m : spec.muscles)
-    lengths.labels.push_back("/forceset/" + m.name + "|length");
-  Table arms;
-  if (withArms) {
-    arms.name = definitionName == "opensim" ? "moment arms (OpenSim computeMomentArm)"
-                                            : "moment arms (-dlMT/dq)";
-    arms.time = coordinates.time;
-    arms.data.resize(nf, static_cast<Eigen::Index>(spec.muscles.size()) * nc);
-    for (int m = 0; m < geometry.numMuscles(); ++m)
-      for (int k = 0; k < nc; ++k) {
-        arms.labels.push_back("/forceset/" + spec.muscles[m].name + "|moment_arm_" +
-                              spec.coordinates[k].name);
-        arms.data.col(static_cast<Eigen::Index>(m) * nc + k) = g.momentArms[m].col(k);
-      }
-  }
-  return {lengths, arms};
+  const cli::MuscleGeometryTables t = cli::makeMuscleGeometryTables(
+      spec, coordinates, coordinatesOptions(spec, coordinates, filter, allowExtraColumns),
+      definitionName, "moment_arm_definition", withArms);
+  return {t.lengths, t.momentArms};
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "cli/command_registry.hpp"
 #include "cli/coordinates_options.hpp"
+#include "cli/muscle_geometry_tables.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "io/function_based_paths.hpp"
@@ -38,73 +39,35 @@ struct GeometryOptions {
 int runGeometry(const GeometryOptions& o) {
   setQuiet(o.quiet);
   checkFilterOption(o.input);
-  if (o.momentArmDefinition != "derivative" && o.momentArmDefinition != "opensim")
-    throw InputError(fmt::format("--moment-arm-definition {}: expected derivative or opensim",
-                                 o.momentArmDefinition));
-  const MomentArmDefinition definition = o.momentArmDefinition == "opensim"
-                                             ? MomentArmDefinition::UnitTension
-                                             : MomentArmDefinition::LengthDerivative;
   const auto start = std::chrono::steady_clock::now();
   ModelSpec spec = readOsim(o.input.model);
   if (!o.functionBasedPaths.empty()) applyFunctionBasedPathSet(o.functionBasedPaths, spec);
   if (!o.weld.empty()) weldJoints(spec, o.weld);
-  const SimbodyModel model(spec);
-  const MuscleGeometry geometry(spec, definition);
-  if (geometry.numMuscles() == 0)
-    throw InputError(o.input.model, 0, "the model has no muscles (expected at least one)");
   const Table coordinates = readTable(o.input.kinematics);
-  const PrescribedKinematics kinematics = prescribeCoordinates(coordinates, spec, o.input);
-  // The frames of the file as read; q from the interpolating spline (the row values without a
-  // filter), u its derivative.
-  const int nf = static_cast<int>(coordinates.time.size());
-  const int nc = kinematics.numCoordinates();
-  Eigen::MatrixXd q(nf, nc), u(nf, nc);
-  Eigen::VectorXd qi, ui, udot;
-  for (int i = 0; i < nf; ++i) {
-    kinematics.calc(coordinates.time[i], qi, ui, udot);
-    q.row(i) = qi.transpose();
-    u.row(i) = ui.transpose();
-  }
-  progress("muscle geometry: {} frames of {} muscles", nf, geometry.numMuscles());
+  progress("muscle geometry: {} frames of {} muscles", coordinates.time.size(),
+           spec.muscles.size());
   const bool withArms = !o.momentArms.empty();
-  const MuscleGeometryFrames g =
-      calcMuscleGeometry(model, geometry, coordinates.time, q, u, withArms);
-
-  Table lengths;
-  lengths.name = "muscle-tendon lengths";
-  lengths.time = coordinates.time;
-  lengths.data = g.length;
-  for (const MuscleSpec& m : spec.muscles)
-    lengths.labels.push_back("/forceset/" + m.name + "|length");
-  Table arms;
-  if (withArms) {
-    arms.name = o.momentArmDefinition == "opensim" ? "moment arms (OpenSim computeMomentArm)"
-                                                   : "moment arms (-dlMT/dq)";
-    arms.time = coordinates.time;
-    arms.data.resize(nf, static_cast<Eigen::Index>(spec.muscles.size()) * nc);
-    for (int m = 0; m < geometry.numMuscles(); ++m)
-      for (int k = 0; k < nc; ++k) {
-        arms.labels.push_back("/forceset/" + spec.muscles[m].name + "|moment_arm_" +
-                              spec.coordinates[k].name);
-        arms.data.col(static_cast<Eigen::Index>(m) * nc + k) = g.momentArms[m].col(k);
-      }
-  }
+  const MuscleGeometryTables t = makeMuscleGeometryTables(
+      spec, coordinates, o.input, o.momentArmDefinition, "--moment-arm-definition", withArms);
+  const Table& lengths = t.lengths;
+  const Eigen::Index numMuscles = lengths.numColumns();
+  const int nf = static_cast<int>(coordinates.time.size()), nc = t.numCoordinates;
   writeTable(o.output, lengths);
-  if (withArms) writeTable(o.momentArms, arms);
+  if (withArms) writeTable(o.momentArms, t.momentArms);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  fmt::print("muscle geometry of model '{}' ({} muscles, {} coordinates)\n", spec.name,
-             geometry.numMuscles(), nc);
+  fmt::print("muscle geometry of model '{}' ({} muscles, {} coordinates)\n", spec.name, numMuscles,
+             nc);
   fmt::print("frames:    {} from {:.8g} to {:.8g} s{}\n", nf, coordinates.time.front(),
              coordinates.time.back(),
              o.input.filter > 0
                  ? fmt::format(" (coordinates low-pass filtered at {:g} Hz)", o.input.filter)
                  : "");
   fmt::print("length range (m):\n");
-  for (int m = 0; m < geometry.numMuscles(); ++m)
-    fmt::print("  {:<24} {:.6f} to {:.6f}\n", spec.muscles[m].name, g.length.col(m).minCoeff(),
-               g.length.col(m).maxCoeff());
+  for (Eigen::Index m = 0; m < numMuscles; ++m)
+    fmt::print("  {:<24} {:.6f} to {:.6f}\n", spec.muscles[m].name, lengths.data.col(m).minCoeff(),
+               lengths.data.col(m).maxCoeff());
   fmt::print("time:      {:.3f} s\n", seconds);
   fmt::print("output:    {}\n", o.output);
   if (withArms)
