@@ -78,6 +78,7 @@ struct StaticOptimizationResult {
   std::vector<std::string> solverStatus;  ///< per frame: empty if converged, else why not
   std::vector<char> timedOut;  ///< per frame: not solved, StaticOptimizationOptions::maxTime
   double seconds = 0.0;        ///< wall time of the frame loop (ID, geometry, solve)
+  int numExternalForces = 0;   ///< of the external loads applied (static_optimization_run.hpp)
   double solverSeconds = 0.0;  ///< summed over frames, the per-frame solver alone (CPU time)
   int threads = 1;
 };
