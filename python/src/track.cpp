@@ -24,7 +24,7 @@ void bindTrack(py::module_& m) {
         TrackOptions t;
         io.inverse.initialGuess = "bounds";  // the inverse's guess keys are not track's
         take(d, "initial_guess", t.initialGuess);
-        take(d, "remove_all_muscles", io.inverse.removeMuscles);
+        take(d, "remove_all_muscles", io.inverse.removeAllMuscles);
         take(d, "tracking_weight", t.trackingWeight);
         take(d, "track_speeds", t.trackSpeeds);
         take(d, "control_weight", t.controlWeight);

@@ -202,7 +202,7 @@ void addTrackCommand(CLI::App& app) {
   cmd->get_option("--tolerance")->default_val(1e-2);
   cmd->get_option("--constraint-tolerance")->default_val(1e-2);
   cmd->get_option("--minimize-activations")->description("Weight of an extra ∫Σa² dt cost term");
-  cmd->add_flag("--remove-muscles", o->problem.inverse.removeMuscles,
+  cmd->add_flag("--remove-muscles", o->problem.inverse.removeAllMuscles,
                 "Remove every muscle before reserves are added (Moco's ModOpRemoveMuscles)");
   cmd->add_option("--tracking-weight", o->track.trackingWeight,
                   "Global weight W of the state tracking (MocoTrack's "

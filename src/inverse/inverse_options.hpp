@@ -26,7 +26,7 @@ struct InverseOptions {
   std::vector<std::string> weld;
   /// Every muscle removed from the model before reserves are added (Moco's ModOpRemoveMuscles;
   /// `musco track --remove-muscles`).
-  bool removeMuscles = false;
+  bool removeAllMuscles = false;
   TendonChoice tendon = TendonChoice::Model;
   bool ignorePassive = false;
   std::optional<double> activeWidthScale;

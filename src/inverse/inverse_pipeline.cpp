@@ -132,7 +132,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   // coordinates it removes, instead of those reserves naming a coordinate that is gone.
   if (!o.actuators.empty()) appendActuators(c->spec, o.actuators);
   if (!o.weld.empty()) weldJoints(c->spec, o.weld);
-  if (o.removeMuscles && !c->spec.muscles.empty()) {
+  if (o.removeAllMuscles && !c->spec.muscles.empty()) {
     std::vector<std::string> names;
     for (const MuscleSpec& m : c->spec.muscles) names.push_back(m.name);
     removeMuscles(c->spec, names);
