@@ -57,3 +57,19 @@ if(TARGET test_solve)
   target_compile_definitions(test_solve PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
   add_dependencies(test_solve musco)
 endif()
+
+# `musco batch`: manifests run through the executable (each job a child process of it).
+musco_add_test_area(batch musco_batch musco_io)
+if(TARGET test_batch)
+  target_compile_definitions(test_batch PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
+  add_dependencies(test_batch musco)
+endif()
+# A real Slurm (slurm-wlm, munge) as a one-node cluster on localhost, started and stopped by the
+# test as root: a job array over the bundled trials against a local batch.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME batch.slurm_array
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_array_test.py
+            --musco $<TARGET_FILE:musco> --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(batch.slurm_array PROPERTIES LABELS batch TIMEOUT 400)
+endif()

@@ -19,6 +19,9 @@ packages=(
   # Headless Chromium renders `musco report`'s HTML page in the test suite (and a font for it);
   # librsvg's rsvg-convert draws its figures as PNGs (`musco report --png`).
   chromium fonts-dejavu-core librsvg2-bin
+  # Slurm and MUNGE: `musco batch --slurm` is tested against a real one-node cluster on
+  # localhost (tests/batch/slurm_array_test.py starts and stops the daemons itself).
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

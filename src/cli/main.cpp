@@ -44,6 +44,7 @@ std::string unknownOptionMessage(CLI::App& app, const std::vector<std::string>& 
     for (const std::string& n : o->get_lnames()) names.push_back(n);
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
+    if (a == "--") break;  // the rest is positional (batch --slurm's sbatch options)
     if (a.size() < 3 || a.rfind("--", 0) != 0) continue;
     const std::string name = a.substr(2, a.find('=') - 2);
     if (std::find(names.begin(), names.end(), name) != names.end()) continue;
@@ -80,9 +81,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> fromSetupFile;  // the `--key=value` arguments the file gave
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
-    // `musco solve PROBLEM.toml`: a problem file of its own structure (docs/solve.md), read by
-    // the command, not a setup file of option names.
-    if (args.size() >= 2 && args[0] != "solve") {
+    // `musco solve PROBLEM.toml` and `musco batch MANIFEST.toml`: files of their own structure
+    // (docs/solve.md, docs/batch.md), read by the command, not setup files of option names.
+    if (args.size() >= 2 && args[0] != "solve" && args[0] != "batch") {
       const std::vector<std::string> given(args.begin() + 1, args.end());
       CLI::App* command = findCommand(app, args[0]);
       const SetupKeys keys{args[0], command ? setupKeysOf(*command) : std::vector<std::string>{}};

@@ -112,7 +112,7 @@ std::string formatSetupFile(CLI::App& command, const std::string& path) {
 
 void addWriteSetupOptions(CLI::App& app) {
   for (CLI::App* command : app.get_subcommands({})) {
-    if (command->get_name() == "solve") continue;
+    if (command->get_name() == "solve" || command->get_name() == "batch") continue;
     // CLI11 runs option callbacks in the order the options were added, and all of them before
     // it checks the required options: this one, added last, sees every value parsed and ends
     // the run (CLI::Success: exit 0) before the command's own callback or any requirement.
