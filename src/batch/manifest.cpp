@@ -180,7 +180,9 @@ Manifest readManifest(const std::string& path) {
   const Reader r{path};
   Manifest m;
   m.file = path;
-  m.folder = fs::path(path).parent_path().string();
+  // Absolute, so that a job's paths, and its hash, do not depend on the working folder.
+  std::error_code ec;
+  m.folder = fs::absolute(path, ec).lexically_normal().parent_path().string();
   const auto inFolder = [&](const std::string& p) {
     return fs::path(p).is_absolute() ? p : (fs::path(m.folder) / p).lexically_normal().string();
   };

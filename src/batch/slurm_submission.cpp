@@ -42,9 +42,10 @@ std::string formatSbatchScript(const SlurmSubmission& s, const std::string& vers
       "# Written by `musco batch --slurm` (musco {}): one array task per shard of\n"
       "# {}\n"
       "# Task I of {} runs shard I; `musco batch MANIFEST --collect` merges their summaries.\n"
-      "exec {} batch {} --shard \"$SLURM_ARRAY_TASK_ID/{}\" --jobs "
+      "exec {} batch {}{} --shard \"$SLURM_ARRAY_TASK_ID/{}\" --jobs "
       "\"${{SLURM_CPUS_PER_TASK:-1}}\"\n",
-      version, s.manifest, s.shards, shellQuote(s.executable), shellQuote(s.manifest), s.shards);
+      version, s.manifest, s.shards, shellQuote(s.executable), shellQuote(s.manifest),
+      s.resultsGiven ? " --results " + shellQuote(s.results) : "", s.shards);
 }
 
 std::vector<std::string> sbatchArguments(const SlurmSubmission& s, const std::string& script) {

@@ -11,9 +11,10 @@
 namespace musco::batch {
 
 struct SlurmSubmission {
-  std::string executable;  ///< the musco executable the tasks run (absolute)
-  std::string manifest;    ///< absolute
-  std::string results;     ///< absolute
+  std::string executable;     ///< the musco executable the tasks run (absolute)
+  std::string manifest;       ///< absolute
+  std::string results;        ///< absolute
+  bool resultsGiven = false;  ///< --results was given: the tasks get it too
   int shards = 1;
   std::vector<std::string> sbatchOptions;  ///< given to sbatch after musco's own (so they win)
   std::string sbatch = "sbatch";

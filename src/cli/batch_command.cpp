@@ -31,10 +31,10 @@ namespace fs = std::filesystem;
 using namespace musco::batch;
 
 struct BatchOptions {
-  std::string manifest, shard;
+  std::string manifest, shard, results;
   int jobs = 0;
   int shards = 0;
-  bool slurm = false, collect = false, quiet = false;
+  bool slurm = false, collect = false, quiet = false, dryRun = false;
   std::vector<std::string> sbatchOptions;
 };
 
@@ -182,7 +182,29 @@ int runBatch(CLI::App& app, const BatchOptions& o) {
   std::vector<Job> jobs;
   for (const ManifestJob& mj : m.jobs) jobs.push_back(makeJob(app, m, mj));
   std::error_code ec;
-  const std::string results = fs::absolute(m.results, ec).lexically_normal().string();
+  const std::string results =
+      fs::absolute(o.results.empty() ? m.results : o.results, ec).lexically_normal().string();
+
+  if (o.dryRun) {
+    const std::vector<int> selected =
+        shard.second > 0 ? shardJobs(jobs, shard.first, shard.second) : std::vector<int>{};
+    for (size_t j = 0; j < jobs.size(); ++j) {
+      if (shard.second > 0 && std::find(selected.begin(), selected.end(), j) == selected.end())
+        continue;
+      Job shown = jobs[j];  // references shown as paths in their jobs' folders
+      for (JobArgument& a : shown.arguments)
+        if (const std::string name = referencedJob(a.value); !name.empty())
+          a.value = resolveReference(a.value, (fs::path(results) / name).string());
+      std::string line = "musco";
+      for (const std::string& a : commandLine(shown, (fs::path(results) / jobs[j].name).string()))
+        line += " " + a;
+      std::string after;
+      for (int d : jobs[j].dependencies) after += (after.empty() ? "" : ", ") + jobs[d].name;
+      fmt::print("{}{}:\n  {}\n", jobs[j].name, after.empty() ? "" : " (after " + after + ")",
+                 line);
+    }
+    return kSuccess;
+  }
 
   if (o.collect) {
     std::vector<int> absent;
@@ -207,6 +229,7 @@ int runBatch(CLI::App& app, const BatchOptions& o) {
     s.executable = currentExecutable();
     s.manifest = fs::absolute(o.manifest, ec).lexically_normal().string();
     s.results = results;
+    s.resultsGiven = !o.results.empty();
     const int groups = static_cast<int>(dependencyGroups(jobs).size());
     s.shards = o.shards > 0 ? std::min(o.shards, groups) : groups;
     s.sbatchOptions = o.sbatchOptions;
@@ -250,6 +273,8 @@ void addBatchCommand(CLI::App& app) {
       "resumable (finished jobs whose inputs hash the same are skipped), a summary.csv; "
       "--shard and --slurm for a cluster");
   cmd->add_option("manifest", o->manifest, "Batch manifest (.toml)")->required();
+  cmd->add_option("--results", o->results,
+                  "Results folder (default: the manifest's `results`, else results/ beside it)");
   cmd->add_option("--jobs", o->jobs, "Jobs run at once (default: the manifest's `jobs`, else 1)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--shard", o->shard,
@@ -264,6 +289,9 @@ void addBatchCommand(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--collect", o->collect,
                 "Merge the shard summaries into summary.csv (after --slurm or --shard runs)");
+  cmd->add_flag("--dry-run", o->dryRun,
+                "Check the manifest and print every job's command line (with --shard: that "
+                "shard's); run nothing");
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->add_option("sbatch-options", o->sbatchOptions, "After `--`: options for sbatch (--slurm)");
   CLI::App* root = &app;

@@ -236,6 +236,58 @@ TEST(BatchCommand, KilledBatchLeavesNoHalfResultAndTheRerunFinishesIt) {
   EXPECT_EQ(slurp(dir.file("results/last/id.sto")), slurp(clean.file("results/last/id.sto")));
 }
 
+TEST(BatchCommand, TerminatedBatchStopsItsJobsAndStillWritesTheSummary) {
+  TempDir dir;
+  const std::string manifest = dir.write(
+      "batch.toml", idJob("first", 0.6, 0.7) + inverseJob("slow", 1.85) + idJob("last", 0.7, 0.8));
+  const pid_t pid = spawnMusco({"batch", manifest, "--jobs", "1"});
+  ASSERT_GT(pid, 0);
+  const bool running = waitFor(
+      [&] {
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(dir.file("results/.tmp"), ec))
+          if (e.path().filename().string().rfind("slow.", 0) == 0) return true;
+        return false;
+      },
+      60);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ::kill(pid, SIGTERM);  // what scancel and a Slurm time limit send
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(running) << "the inverse job never started";
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  auto rows = summaryByJob(dir.file("results/summary.csv"));
+  EXPECT_EQ(rows["first"].status, "done");
+  EXPECT_EQ(rows["slow"].status, "interrupted");
+  EXPECT_EQ(rows["last"].status, "interrupted");
+  EXPECT_FALSE(fs::exists(dir.file("results/slow")));
+  EXPECT_TRUE(fs::is_empty(dir.file("results/.tmp")));  // the stopped job's half result removed
+}
+
+TEST(BatchCommand, BundledTrialsManifestChecksOutInADryRun) {
+  TempDir dir;
+  const std::string results = dir.file("results");
+  const MuscoRun run = runMusco("batch " + sourcePath("examples/bundled_trials_batch.toml") +
+                                " --dry-run --results " + results);
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  for (const char* trial : {"gait10dof18musc", "rajagopal18", "rajagopal80", "rajagopal80_fbp"}) {
+    const std::string t = trial;
+    EXPECT_NE(run.out.find(t + "-inverse:\n  musco inverse "), std::string::npos) << t;
+    EXPECT_NE(run.out.find(t + "-verify (after " + t + "-inverse):\n  musco verify "),
+              std::string::npos)
+        << t;
+    EXPECT_NE(run.out.find("--solution=" + results + "/" + t + "-inverse/solution.sto"),
+              std::string::npos)
+        << t;
+    EXPECT_NE(run.out.find("--verify=" + results + "/" + t + "-verify/verify.json --output=" +
+                           results + "/" + t + "-report/report.html"),
+              std::string::npos)
+        << t;
+  }
+  EXPECT_FALSE(fs::exists(results));  // a dry run writes nothing
+}
+
 TEST(BatchCommand, ShardsPartitionTheJobsAndCollectMergesThem) {
   TempDir dir;
   // Five windows by `each`, plus a pair joined by a dependency (one group: one shard).

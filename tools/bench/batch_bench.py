@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Benchmark of `musco batch` (issue 15): every bundled trial (the inverse examples
-examples/*_inverse.toml), a verification of each and a report of each, as one manifest run with
-`--jobs 2` (two child processes at once).
+"""Benchmark of `musco batch` (issue 15): every bundled trial (the four inverse examples
+examples/*_inverse.toml), a verification of each and a report of each, as one manifest
+(examples/bundled_trials_batch.toml) run with `--jobs 2` (two child processes at once).
 
 Runs the batch N times (default 3), each into a fresh results folder (nothing skipped), and
 prints the median wall time of the whole batch, trials per minute, the jobs' summed wall time
@@ -14,7 +14,6 @@ Usage: tools/bench/batch_bench.py [--runs N] [--exe build/musco] [--jobs 2]
 """
 import argparse
 import csv
-import glob
 import os
 import statistics
 import subprocess
@@ -25,39 +24,26 @@ import time
 from bench_common import ROOT, print_machine
 
 
-def manifest(results):
-    text = f'results = "{results}"\n'
-    trials = []
-    for setup in sorted(glob.glob(os.path.join(ROOT, "examples", "*_inverse.toml"))):
-        trial = os.path.basename(setup)[: -len("_inverse.toml")]
-        trials.append(trial)
-        text += (f'[[job]]\nname = "{trial}-inverse"\ncommand = "inverse"\nsetup = "{setup}"\n\n'
-                 f'[[job]]\nname = "{trial}-verify"\ncommand = "verify"\nsetup = "{setup}"\n'
-                 f'solution = "@{trial}-inverse/solution.sto"\n\n'
-                 f'[[job]]\nname = "{trial}-report"\ncommand = "report"\n'
-                 f'solution = "@{trial}-inverse/solution.sto"\n'
-                 f'outputs = "@{trial}-inverse/outputs.sto"\n'
-                 f'verify = "@{trial}-verify/verify.json"\n\n')
-    return text, trials
+MANIFEST = os.path.join(ROOT, "examples", "bundled_trials_batch.toml")
 
 
 def run_once(exe, jobs):
     with tempfile.TemporaryDirectory() as tmp:
-        text, trials = manifest(os.path.join(tmp, "results"))
-        path = os.path.join(tmp, "batch.toml")
-        with open(path, "w") as f:
-            f.write(text)
+        results = os.path.join(tmp, "results")
         start = time.perf_counter()
-        p = subprocess.run([exe, "batch", path, "--jobs", str(jobs), "--quiet"],
-                           capture_output=True, text=True)
+        p = subprocess.run([exe, "batch", MANIFEST, "--results", results, "--jobs", str(jobs),
+                            "--quiet"], capture_output=True, text=True)
         wall = time.perf_counter() - start
-        if p.returncode != 0:
+        if p.returncode not in (0, 1):
             sys.exit(f"musco batch failed:\n{p.stdout}\n{p.stderr}")
-        with open(os.path.join(tmp, "results", "summary.csv"), newline="") as f:
+        with open(os.path.join(results, "summary.csv"), newline="") as f:
             rows = list(csv.DictReader(f))
-    bad = [r["job"] for r in rows if r["status"] != "done"]
+    # A failed verification is a result (its report still runs); a job that did not run is not.
+    bad = [r["job"] for r in rows if r["status"] not in ("done", "failed") or
+           (r["status"] == "failed" and r["command"] != "verify")]
     if bad:
-        sys.exit(f"jobs not done: {bad}")
+        sys.exit(f"jobs not run to the end: {bad}\n{p.stdout}")
+    trials = [r["job"][: -len("-inverse")] for r in rows if r["command"] == "inverse"]
     return wall, trials, rows
 
 
@@ -77,10 +63,12 @@ def main():
     job_wall = {j: statistics.median(float(next(r for r in rows if r["job"] == j)["wall_time_s"])
                                      for _, _, rows in runs) for j in jobs}
     wall = statistics.median(walls)
+    verdicts = ", ".join(f"{r['job']} {r['verify']}" for r in runs[0][2] if r["command"] == "verify")
     print(f"batch of {len(trials)} trials ({', '.join(trials)}): inverse, verify and report of "
           f"each, {len(jobs)} jobs, --jobs {args.jobs}; medians of {args.runs} runs")
     print(f"wall time {wall:.2f} s (runs: {', '.join(f'{w:.2f}' for w in walls)}); "
           f"{60 * len(trials) / wall:.1f} trials per minute")
+    print(f"verifications: {verdicts}")
     print(f"sum of the jobs' wall times {sum(job_wall.values()):.2f} s "
           f"({sum(job_wall.values()) / wall:.2f}x the batch's)")
     print(f"{'job':<32}{'wall s':>8}{'peak RSS MB':>13}")
