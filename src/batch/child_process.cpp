@@ -16,7 +16,8 @@
 namespace musco::batch {
 
 pid_t startChild(const std::string& exe, const std::vector<std::string>& args,
-                 const std::string& stdoutPath, const std::string& stderrPath) {
+                 const std::string& stdoutPath, const std::string& stderrPath,
+                 const std::string& workingFolder) {
   // Everything the child needs is prepared before fork: after it, only async-signal-safe calls.
   std::vector<std::string> all{exe};
   all.insert(all.end(), args.begin(), args.end());
@@ -45,6 +46,7 @@ pid_t startChild(const std::string& exe, const std::vector<std::string>& args,
     if (::getppid() != parent) ::_exit(127);  // the batch died before prctl took effect
     ::dup2(out, STDOUT_FILENO);
     ::dup2(err, STDERR_FILENO);
+    if (!workingFolder.empty() && ::chdir(workingFolder.c_str()) != 0) ::_exit(127);
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
     ::execvp(exe.c_str(), argv.data());

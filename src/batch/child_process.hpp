@@ -10,10 +10,12 @@
 
 namespace musco::batch {
 
-/// Starts `exe args…` (`exe` found on PATH when it has no '/') with stdout and stderr written to
-/// the two files; throws Error if the process cannot be created.
+/// Starts `exe args…` (`exe` found on PATH when it has no '/') in `workingFolder` (empty: this
+/// process's) with stdout and stderr written to the two files; throws Error if the process
+/// cannot be created.
 pid_t startChild(const std::string& exe, const std::vector<std::string>& args,
-                 const std::string& stdoutPath, const std::string& stderrPath);
+                 const std::string& stdoutPath, const std::string& stderrPath,
+                 const std::string& workingFolder = "");
 
 struct ChildExit {
   pid_t pid = 0;

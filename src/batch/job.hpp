@@ -26,7 +26,8 @@ struct Job {
   bool runAfterFailure = false;   ///< run once they have finished, even if one failed
 };
 
-/// The arguments after the executable: `command [inputs…] --key=value…`, outputs inside `folder`.
+/// The arguments after the executable: `command [inputs…] --key=value…`, outputs inside `folder`
+/// (empty: the bare names, for a job run in its folder).
 std::vector<std::string> commandLine(const Job& job, const std::string& folder);
 
 /// The value of the output option `key` inside `folder` ("" when the job has no such output).

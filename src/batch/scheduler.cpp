@@ -246,8 +246,12 @@ class Scheduler {
     fs::create_directories(r.folder, ec);
     if (ec) throw Error("cannot create '" + r.folder.string() + "': " + ec.message());
     r.start = Clock::now();
-    const pid_t pid = startChild(run_.executable, commandLine(resolved_.at(j), r.folder.string()),
-                                 (r.folder / kStdout).string(), (r.folder / kStderr).string());
+    // Run inside its folder, outputs named relative to it: what a job writes about its own
+    // outputs (a report naming its solution, the log) stays true once the folder has moved.
+    // Every input path is absolute (the manifest's folder is).
+    const pid_t pid =
+        startChild(run_.executable, commandLine(resolved_.at(j), ""), (r.folder / kStdout).string(),
+                   (r.folder / kStderr).string(), r.folder.string());
     running_[pid] = r;
     report();
   }

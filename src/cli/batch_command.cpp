@@ -108,10 +108,14 @@ Job makeJob(CLI::App& app, const Manifest& m, const ManifestJob& mj) {
               (near ? " (did you mean '" + *near + "'?)"
                     : " (`musco " + mj.command + " --write-setup F.toml` lists every key)"));
     }
+    // Relative paths are relative to the manifest; a job runs in its own folder, so every
+    // input is made absolute: path options, and any other value naming a file beside the
+    // manifest (track's `initial-guess = "guess.sto"`).
     std::string value = o.value;
-    if (referencedJob(value).empty() && isPathKey(o.key) && !value.empty() &&
-        fs::path(value).is_relative())
-      value = (fs::path(m.folder) / value).lexically_normal().string();
+    const fs::path beside = fs::path(m.folder) / value;
+    if (referencedJob(value).empty() && !value.empty() && fs::path(value).is_relative() &&
+        (isPathKey(o.key) || fs::is_regular_file(beside)))
+      value = beside.lexically_normal().string();
     set(o.key, value);
   }
 

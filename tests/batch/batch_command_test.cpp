@@ -194,13 +194,12 @@ TEST(BatchCommand, RunAfterFailureReportsAFailedSolveWhileOtherDependentsAreBloc
             std::string::npos);
 }
 
-TEST(BatchCommand, KilledBatchLeavesNoHalfResultAndTheRerunFinishesIt) {
-  TempDir dir;
-  const std::string manifest = dir.write(
-      "batch.toml", idJob("first", 0.6, 0.7) + inverseJob("slow", 1.85) + idJob("last", 0.7, 0.8));
+/// Runs a batch of three jobs, one at a time, the second an inverse of above a second, and
+/// sends `signal` to the batch 0.1 s after that job has started; returns the batch's wait
+/// status (-1 if the inverse never started).
+int interruptBatchDuringItsInverse(const TempDir& dir, const std::string& manifest, int signal) {
   const pid_t pid = spawnMusco({"batch", manifest, "--jobs", "1"});
-  ASSERT_GT(pid, 0);
-  // Killed (SIGKILL: no clean-up of its own) while the inverse job runs.
+  if (pid <= 0) return -1;
   const bool running = waitFor(
       [&] {
         std::error_code ec;
@@ -209,11 +208,24 @@ TEST(BatchCommand, KilledBatchLeavesNoHalfResultAndTheRerunFinishesIt) {
         return false;
       },
       60);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the job has begun writing
-  ::kill(pid, SIGKILL);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the job has begun
+  ::kill(pid, signal);
   int status = 0;
   ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(running) << "the inverse job never started";
+  return running ? status : -1;
+}
+
+std::string threeJobManifest(const TempDir& dir) {
+  return dir.write("batch.toml",
+                   idJob("first", 0.6, 0.7) + inverseJob("slow", 1.85) + idJob("last", 0.7, 0.8));
+}
+
+TEST(BatchCommand, KilledBatchLeavesNoHalfResultAndTheRerunFinishesIt) {
+  TempDir dir;
+  const std::string manifest = threeJobManifest(dir);
+  // Killed (SIGKILL: no clean-up of its own) while the inverse job runs.
+  ASSERT_NE(interruptBatchDuringItsInverse(dir, manifest, SIGKILL), -1)
+      << "the inverse job never started";
   EXPECT_TRUE(fs::exists(dir.file("results/first/batch-job.json")));
   EXPECT_FALSE(fs::exists(dir.file("results/slow")));  // no half result
   EXPECT_FALSE(fs::exists(dir.file("results/last")));
@@ -238,23 +250,9 @@ TEST(BatchCommand, KilledBatchLeavesNoHalfResultAndTheRerunFinishesIt) {
 
 TEST(BatchCommand, TerminatedBatchStopsItsJobsAndStillWritesTheSummary) {
   TempDir dir;
-  const std::string manifest = dir.write(
-      "batch.toml", idJob("first", 0.6, 0.7) + inverseJob("slow", 1.85) + idJob("last", 0.7, 0.8));
-  const pid_t pid = spawnMusco({"batch", manifest, "--jobs", "1"});
-  ASSERT_GT(pid, 0);
-  const bool running = waitFor(
-      [&] {
-        std::error_code ec;
-        for (const auto& e : fs::directory_iterator(dir.file("results/.tmp"), ec))
-          if (e.path().filename().string().rfind("slow.", 0) == 0) return true;
-        return false;
-      },
-      60);
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ::kill(pid, SIGTERM);  // what scancel and a Slurm time limit send
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(running) << "the inverse job never started";
+  // SIGTERM: what scancel and a Slurm time limit send.
+  const int status = interruptBatchDuringItsInverse(dir, threeJobManifest(dir), SIGTERM);
+  ASSERT_NE(status, -1) << "the inverse job never started";
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   auto rows = summaryByJob(dir.file("results/summary.csv"));
