@@ -286,6 +286,35 @@ TEST(BatchCommand, BundledTrialsManifestChecksOutInADryRun) {
   EXPECT_FALSE(fs::exists(results));  // a dry run writes nothing
 }
 
+TEST(BatchCommand, TheDocsManifestChecksOutInADryRun) {
+  // docs/batch.md's example manifest, with the setup file it names (its data files are only
+  // named: a dry run does not read them).
+  const std::string doc = slurp(sourcePath("docs/batch.md"));
+  const size_t start = doc.find("```toml\n") + 8;
+  ASSERT_NE(start, std::string::npos + 8);
+  TempDir dir;
+  const std::string manifest =
+      dir.write("batch.toml", doc.substr(start, doc.find("```", start) - start));
+  fs::create_directories(dir.file("setup"));
+  dir.write("setup/inverse.toml", "reserves = 10\nfilter = 6\n");
+  const MuscoRun run = runMusco("batch " + manifest + " --dry-run");
+  ASSERT_EQ(run.exitCode, 0) << run.out << run.err;
+  for (const char* s : {"s01", "s02"})
+    for (const char* t : {"walk1", "walk2"}) {
+      const std::string job = std::string(s) + "-" + t;
+      EXPECT_NE(run.out.find(job +
+                             "-inverse:\n  musco inverse --filter=6 --reserves=10 "
+                             "--mesh-interval=0.02 --model=" +
+                             dir.file(std::string("models/") + s + ".osim")),
+                std::string::npos)
+          << job << "\n"
+          << run.out;
+      EXPECT_NE(run.out.find(job + "-report (after " + job + "-inverse, " + job + "-verify):"),
+                std::string::npos)
+          << job;
+    }
+}
+
 TEST(BatchCommand, ShardsPartitionTheJobsAndCollectMergesThem) {
   TempDir dir;
   // Five windows by `each`, plus a pair joined by a dependency (one group: one shard).

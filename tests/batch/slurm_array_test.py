@@ -21,9 +21,9 @@ import sys
 import tempfile
 import time
 
-# Short windows of the bundled inverse examples, each followed by its verification (rajagopal80's
-# fails: IDAS's activation replay misses by 0.011 > 0.01 on gasmed_l; it must fail the same way
-# on Slurm).
+# Short windows of the bundled inverse examples, each followed by its verification (on these
+# windows both rajagopal80 verifications fail, IDAS's replay missing its threshold on one
+# muscle: they must fail the same way on Slurm).
 TRIALS = {
     "gait10dof18musc": (0.62, 0.82),
     "rajagopal18": (0.45, 0.6),
