@@ -58,6 +58,22 @@ if(TARGET test_solve)
   add_dependencies(test_solve musco)
 endif()
 
+# `musco batch`: manifests run through the executable (each job a child process of it).
+musco_add_test_area(batch musco_batch musco_io)
+if(TARGET test_batch)
+  target_compile_definitions(test_batch PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
+  add_dependencies(test_batch musco)
+endif()
+# A real Slurm (slurm-wlm, munge) as a one-node cluster on localhost, started and stopped by the
+# test as root: a job array over the bundled trials against a local batch.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME batch.slurm_array
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch/slurm_array_test.py
+            --musco $<TARGET_FILE:musco> --source ${PROJECT_SOURCE_DIR})
+  set_tests_properties(batch.slurm_array PROPERTIES LABELS batch TIMEOUT 400)
+endif()
+
 # The docs cannot rot: every ```sh and ```python block of README.md and docs/*.md is run, one
 # ctest test per page, each page in a scratch folder of its own (tools/check_doc_commands.py).
 file(GLOB doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/*.md)

@@ -11,7 +11,7 @@
 
 namespace musco::cli {
 
-/// Adds `--write-setup FILE` to every subcommand of `app`; `solve`'s writes a problem file
+/// Adds `--write-setup FILE` to every subcommand of `app` but `batch` (a manifest); `solve`'s writes a problem file
 /// template (solve/problem_template.hpp), its setup being a problem file (docs/solve.md).
 void addWriteSetupOptions(CLI::App& app);
 
