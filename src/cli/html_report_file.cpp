@@ -37,7 +37,8 @@ int writeHtmlReport(const std::string& path, const Table& solution, const Report
   if (sources.history != nullptr) append(makeConvergenceFigures(*sources.history));
   const std::string verify =
       sources.verifyPath.empty() ? std::string() : readText(sources.verifyPath);
-  const std::string html = renderHtmlReport(solution, figures, sources.verifyPath, verify);
+  const std::string html =
+      renderHtmlReport(solution, figures, sources.verifyPath, verify, sources.runOptions);
   if (!sources.pngDir.empty()) writePngFigures(sources.pngDir, figures);
   writeFileAtomically(path, html);
   return static_cast<int>(figures.size());

@@ -18,6 +18,8 @@ struct ReportSources {
   std::string emgMap;              ///< … paired by this `CHANNEL=MUSCLE,…` map
   const std::vector<IterationRecord>* history = nullptr;  ///< Ipopt's convergence
   std::string pngDir;  ///< also every figure as a PNG in this folder
+  /// The run's options as a setup file (setup_writer.hpp) or problem file, for the summary.
+  std::string runOptions;
 };
 
 /// Returns the number of figures. Throws InputError naming the file on a bad verification

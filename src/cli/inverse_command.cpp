@@ -11,6 +11,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/html_report_file.hpp"
 #include "cli/inverse_cli.hpp"
+#include "cli/setup_writer.hpp"
 #include "cli/solve_failure.hpp"
 #include "cli/verification.hpp"
 #include "common/error.hpp"
@@ -26,6 +27,7 @@ namespace {
 struct InverseCommandOptions {
   InverseProblemOptions problem;
   std::string output, outputs, verify, plots, report;
+  std::string runOptions;  ///< for the report: every option as a setup file
   ForwardCliOptions forward;
   bool quiet = false;
 };
@@ -134,6 +136,7 @@ int runInverse(InverseCommandOptions& o) {
     ReportSources sources;
     sources.outputs = &outputsTable;
     sources.verifyPath = r.success ? o.verify : "";
+    sources.runOptions = o.runOptions;
     sources.history = &r.history;
     writeHtmlReport(o.report, solutionTable, sources);
     fmt::print("report: {}\n", o.report);
@@ -183,7 +186,11 @@ void addInverseCommand(CLI::App& app) {
                   "Also write the HTML page of `musco report` (the solution, its outputs and, "
                   "with --verify, the verification)");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
-  cmd->callback([o] { setExitCode(runInverse(*o)); });
+  cmd->callback([o, cmd] {
+    // The report's summary shows the run as a setup file (a solution file does not hold it).
+    if (!o->report.empty()) o->runOptions = formatSetupFile(*cmd, o->report);
+    setExitCode(runInverse(*o));
+  });
 }
 
 }  // namespace

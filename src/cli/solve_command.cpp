@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 #include "cli/command_registry.hpp"
@@ -71,6 +73,8 @@ int runSolve(const SolveCommandOptions& o) {
   if (!o.report.empty()) {
     ReportSources sources;
     sources.history = &r.history;
+    std::ifstream problemText(o.problem, std::ios::binary);  // read whole by readProblemFile
+    sources.runOptions.assign(std::istreambuf_iterator<char>(problemText), {});
     writeHtmlReport(o.report, table, sources);
     fmt::print("report: {}\n", o.report);
   }

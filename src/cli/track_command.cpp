@@ -11,6 +11,7 @@
 #include "cli/command_registry.hpp"
 #include "cli/html_report_file.hpp"
 #include "cli/inverse_cli.hpp"
+#include "cli/setup_writer.hpp"
 #include "cli/solve_failure.hpp"
 #include "cli/solve_verification.hpp"
 #include "common/error.hpp"
@@ -31,6 +32,7 @@ struct TrackCommandOptions {
   InverseProblemOptions problem;
   TrackOptions track;
   std::string dynamics = "explicit", output, outputs, verify, plots, report;
+  std::string runOptions;  ///< for the report: every option as a setup file
   ForwardCliOptions forward;
   double driftTolerance = kDefaultDriftTolerance;
   std::vector<std::string> weights;  ///< PATH=W
@@ -168,6 +170,7 @@ int runTrack(TrackCommandOptions& o) {
     ReportSources sources;
     sources.outputs = &outputsTable;
     sources.verifyPath = s.result.success ? o.verify : "";
+    sources.runOptions = o.runOptions;
     sources.history = &s.result.history;
     writeHtmlReport(o.report, table, sources);
     fmt::print("report: {}\n", o.report);
@@ -250,7 +253,11 @@ void addTrackCommand(CLI::App& app) {
                   "Also write the HTML page of `musco report` (the solution, its outputs, Ipopt's "
                   "convergence and, with --verify, the forward replay)");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
-  cmd->callback([o] { setExitCode(runTrack(*o)); });
+  cmd->callback([o, cmd] {
+    // The report's summary shows the run as a setup file (a solution file does not hold it).
+    if (!o->report.empty()) o->runOptions = formatSetupFile(*cmd, o->report);
+    setExitCode(runTrack(*o));
+  });
 }
 
 }  // namespace

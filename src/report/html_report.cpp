@@ -63,7 +63,7 @@ std::string columnsTable(const Json& j, const std::vector<std::string>& keys,
   return objectTable(rows, rowHeader);
 }
 
-std::string summarySection(const Table& s) {
+std::string summarySection(const Table& s, const std::string& runOptions) {
   std::string html = "<section id=\"summary\"><h2>Summary</h2>\n<table>\n";
   const auto row = [&](const std::string& k, const std::string& v) {
     html += "<tr><th>" + escapeHtml(k) + "</th><td>" + escapeHtml(v) + "</td></tr>\n";
@@ -76,7 +76,13 @@ std::string summarySection(const Table& s) {
   for (const auto& [key, value] : s.metadata)
     if (key != "DataType" && key != "version" && key != "OpenSimVersion")
       row(key + (key == "solver_duration" ? " (s)" : ""), value);
-  return html + "</table>\n</section>\n";
+  html += "</table>\n";
+  if (!runOptions.empty())
+    html +=
+        "<h3>Run options (the model, data files and every option, as a setup file that "
+        "reruns it when saved beside this page)</h3>\n<pre class=\"run-options\">" +
+        escapeHtml(runOptions) + "</pre>\n";
+  return html + "</section>\n";
 }
 
 std::string verifySection(const std::string& path, const Json& v) {
@@ -134,12 +140,14 @@ td { font-variant-numeric: tabular-nums; }
 .grid { display: grid; grid-template-columns: repeat(2, minmax(0, 1fr)); gap: 0.5em 1em; }
 figure.plot { margin: 0; } figure.plot svg { width: 100%; height: auto; display: block; }
 figure.wide { grid-column: 1 / span 2; }
+pre.run-options { font-size: 0.8em; background: #f4f4f4; padding: 0.6em; overflow-x: auto; }
 )";
 
 }  // namespace
 
 std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigure>& figures,
-                             const std::string& verifyPath, const std::string& verifyJson) {
+                             const std::string& verifyPath, const std::string& verifyJson,
+                             const std::string& runOptions) {
   Json verify;
   if (!verifyJson.empty()) {
     try {
@@ -155,7 +163,7 @@ std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigu
   html += "<title>musco report: " + escapeHtml(solution.sourceFile) + "</title>\n";
   html += std::string("<style>") + kStyle + "</style>\n</head>\n<body>\n";
   html += "<h1>musco report: " + escapeHtml(solution.sourceFile) + "</h1>\n";
-  html += summarySection(solution);
+  html += summarySection(solution, runOptions);
 
   const struct {
     const char* id;

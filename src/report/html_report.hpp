@@ -18,8 +18,10 @@
 namespace musco {
 
 /// `verifyJson` empty: no verification section. Throws InputError naming `verifyPath` when the
-/// text is not a JSON object.
+/// text is not a JSON object. `runOptions` (may be empty): the run's every option as a setup or
+/// problem file, shown verbatim in the summary (a solution file does not record them).
 std::string renderHtmlReport(const Table& solution, const std::vector<ReportFigure>& figures,
-                             const std::string& verifyPath, const std::string& verifyJson);
+                             const std::string& verifyPath, const std::string& verifyJson,
+                             const std::string& runOptions = "");
 
 }  // namespace musco

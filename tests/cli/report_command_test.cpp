@@ -160,6 +160,11 @@ TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
   // Every other figure is the same, line for line (the summaries differ: the file's header has
   // more lines), and so is the verification.
   EXPECT_EQ(figuresOf(fromInverse), figuresOf(fromReport));
+  // The run's options in the summary (a solution file does not hold them), as a setup file.
+  EXPECT_NE(fromInverse.find("<pre class=\"run-options\">"), std::string::npos);
+  EXPECT_NE(fromInverse.find("mesh-interval = 0.025"), std::string::npos);
+  EXPECT_NE(fromInverse.find("subject_walk_armless_18musc.osim"), std::string::npos);
+  EXPECT_EQ(fromReport.find("<pre class=\"run-options\">"), std::string::npos);
   // One point per iteration, the starting point included.
   const int iterations = std::stoi(readTable(solution).metadataValue("num_iterations").value());
   EXPECT_EQ(convergencePoints(fromInverse), iterations + 1);
@@ -184,6 +189,7 @@ TEST(ReportCommand, TrackAndSolveWriteThePageWithTheirConvergence) {
   const int iterations = std::stoi(readTable(track).metadataValue("num_iterations").value());
   EXPECT_EQ(convergencePoints(fromTrack), iterations + 1);
   EXPECT_NE(fromTrack.find("drift"), std::string::npos);  // the replay's section
+  EXPECT_NE(fromTrack.find("control-weight = 0.001"), std::string::npos);  // the run's options
   // Besides the convergence, the page `musco report` draws from the written files.
   const MuscoRun again =
       runMusco("report " + track + " --outputs " + dir.file("outputs.sto") + " --verify " +
@@ -206,6 +212,7 @@ TEST(ReportCommand, TrackAndSolveWriteThePageWithTheirConvergence) {
   const std::string fromSolve = slurp(solvePage);
   EXPECT_EQ(convergencePoints(fromSolve),
             std::stoi(readTable(swing).metadataValue("num_iterations").value()) + 1);
+  EXPECT_NE(fromSolve.find("num-intervals = 30"), std::string::npos);  // the problem file
   for (const char* section : {"coordinates", "actuators", "convergence"})
     EXPECT_NE(fromSolve.find("<section id=\"" + std::string(section) + "\">"), std::string::npos)
         << section;
