@@ -32,7 +32,7 @@ struct FitPathsOptions {
   std::optional<double> t0, t1;
   int frameStride = 0;  ///< 0: every row up to 100 frames
   PathFitOptions fit;
-  std::string output;
+  std::string output, momentArms = "derivative";
   bool quiet = false;
 };
 
@@ -41,6 +41,13 @@ int runFitPaths(FitPathsOptions o) {
   checkFilterOption(o.input);
   if (o.frameStride < 0) throw InputError("--frame-stride: expected an integer ≥ 1");
   if (o.fit.order < 0) throw InputError("--order: expected an integer ≥ 1");
+  if (o.momentArms == "derivative")
+    o.fit.momentArms = MomentArmDefinition::LengthDerivative;
+  else if (o.momentArms == "opensim")
+    o.fit.momentArms = MomentArmDefinition::UnitTension;
+  else
+    throw InputError("--fit-moment-arms: expected derivative or opensim, got '" + o.momentArms +
+                     "'");
   const auto start = std::chrono::steady_clock::now();
   ModelSpec spec = readOsim(o.input.model);
   if (!o.weld.empty()) weldJoints(spec, o.weld);
@@ -72,21 +79,29 @@ int runFitPaths(FitPathsOptions o) {
       o.fit.boundsDegrees, o.fit.boundsMetres, r.trainingSamples, r.heldOutSamples,
       motionTimes.size());
   fmt::print(
-      "errors (mm): held-out length RMS / max, moment-arm RMS / max; on the motion "
-      "length max, moment-arm max\n");
+      "errors (mm): held-out length RMS / max, moment-arm RMS / max ({}), OpenSim "
+      "moment-arm RMS; on the motion length max, moment-arm max\n",
+      o.momentArms == "derivative" ? "against -dL/dq" : "against OpenSim's computeMomentArm");
   PathFitErrors worstHeldOut, worstMotion;
-  std::string worstLengthMuscle;
+  std::string worstLengthMuscle, worstLengthRmsMuscle, worstArmRmsMuscle;
   for (const FittedPath& p : r.paths) {
     std::string coords;
     for (int c : p.path.coordinates)
       coords += (coords.empty() ? "" : ",") + spec.coordinates[c].name;
-    fmt::print("  {:<14} order {}  {:6.3f} {:6.3f}  {:6.3f} {:6.3f}  | {:6.3f} {:6.3f}  {}\n",
-               spec.muscles[p.muscle].name, p.path.length.order, 1e3 * p.heldOut.lengthRms,
-               1e3 * p.heldOut.lengthMax, 1e3 * p.heldOut.momentArmRms,
-               1e3 * p.heldOut.momentArmMax, 1e3 * p.motion.lengthMax, 1e3 * p.motion.momentArmMax,
-               coords);
+    fmt::print(
+        "  {:<14} order {}  {:6.3f} {:6.3f}  {:6.3f} {:6.3f}  {:6.3f}  | {:6.3f} {:6.3f}  {}\n",
+        spec.muscles[p.muscle].name, p.path.length.order, 1e3 * p.heldOut.lengthRms,
+        1e3 * p.heldOut.lengthMax, 1e3 * p.heldOut.momentArmRms, 1e3 * p.heldOut.momentArmMax,
+        1e3 * p.heldOut.openSimMomentArmRms, 1e3 * p.motion.lengthMax, 1e3 * p.motion.momentArmMax,
+        coords);
     if (p.heldOut.lengthMax > worstHeldOut.lengthMax)
       worstLengthMuscle = spec.muscles[p.muscle].name;
+    if (p.heldOut.lengthRms > worstHeldOut.lengthRms)
+      worstLengthRmsMuscle = spec.muscles[p.muscle].name;
+    if (p.heldOut.momentArmRms > worstHeldOut.momentArmRms)
+      worstArmRmsMuscle = spec.muscles[p.muscle].name;
+    worstHeldOut.lengthRms = std::max(worstHeldOut.lengthRms, p.heldOut.lengthRms);
+    worstHeldOut.momentArmRms = std::max(worstHeldOut.momentArmRms, p.heldOut.momentArmRms);
     worstHeldOut.lengthMax = std::max(worstHeldOut.lengthMax, p.heldOut.lengthMax);
     worstHeldOut.momentArmMax = std::max(worstHeldOut.momentArmMax, p.heldOut.momentArmMax);
     worstMotion.lengthMax = std::max(worstMotion.lengthMax, p.motion.lengthMax);
@@ -97,6 +112,9 @@ int runFitPaths(FitPathsOptions o) {
         "{}: muscle '{}' has no moment arm of {:g} m on any coordinate: not fitted, it keeps "
         "its GeometryPath",
         o.input.model, m, o.fit.momentArmThreshold);
+  fmt::print("worst RMS: held-out length {:.3f} mm ({}), moment arm {:.3f} mm ({})\n",
+             1e3 * worstHeldOut.lengthRms, worstLengthRmsMuscle, 1e3 * worstHeldOut.momentArmRms,
+             worstArmRmsMuscle);
   fmt::print(
       "worst:     held-out length {:.3f} mm ({}), moment arm {:.3f} mm; on the motion "
       "length {:.3f} mm, moment arm {:.3f} mm\n",
@@ -131,6 +149,10 @@ void addFitPathsCommand(CLI::App& app) {
   c->add_option("--bounds", o->fit.boundsDegrees,
                 "Sampling half-width around each frame, degrees (translations: 0.01 m)")
       ->default_val(10.0);
+  c->add_option("--fit-moment-arms", o->momentArms,
+                "Moment arms fitted with the lengths: derivative (-dL/dq, consistent with the "
+                "lengths) or opensim (OpenSim's computeMomentArm, as PolynomialPathFitter)")
+      ->default_val("derivative");
   c->add_option("--seed", o->fit.seed, "Seed of the sampling generator")->default_val(1);
   c->add_option("--output", o->output, "FunctionBasedPathSet file (.xml)")->required();
   c->add_flag("--quiet", o->quiet, "No progress messages");

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "common/error.hpp"
 #include "model/coupled_coordinates.hpp"
@@ -37,24 +38,33 @@ class Generator {
 };
 
 struct Geometry {
-  Eigen::MatrixXd q;  ///< samples × numCoordinates
-  MuscleGeometryFrames g;
+  Eigen::MatrixXd q;             ///< samples × numCoordinates
+  MuscleGeometryFrames g;        ///< lengths, and the moment arms the fit targets
+  MuscleGeometryFrames openSim;  ///< OpenSim's unit-tension moment arms (the same if targeted)
 };
 
-Geometry evaluate(const SimbodyModel& model, const MuscleGeometry& geometry, Eigen::MatrixXd q) {
+Geometry evaluate(const SimbodyModel& model, const MuscleGeometry& targets,
+                  const MuscleGeometry* unitTension, Eigen::MatrixXd q) {
   Geometry out;
   std::vector<double> time(q.rows(), 0.0);
-  out.g = calcMuscleGeometry(model, geometry, time, q, Eigen::MatrixXd(), true);
+  out.g = calcMuscleGeometry(model, targets, time, q, Eigen::MatrixXd(), true);
+  if (unitTension)
+    out.openSim = calcMuscleGeometry(model, *unitTension, time, q, Eigen::MatrixXd(), true);
   out.q = std::move(q);
   return out;
+}
+
+const MuscleGeometryFrames& openSimOf(const Geometry& data) {
+  return data.openSim.momentArms.empty() ? data.g : data.openSim;
 }
 
 /// Errors of `poly` on the rows `rows` of `data` for muscle m with arguments `coords`.
 PathFitErrors errorsOf(const MultivariatePolynomial& poly, const std::vector<int>& coords,
                        const Geometry& data, int m, const std::vector<int>& rows) {
   const int d = static_cast<int>(coords.size());
+  const MuscleGeometryFrames& openSim = openSimOf(data);
   Eigen::VectorXd x(d), grad(d);
-  double lengthSquares = 0, armSquares = 0;
+  double lengthSquares = 0, armSquares = 0, openSimSquares = 0;
   PathFitErrors e;
   if (rows.empty()) return e;
   for (int s : rows) {
@@ -66,11 +76,15 @@ PathFitErrors errorsOf(const MultivariatePolynomial& poly, const std::vector<int
       const double dr = -grad[i] - data.g.momentArms[m](s, coords[i]);
       armSquares += dr * dr;
       e.momentArmMax = std::max(e.momentArmMax, std::abs(dr));
+      const double du = -grad[i] - openSim.momentArms[m](s, coords[i]);
+      openSimSquares += du * du;
+      e.openSimMomentArmMax = std::max(e.openSimMomentArmMax, std::abs(du));
     }
   }
   const double n = static_cast<double>(rows.size());
   e.lengthRms = std::sqrt(lengthSquares / n);
   e.momentArmRms = std::sqrt(armSquares / (n * d));
+  e.openSimMomentArmRms = std::sqrt(openSimSquares / (n * d));
   return e;
 }
 
@@ -114,7 +128,13 @@ PathFitResult fitFunctionBasedPaths(const ModelSpec& spec, const PrescribedKinem
   if (o.order < 0 || o.order > 20 || o.minOrder < 0 || o.maxOrder < o.minOrder)
     throw InputError("fit-paths: expected 0 ≤ order ≤ 20 and minOrder ≤ maxOrder");
   const SimbodyModel model(spec);
-  const MuscleGeometry geometry(spec, MomentArmDefinition::UnitTension);
+  // The targets' moment arms, and OpenSim's unit-tension ones (the coordinates are chosen by
+  // them, as PolynomialPathFitter does, and the errors are reported against them too).
+  const MuscleGeometry geometry(spec, o.momentArms);
+  std::optional<MuscleGeometry> unitTension;
+  if (o.momentArms != MomentArmDefinition::UnitTension)
+    unitTension.emplace(spec, MomentArmDefinition::UnitTension);
+  const MuscleGeometry* openSim = unitTension ? &*unitTension : nullptr;
   const CoordinateCouplers couplers(spec);
   const int nc = static_cast<int>(spec.coordinates.size()), nm = geometry.numMuscles();
 
@@ -127,8 +147,8 @@ PathFitResult fitFunctionBasedPaths(const ModelSpec& spec, const PrescribedKinem
     }
     return q;
   };
-  const Geometry frames = evaluate(model, geometry, statesAt(frameTimes));
-  const Geometry motion = evaluate(model, geometry, statesAt(motionTimes));
+  const Geometry frames = evaluate(model, geometry, openSim, statesAt(frameTimes));
+  const Geometry motion = evaluate(model, geometry, openSim, statesAt(motionTimes));
 
   // Each muscle's coordinates, and the union that gets sampled.
   std::vector<std::vector<int>> coordsOf(nm);
@@ -136,7 +156,8 @@ PathFitResult fitFunctionBasedPaths(const ModelSpec& spec, const PrescribedKinem
   for (int m = 0; m < nm; ++m)
     for (int k = 0; k < nc; ++k) {
       if (couplers.isDependent(k) || spec.coordinates[k].locked) continue;
-      if (frames.g.momentArms[m].col(k).cwiseAbs().maxCoeff() < o.momentArmThreshold) continue;
+      if (openSimOf(frames).momentArms[m].col(k).cwiseAbs().maxCoeff() < o.momentArmThreshold)
+        continue;
       coordsOf[m].push_back(k);
       sampled[k] = true;
     }
@@ -168,7 +189,7 @@ PathFitResult fitFunctionBasedPaths(const ModelSpec& spec, const PrescribedKinem
     couplers.complete(row, nullptr, nullptr);
     q.row(s) = row.transpose();
   }
-  const Geometry samples = evaluate(model, geometry, std::move(q));
+  const Geometry samples = evaluate(model, geometry, openSim, std::move(q));
   std::vector<int> training, heldOut, everyMotionFrame(motionTimes.size());
   for (int s = 0; s < static_cast<int>(samples.q.rows()); ++s)
     (s % o.heldOutEvery == o.heldOutEvery - 1 ? heldOut : training).push_back(s);

@@ -189,7 +189,11 @@ TEST(FunctionBasedInverse, OwnFitLeavesTheDifference) {
       "musco's own fit: %d iterations, objective %.6f; activations %.4f RMS from the "
       "GeometryPath solution (%d columns)\n",
       o.result.iterations, o.result.objective, activations, n);
-  EXPECT_NEAR(activations, 0.1075, 0.02 * 0.1075);  // pinned (README); Moco's fit: 0.1078
+  // Pinned (README), ±2 %: 0.1147 with the fit's default moment arms −dL/dq (0.1075 when fitted
+  // to OpenSim's unit-tension moment arms, as PolynomialPathFitter; Moco's fit: 0.1078). The
+  // GeometryPath solution uses the unit-tension moment arms, which on gaslat differ from −dL/dq
+  // by 7.5 mm RMS (tests/model/path_fitting_test.cpp).
+  EXPECT_NEAR(activations, 0.1147, 0.02 * 0.1147);
 }
 
 }  // namespace

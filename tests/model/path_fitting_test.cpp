@@ -1,13 +1,15 @@
 // `musco fit-paths` (model/path_fitting): polynomials fitted to rajagopal80_fbp's GeometryPaths
 // around the example motion with the command's defaults (97 frames, every 14th row; 25
-// Latin-hypercube samples each within ±10°; order 2–6 by tolerance). The worst errors on the
-// held-out samples and on the motion's 1350 frames are printed and pinned; the written file
-// reads back to the same polynomials, and the fit is the same run after run.
+// Latin-hypercube samples each within ±10°; order 2–6 by tolerance; moment arms −dL/dq). The
+// worst errors on the held-out samples and on the motion's 1350 frames are printed and pinned,
+// with PolynomialPathFitter's moment-arm targets too; the written file reads back to the same
+// polynomials, and the fit is the same run after run.
 #include "model/path_fitting.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "common/error.hpp"
 #include "io/function_based_paths.hpp"
@@ -43,6 +45,38 @@ Fit fitExample(const PathFitOptions& options, int stride) {
   return f;
 }
 
+struct Worst {
+  PathFitErrors heldOut, motion;  ///< each field the largest over the muscles
+  std::string lengthRms, momentArmRms, openSimMomentArmRms, lengthMax, motionLengthMax;
+};
+
+Worst worstOf(const Fit& f) {
+  Worst w;
+  const auto larger = [&](double value, double& worst, std::string& who, const FittedPath& p) {
+    if (value > worst) {
+      worst = value;
+      who = f.spec.muscles[p.muscle].name;
+    }
+  };
+  std::string ignored;
+  for (const FittedPath& p : f.result.paths) {
+    larger(p.heldOut.lengthRms, w.heldOut.lengthRms, w.lengthRms, p);
+    larger(p.heldOut.momentArmRms, w.heldOut.momentArmRms, w.momentArmRms, p);
+    larger(p.heldOut.openSimMomentArmRms, w.heldOut.openSimMomentArmRms, w.openSimMomentArmRms, p);
+    larger(p.heldOut.lengthMax, w.heldOut.lengthMax, w.lengthMax, p);
+    larger(p.heldOut.momentArmMax, w.heldOut.momentArmMax, ignored, p);
+    larger(p.motion.lengthMax, w.motion.lengthMax, w.motionLengthMax, p);
+    larger(p.motion.momentArmMax, w.motion.momentArmMax, ignored, p);
+  }
+  return w;
+}
+
+const FittedPath& pathOf(const Fit& f, const std::string& muscle) {
+  for (const FittedPath& p : f.result.paths)
+    if (f.spec.muscles[p.muscle].name == muscle) return p;
+  throw std::runtime_error("no fitted path for " + muscle);
+}
+
 TEST(PathFitting, Rajagopal80WithTheCommandDefaults) {
   const Fit f = fitExample(PathFitOptions{}, 14);
   const PathFitResult& r = f.result;
@@ -50,40 +84,39 @@ TEST(PathFitting, Rajagopal80WithTheCommandDefaults) {
   EXPECT_EQ(r.trainingSamples, 1940);
   EXPECT_EQ(r.heldOutSamples, 485);
   ASSERT_EQ(r.paths.size(), 80u);
-  PathFitErrors heldOut, motion;
-  std::string worstHeldOut, worstMotion, worstLengthRms, worstMomentArmRms;
-  for (const FittedPath& p : r.paths) {
-    const std::string& name = f.spec.muscles[p.muscle].name;
-    if (p.heldOut.lengthMax > heldOut.lengthMax) worstHeldOut = name;
-    if (p.motion.lengthMax > motion.lengthMax) worstMotion = name;
-    heldOut.lengthMax = std::max(heldOut.lengthMax, p.heldOut.lengthMax);
-    heldOut.momentArmMax = std::max(heldOut.momentArmMax, p.heldOut.momentArmMax);
-    motion.lengthMax = std::max(motion.lengthMax, p.motion.lengthMax);
-    motion.momentArmMax = std::max(motion.momentArmMax, p.motion.momentArmMax);
-    if (p.heldOut.lengthRms > heldOut.lengthRms) worstLengthRms = name;
-    if (p.heldOut.momentArmRms > heldOut.momentArmRms) worstMomentArmRms = name;
-    heldOut.lengthRms = std::max(heldOut.lengthRms, p.heldOut.lengthRms);
-    heldOut.momentArmRms = std::max(heldOut.momentArmRms, p.heldOut.momentArmRms);
-  }
+  const Worst w = worstOf(f);
+  std::printf(
+      "fit-paths defaults (moment arms -dL/dq): worst held-out RMS per muscle: length %.3f mm "
+      "(%s), moment arm %.3f mm (%s); against OpenSim's unit-tension moment arms %.3f mm (%s)\n",
+      1e3 * w.heldOut.lengthRms, w.lengthRms.c_str(), 1e3 * w.heldOut.momentArmRms,
+      w.momentArmRms.c_str(), 1e3 * w.heldOut.openSimMomentArmRms, w.openSimMomentArmRms.c_str());
   // Issue #18's criterion: held-out RMS < 1 mm (lengths), < 2 mm (moment arms), per muscle.
-  std::printf("fit-paths defaults: worst held-out RMS per muscle: length %.3f mm (%s), moment arm "
-              "%.3f mm (%s)\n",
-              1e3 * heldOut.lengthRms, worstLengthRms.c_str(), 1e3 * heldOut.momentArmRms,
-              worstMomentArmRms.c_str());
-  // Measured 2026-12-20: 2.006 mm (gaslat_r: the issue's 1 mm is not met, by the two-wrap
-  // gastrocnemius), 1.553 mm (glmax1_r: met). Pinned, ±2 %.
-  EXPECT_NEAR(1e3 * heldOut.lengthRms, 2.006, 0.02 * 2.006);
-  EXPECT_NEAR(1e3 * heldOut.momentArmRms, 1.553, 0.02 * 1.553);
+  EXPECT_LT(w.heldOut.lengthRms, 1e-3);
+  EXPECT_LT(w.heldOut.momentArmRms, 2e-3);
+  // Measured 2026-12-21: 0.612 mm and 1.697 mm, both glmax1_r (its wrap engages within the
+  // samples: held-out largest errors 3.97 mm and 13.3 mm); OpenSim's moment arms 7.51 mm
+  // (gaslat_r). Pinned, ±2 %.
+  EXPECT_EQ(w.lengthRms, "glmax1_r");
+  EXPECT_NEAR(1e3 * w.heldOut.lengthRms, 0.612, 0.02 * 0.612);
+  EXPECT_NEAR(1e3 * w.heldOut.momentArmRms, 1.697, 0.02 * 1.697);
+  EXPECT_EQ(w.openSimMomentArmRms, "gaslat_r");
+  EXPECT_NEAR(1e3 * w.heldOut.openSimMomentArmRms, 7.508, 0.02 * 7.508);
+  const FittedPath& gaslat = pathOf(f, "gaslat_r");
+  std::printf("  gaslat_r: held-out RMS length %.3f mm, moment arm %.3f mm (OpenSim's %.3f mm)\n",
+              1e3 * gaslat.heldOut.lengthRms, 1e3 * gaslat.heldOut.momentArmRms,
+              1e3 * gaslat.heldOut.openSimMomentArmRms);
+  EXPECT_NEAR(1e3 * gaslat.heldOut.lengthRms, 0.046, 0.005);
+  EXPECT_NEAR(1e3 * gaslat.heldOut.momentArmRms, 0.489, 0.02 * 0.489);
   std::printf(
       "fit-paths defaults: held-out worst length %.3f mm (%s), moment arm %.3f mm; on the "
       "motion worst length %.3f mm (%s), moment arm %.3f mm\n",
-      1e3 * heldOut.lengthMax, worstHeldOut.c_str(), 1e3 * heldOut.momentArmMax,
-      1e3 * motion.lengthMax, worstMotion.c_str(), 1e3 * motion.momentArmMax);
-  // Pinned (README), ±2 %.
-  EXPECT_NEAR(1e3 * heldOut.lengthMax, 4.396, 0.02 * 4.396);
-  EXPECT_NEAR(1e3 * heldOut.momentArmMax, 13.119, 0.02 * 13.119);
-  EXPECT_NEAR(1e3 * motion.lengthMax, 3.939, 0.02 * 3.939);
-  EXPECT_NEAR(1e3 * motion.momentArmMax, 2.092, 0.02 * 2.092);
+      1e3 * w.heldOut.lengthMax, w.lengthMax.c_str(), 1e3 * w.heldOut.momentArmMax,
+      1e3 * w.motion.lengthMax, w.motionLengthMax.c_str(), 1e3 * w.motion.momentArmMax);
+  // Pinned (docs/fit-paths.md), ±2 %.
+  EXPECT_NEAR(1e3 * w.heldOut.lengthMax, 3.972, 0.02 * 3.972);
+  EXPECT_NEAR(1e3 * w.heldOut.momentArmMax, 13.289, 0.02 * 13.289);
+  EXPECT_NEAR(1e3 * w.motion.lengthMax, 0.385, 0.02 * 0.385);
+  EXPECT_NEAR(1e3 * w.motion.momentArmMax, 3.855, 0.02 * 3.855);
 
   // The file reads back to the very same polynomials.
   ModelSpec written = f.spec;
@@ -97,6 +130,28 @@ TEST(PathFitting, Rajagopal80WithTheCommandDefaults) {
     EXPECT_EQ(back.length.order, p.path.length.order);
     EXPECT_EQ(back.length.coefficients, p.path.length.coefficients);
   }
+}
+
+// Why the fit targets −dL/dq: PolynomialPathFitter's targets, OpenSim's unit-tension moment
+// arms, are not the derivative of the lengths on gaslat's two-wrap path, and a polynomial (whose
+// moment arms are −∂P/∂q) cannot match both: fitted to them, the lengths miss by 2 mm RMS.
+TEST(PathFitting, OpenSimMomentArmsAsTargetsCostTheLengths) {
+  PathFitOptions o;
+  o.momentArms = MomentArmDefinition::UnitTension;
+  const Fit f = fitExample(o, 14);
+  const Worst w = worstOf(f);
+  const FittedPath& gaslat = pathOf(f, "gaslat_r");
+  std::printf(
+      "fit-paths --fit-moment-arms opensim: worst held-out RMS length %.3f mm (%s), moment arm "
+      "%.3f mm (%s)\n",
+      1e3 * w.heldOut.lengthRms, w.lengthRms.c_str(), 1e3 * w.heldOut.momentArmRms,
+      w.momentArmRms.c_str());
+  // Measured 2026-12-21 (the figures before the change of target): 2.006 mm (gaslat_r), 1.553 mm
+  // (glmax1_r). Pinned, ±2 %.
+  EXPECT_EQ(w.lengthRms, "gaslat_r");
+  EXPECT_NEAR(1e3 * w.heldOut.lengthRms, 2.006, 0.02 * 2.006);
+  EXPECT_NEAR(1e3 * w.heldOut.momentArmRms, 1.553, 0.02 * 1.553);
+  EXPECT_NEAR(gaslat.heldOut.momentArmRms, gaslat.heldOut.openSimMomentArmRms, 1e-15);
 }
 
 TEST(PathFitting, FixedOrderIsDeterministic) {

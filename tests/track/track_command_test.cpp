@@ -9,10 +9,12 @@
 //    inverse's ratio w_ζ/w_c = 0.01);
 //  - the rajagopal18 preset (compliant tendons in implicit mode) tracks within 2°;
 //  - every solution replays forward (--verify, with PD gains: walking models fall open loop);
+//  - --function-based-paths (paths fitted by `musco fit-paths`) in the full dynamics;
 //  - bad options: exit 2, nothing written.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -180,6 +182,43 @@ TEST(TrackCommand, Rajagopal18PresetTracksWithin2Degrees) {
   EXPECT_NE(run.out.find("verification: pass"), std::string::npos);
   EXPECT_LT(degrees, 0.01);  // measured 0.0056° (acceptance: 2°)
   EXPECT_LT(cm, 0.08);       // measured 0.0658 cm
+}
+
+// --function-based-paths in the full-dynamics path: gait10dof18musc's paths fitted by
+// `musco fit-paths` around the tracked window, then the first 0.2 s tracked with them and with
+// the GeometryPaths: both converge, to objectives that differ (the option changes the problem)
+// by what the fit's sub-millimetre errors allow.
+TEST(TrackCommand, FunctionBasedPathsInTheFullDynamics) {
+  const TempDir dir;
+  const std::string d = source("data/gait10dof18musc/");
+  const MuscoRun fit =
+      runMusco("fit-paths --model " + source("models/gait10dof18musc/subject01.osim") +
+               " --kinematics " + d + "subject01_walk_IK.mot --t0 0.62 --t1 " +
+               "1.24 --quiet --output " + dir.file("paths.xml"));
+  ASSERT_EQ(fit.exitCode, 0) << fit.out << fit.err;
+  EXPECT_NE(fit.out.find("18 of 18 muscles fitted"), std::string::npos) << fit.out;
+  const std::string track =
+      "track --model " + source("models/gait10dof18musc/subject01.osim") + " --reserves 10 " +
+      "--external-loads " + d + "subject01_walk_grf.xml --filter 6 --t0 0.62 --t1 0.82 " +
+      "--tolerance 1e-4 --constraint-tolerance 1e-4 --quiet --states-reference " + d +
+      "subject01_walk_IK.mot --tracking-weight 10 --track-speeds --dynamics implicit --output ";
+  const MuscoRun polynomial =
+      runMusco(track + dir.file("fbp.sto") + " --function-based-paths " + dir.file("paths.xml"));
+  const MuscoRun geometry = runMusco(track + dir.file("geometry.sto"));
+  ASSERT_EQ(polynomial.exitCode, 0) << polynomial.out << polynomial.err;
+  ASSERT_EQ(geometry.exitCode, 0) << geometry.out << geometry.err;
+  const Table a = readTable(dir.file("fbp.sto")), b = readTable(dir.file("geometry.sto"));
+  const double objectiveA = headerNumber(a, "objective"), objectiveB = headerNumber(b, "objective");
+  const double activations = activationRms(a, b);
+  std::printf(
+      "track, 0.62-0.82 s: objective %.10g with fitted paths, %.10g with GeometryPaths; "
+      "activations %.4f RMS apart\n",
+      objectiveA, objectiveB, activations);
+  EXPECT_NE(objectiveA, objectiveB);
+  // Measured 2026-12-21: 0.002026971145 and 0.002027551336 (2.9e-4 relative), activations
+  // 0.0017 RMS apart. Bounded at ×2.
+  EXPECT_LT(std::abs(objectiveA / objectiveB - 1), 6e-4);
+  EXPECT_LT(activations, 0.0034);
 }
 
 TEST(TrackCommand, SetupFileWeightsAndAPreviousSolutionAsGuess) {
