@@ -24,6 +24,32 @@ def run_musco_once(exe, arguments, what):
                 per_iteration_ms=float(solve.group(2)))
 
 
+def run_timed(exe, arguments, timeout=None):
+    """Runs `exe arguments` under /usr/bin/time -v; returns (completed process, wall s, CPU s
+    (user + system), peak resident MB), or None when `timeout` (s) passed."""
+    try:
+        p = subprocess.run(["/usr/bin/time", "-v", exe] + arguments, capture_output=True,
+                           text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None
+    err = p.stderr
+    wall = re.search(r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (?:(\d+):)?(\d+):([\d.]+)",
+                     err)
+    cpu = sum(float(re.search(rf"{w} time \(seconds\): ([\d.]+)", err).group(1))
+              for w in ("User", "System"))
+    rss_kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", err).group(1))
+    return (p, int(wall.group(1) or 0) * 3600 + int(wall.group(2)) * 60 + float(wall.group(3)),
+            cpu, rss_kb / 1024)
+
+
+def summary_times(out):
+    """musco's summary line: load, precompute, solve (s) and ms per iteration."""
+    m = re.search(r"time: load ([\d.]+) s, precompute ([\d.]+) s, solve ([\d.]+) s "
+                  r"\(([\d.]+) ms/iteration\)", out)
+    return dict(zip(("load", "precompute", "solve", "per_iteration_ms"),
+                    (float(x) for x in m.groups())))
+
+
 def print_machine():
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
                 if l.startswith("model name")), "unknown CPU")
