@@ -48,7 +48,8 @@ void secondDifferences(const double* z, std::vector<double>& zWork,
   if (pairs.empty()) return;
   const double f0 = weighted(zWork.data());
   for (size_t e = 0; e < pairs.size(); ++e) {
-    const auto [a, b] = pairs[e];
+    // Not a structured binding: a lambda cannot capture one before C++20 (clang rejects it).
+    const int a = pairs[e].first, b = pairs[e].second;
     const double ha = differenceStep(z[a], relativeStep);
     const double hb = differenceStep(z[b], relativeStep);
     auto at = [&](double da, double db) {
