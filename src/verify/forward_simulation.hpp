@@ -22,10 +22,11 @@
 // (N·s/m), on every integrated coordinate; its forces are reported, so a user sees how much
 // correction the open-loop controls need.
 //
-// Integrator choice: CVODES BDF with Newton iterations; the Jacobian is forward differences
-// of f computed here (column j: δ_j = √ε·max(|y_j|, 1)), since f goes through Simbody and the
-// muscle paths (the activation and tendon dynamics are stiff: Adams/functional iteration would
-// need steps of the order of the tendon's time constant). The f evaluations spent on these
+// Integrator choice: CVODES BDF with Newton iterations; the Jacobian (forward_ode.hpp) is
+// forward differences of f in q and u (column j: δ_j = √ε·max(|y_j|, 1)), since f goes
+// through Simbody and the muscle paths, and exact in the muscle states (the activation and
+// tendon dynamics are stiff: Adams/functional iteration would need steps of the order of the
+// tendon's time constant). The f evaluations spent on these
 // differences are counted in `finiteDifferenceEvaluations`. rtol 1e-6, atol 1e-8 by default.
 //
 // With the reference's accelerations (ForwardProblem::referenceAccelerations), the forward

@@ -4,11 +4,11 @@
 // replays through libmusco_verify.so in the same process, then CPodes again: both SUNDIALS
 // copies must work and give their known answers.
 //
-// It needs Simbody's headers and SimTKsimbody on test_verify's link line; tests/CMakeLists.txt
-// does not add them yet, so without them the test reports itself as skipped.
+// It needs Simbody's headers and SimTKsimbody on test_verify's link line (tests/CMakeLists.txt):
+// the include is unconditional so that losing them is a build error, never a test that
+// compiles to nothing.
 #include <gtest/gtest.h>
 
-#if __has_include("Simbody.h")
 #include <cmath>
 #include <iostream>
 
@@ -67,12 +67,3 @@ TEST(SimbodyCoexistence, CPodesAndCvodesRunInOneProcess) {
 
 }  // namespace
 }  // namespace musco::testing
-
-#else
-
-TEST(SimbodyCoexistence, CPodesAndCvodesRunInOneProcess) {
-  GTEST_SKIP() << "Simbody headers not on test_verify's include path: add SimTKsimbody to "
-                  "test_verify in tests/CMakeLists.txt to run this test";
-}
-
-#endif
