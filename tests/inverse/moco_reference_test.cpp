@@ -59,9 +59,10 @@ TEST(MocoReference, Rajagopal18PresetReproducesMocosSolution) {
       "objective %.7f vs Moco %.6f (%+.2e relative), %d iterations\n",
       stateRms, controlRms, s.result.objective, mocoObjective, relative, s.result.iterations);
   // Measured 2026-12-20: states 2.74e-4, controls 7.57e-4 (issue: ≤ 2e-3; Moco against itself
-  // 2.1e-4 / 4.4e-4), objective +2.5e-5 relative (issue: 0.1 %). Pinned with a small margin.
-  EXPECT_LT(stateRms, 4e-4);
-  EXPECT_LT(controlRms, 1e-3);
+  // 2.1e-4 / 4.4e-4), objective +2.5e-5 relative (issue: 0.1 %). Pinned at the README's
+  // figures (2.7e-4, 7.6e-4) within 3 %.
+  EXPECT_NEAR(stateRms, 2.74e-4, 0.03 * 2.74e-4);
+  EXPECT_NEAR(controlRms, 7.57e-4, 0.03 * 7.57e-4);
   EXPECT_LT(std::abs(relative), 5e-5);
 }
 
