@@ -9,8 +9,8 @@
 //     (Body::updateFromXMLNode).
 // Everything else (masses, mass centers, path points, wrap objects, functions) is read as
 // written. OpenSim's results on 3.x files, its test references included, are those of the
-// rounded model: hip and ankle joint centres move by up to 1.1e-7 m on gait10dof18musc, which
-// moved muscle lengths by 1.5e-7 m and inverse-dynamics moments by ~1e-6 of their peak before
+// rounded model: on gait10dof18musc the joint frames move by up to 2.1e-7 m (the back; the
+// ankles 1.1e-7 m: tests/io/osim_upgrade_precision_test.cpp), which moved muscle lengths by 1.5e-7 m and inverse-dynamics moments by ~1e-6 of their peak before
 // we did the same (tests/model/geometry_reference_test.cpp, id_reference_test.cpp).
 #include <array>
 

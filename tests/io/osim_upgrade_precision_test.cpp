@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <sstream>
 #include <string>
 
 #include "io/osim_reader.hpp"
@@ -94,6 +97,54 @@ TEST(OsimUpgradePrecision, FourXValuesAreReadAsWritten) {
   EXPECT_EQ(j.parentOffset.translation[0], -0.072437806);
   EXPECT_EQ(j.parentOffset.orientation[2], -0.0543288046);
   EXPECT_EQ(named(spec.bodies, "b").inertia[0], 0.0815069876033182);
+}
+
+// README (file formats): the upgrade's rounding "moves gait10dof18musc's ankle by 1.1e-7 m".
+// Every joint frame translation of the 3.x reference model (location_in_parent in the parent
+// body, location in the child) as written, read here from the text, against the spec's: the
+// ankles move by 1.1e-7 m (−0.42506489 → −0.425065 in the tibia); the largest move is the back
+// joint's, 2.06e-7 m (−0.103175206 → −0.103175 in the pelvis).
+TEST(OsimUpgradePrecision, Gait10dof18muscAnkleMovesBy1point1e7) {
+  const std::string path = test::samplePath(
+      "data/gait10dof18musc/reference/muscle_lengths/walk_gait1018_subject01.osim");
+  const std::string text = test::modelText(path);
+  const ModelSpec spec = readOsim(path);
+  const auto written = [&](size_t from, const std::string& tag) {
+    const size_t at = text.find("<" + tag + ">", from);
+    EXPECT_NE(at, std::string::npos) << tag;
+    std::istringstream in(text.substr(at + tag.size() + 2, 200));
+    Vec3d v{};
+    in >> v[0] >> v[1] >> v[2];
+    return v;
+  };
+  double worst = 0, ankles = 0;
+  std::string where;
+  int joints = 0;
+  for (const JointSpec& j : spec.joints) {
+    const size_t at = text.find("Joint name=\"" + j.name + "\"");
+    if (at == std::string::npos) continue;  // ground's, or one the reader adds
+    ++joints;
+    const Vec3d parent = written(at, "location_in_parent"), child = written(at, "location");
+    double move = 0;
+    for (int i = 0; i < 3; ++i) {
+      move = std::max(move, std::abs(parent[i] - j.parentOffset.translation[i]));
+      move = std::max(move, std::abs(child[i] - j.childOffset.translation[i]));
+    }
+    if (j.name.rfind("ankle_", 0) == 0) {
+      EXPECT_NEAR(move, 1.1e-7, 0.05e-7) << j.name;
+      ankles = std::max(ankles, move);
+    }
+    if (move > worst) {
+      worst = move;
+      where = j.name;
+    }
+  }
+  std::printf("%d joints: the ankles' frames move by %.3g m; the largest move %.3g m (%s)\n",
+              joints, ankles, worst, where.c_str());
+  EXPECT_GE(joints, 10);
+  EXPECT_GT(ankles, 0);
+  EXPECT_EQ(where, "back");
+  EXPECT_NEAR(worst, 2.06e-7, 0.05 * 2.06e-7);
 }
 
 }  // namespace
