@@ -156,6 +156,8 @@ int runInverse(InverseCommandOptions& o) {
     message += describeViolatedConstraints(tr, tr.packTrajectory(solution.trajectory),
                                            c.options.constraintTolerance,
                                            "path '" + c.problem->getForceBalance().getName() + "'");
+    message += describeVariablesAtBounds(tr, tr.packTrajectory(solution.trajectory),
+                                         kMusclesAtBoundsSuggestion);
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return writeReport(kFailed);
   }

@@ -67,7 +67,11 @@ int runSolve(const SolveCommandOptions& o) {
     const std::string message =
         describeSolveFailure(r, {"[solver] max-iterations", "[solver] max-time"},
                              file.maxIterations, file.maxTime) +
-        describeViolatedConstraints(tr, r.x, file.constraintTolerance);
+        describeViolatedConstraints(tr, r.x, file.constraintTolerance) +
+        describeVariablesAtBounds(tr, r.x,
+                                  "a bound held over much of the motion is often what the "
+                                  "problem cannot get past: widen it in [bounds] (a control's "
+                                  "bound is its actuator's strength), or free a fixed value");
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }

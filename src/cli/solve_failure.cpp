@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "transcription/constraint_violations.hpp"
+#include "transcription/variables_at_bounds.hpp"
 
 namespace musco::cli {
 
@@ -61,6 +64,23 @@ std::string describeViolatedConstraints(const Transcription& tr, const Eigen::Ve
                         v.rows, v.t0, v.t1);
   }
   return text.empty() ? text : "\nother constraints the last iterate violates most:" + text;
+}
+
+std::string describeVariablesAtBounds(const Transcription& tr, const Eigen::VectorXd& x,
+                                      const std::string& suggestion) {
+  constexpr size_t kListed = 8;
+  const std::vector<VariableAtBound> groups =
+      findVariablesAtBounds(tr, x, 1e-3, std::numeric_limits<int>::max());
+  if (groups.empty()) return {};
+  std::string text = "\nvariables the last iterate holds at a bound:";
+  for (size_t i = 0; i < groups.size() && i < kListed; ++i) {
+    const VariableAtBound& v = groups[i];
+    text +=
+        fmt::format("\n  {} at its {} bound {:g}: {} of {} grid points, {:.4f}–{:.4f} s", v.what,
+                    v.upper ? "upper" : "lower", v.bound, v.points, v.gridPoints, v.t0, v.t1);
+  }
+  if (groups.size() > kListed) text += fmt::format("\n  and {} more", groups.size() - kListed);
+  return text + "\n" + suggestion;
 }
 
 }  // namespace musco::cli

@@ -28,4 +28,20 @@ std::string describeViolatedConstraints(const Transcription& transcription,
                                         const Eigen::VectorXd& x, double tolerance,
                                         const std::string& skip = "");
 
+/// The suggestion of musco inverse and musco track: excitations and activations at 1 are
+/// muscles that cannot give more.
+inline constexpr const char* kMusclesAtBoundsSuggestion =
+    "muscles held at full excitation or activation cannot give more: add reserve actuators "
+    "(--reserves N·m, --reserves-all-coordinates, or an --actuators file), raise "
+    "--reserve-bound, or check the muscles' max_isometric_force and the data";
+
+/// "\nvariables the last iterate holds at a bound:" and up to eight groups (variable, side),
+/// most grid points first, each with the bound, its grid points and time span ("and N more"
+/// beyond), then "\n" +
+/// `suggestion` (what to change when these bounds are what the problem cannot get past). A
+/// variable counts as at its bound within 1e-3 of its range (transcription/variables_at_bounds).
+/// Empty when none.
+std::string describeVariablesAtBounds(const Transcription& transcription, const Eigen::VectorXd& x,
+                                      const std::string& suggestion);
+
 }  // namespace musco::cli

@@ -158,7 +158,8 @@ int runTrack(TrackCommandOptions& o) {
     const std::string message =
         describeSolveFailure(s.result, {"--max-iterations", "--max-time"},
                              o.track.problem.maxIterations, o.track.problem.maxTime) +
-        describeViolatedConstraints(tr, s.result.x, o.track.problem.constraintTolerance);
+        describeViolatedConstraints(tr, s.result.x, o.track.problem.constraintTolerance) +
+        describeVariablesAtBounds(tr, s.result.x, kMusclesAtBoundsSuggestion);
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return kFailed;
   }

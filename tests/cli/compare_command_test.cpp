@@ -89,9 +89,10 @@ TEST(CompareCommand, Rajagopal18PresetAgainstMocoGivesTheFidelityTestsFigures) {
   EXPECT_EQ(j["groups"]["controls"]["columns"], controls.size());
   EXPECT_NEAR(j["groups"]["states"]["rms"].get<double>(), stateRms, 1e-15);
   EXPECT_NEAR(j["groups"]["controls"]["rms"].get<double>(), controlRms, 1e-15);
-  // The fidelity test's pins (measured states 2.74e-4, controls 7.57e-4).
-  EXPECT_LT(stateRms, 4e-4);
-  EXPECT_LT(controlRms, 1e-3);
+  // The fidelity test's pins: the README's 2.7e-4 and 7.6e-4 (measured 2.74e-4, 7.57e-4),
+  // within 3 %.
+  EXPECT_NEAR(stateRms, 2.74e-4, 0.03 * 2.74e-4);
+  EXPECT_NEAR(controlRms, 7.57e-4, 0.03 * 7.57e-4);
   EXPECT_TRUE(j["pass"].get<bool>());
 
   // A tampered copy of Moco's solution: soleus_r's activation raised by 0.05 over the cycle.

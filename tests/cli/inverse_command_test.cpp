@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "io/osim_reader.hpp"
 #include "io/table_reader.hpp"
@@ -194,6 +195,43 @@ TEST(InverseCommand, InfeasibleProblemNamesTheCoordinates) {
   EXPECT_NE(run.err.find("could not be matched"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("pelvis_ty"), std::string::npos) << run.err;
   // The last iterate is written, marked as failed.
+  ASSERT_TRUE(std::filesystem::exists(output));
+  EXPECT_EQ(readTable(output).metadataValue("success").value_or(""), "false");
+}
+
+// Muscles a tenth as strong as the model's, no reserves on the knees and ankles: the knee and
+// ankle moments need more than full excitation. The message lists the muscles held at their
+// upper bound 1, by name, grid points and time span, and says what to change.
+TEST(InverseCommand, MusclesTooWeakAreListedAtTheirBoundsWithASuggestion) {
+  TempDir dir;
+  std::string model =
+      test::slurp(sourcePath("models/rajagopal18/subject_walk_armless_18musc.osim"));
+  int scaled = 0;
+  for (size_t at = 0; (at = model.find("<max_isometric_force>", at)) != std::string::npos;) {
+    at += std::string("<max_isometric_force>").size();
+    const size_t end = model.find('<', at);
+    const double force = std::stod(model.substr(at, end - at));
+    model.replace(at, end - at, std::to_string(0.1 * force));
+    ++scaled;
+  }
+  ASSERT_GE(scaled, 18);
+  dir.write("weak.osim", model);
+  const std::string output = dir.file("sol.sto");
+  const MuscoRun run = runMusco(
+      "inverse " + sourcePath("examples/rajagopal18_inverse.toml") + " --model " +
+      dir.file("weak.osim") + " --t0 0.6 --t1 0.8 --max-iterations 300 --quiet --output " + output);
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  std::cout << run.err;
+  const std::string& e = run.err;
+  EXPECT_NE(e.find("variables the last iterate holds at a bound:"), std::string::npos) << e;
+  // e.g. "control '/forceset/soleus_r' at its upper bound 1: 9 of 17 grid points, 0.6000–0.8000 s"
+  EXPECT_NE(e.find("control '/forceset/"), std::string::npos) << e;
+  EXPECT_NE(e.find("' at its upper bound 1: "), std::string::npos) << e;
+  EXPECT_NE(e.find(" grid points, 0."), std::string::npos) << e;
+  EXPECT_NE(e.find("muscles held at full excitation or activation cannot give more: add reserve "
+                   "actuators (--reserves"),
+            std::string::npos)
+      << e;
   ASSERT_TRUE(std::filesystem::exists(output));
   EXPECT_EQ(readTable(output).metadataValue("success").value_or(""), "false");
 }

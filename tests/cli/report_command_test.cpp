@@ -114,6 +114,9 @@ TEST(ReportCommand, PresetSolutionAndVerificationRenderInChromium) {
   std::printf("report: %d figures, %zu bytes of HTML, screenshot %zu bytes\n", figures, page.size(),
               image.size());
   EXPECT_GT(image.size(), 50000u);
+  // docs/report.md's figure: 161 kB (a blank page 9 kB), within 10 % (Chromium's PNG encoder
+  // and fonts decide the last bytes).
+  EXPECT_NEAR(static_cast<double>(image.size()), 161e3, 16.1e3);
 }
 
 TEST(ReportCommand, InverseWritesTheSamePageWithReport) {
