@@ -50,8 +50,9 @@ TEST(VerifyCommand, Gait10dofCycleReplays) { expectVerifies("gait10dof18musc_inv
 // NOT MET (disabled so the suite stays green; run with --gtest_also_run_disabled_tests): the
 // rajagopal80 study (80 muscles, rigid tendons, 0.98 s) does not verify. Measured 2026-12-21:
 // activation_max 0.0447 > 0.01 (gasmed_l, 6 of 80 muscles above) and tendon_force_max 0.0369
-// (5 muscles above), CVODES and IDAS alike; the force balance holds (4.5e-14). The replay takes
-// ~25 s.
+// (5 muscles above), CVODES and IDAS alike; the force balance holds (4.5e-14). The same study
+// on a mesh of 0.01 s instead of 0.02 passes (activation_max 9.8e-3, tendon_force_max 9.95e-3):
+// the excitations' interpolation error at 0.02 s, not a replay bug. The replay takes ~25 s.
 TEST(VerifyCommand, DISABLED_Rajagopal80StudyReplays) {
   expectVerifies("rajagopal80_inverse.toml");
 }
