@@ -21,9 +21,19 @@ INVERSE_OPTIONS = (
     "allow_extra_columns", "weld", "tendon", "ignore_passive", "active_width_scale",
     "fiber_damping", "reserves", "reserves_all_coordinates", "reserve_bound", "reserves_weight",
     "minimize_activations", "tolerance", "constraint_tolerance", "max_iterations", "max_time",
-    "objective_scaling", "initial_guess",
+    "objective_scaling", "initial_guess", "emg", "emg_map", "emg_mode", "emg_weight", "emg_band",
+    "emg_scale_bounds", "emg_filter",
 )
-_PATHS = ("model", "kinematics", "external_loads", "actuators", "function_based_paths")
+_PATHS = ("model", "kinematics", "external_loads", "actuators", "function_based_paths", "emg")
+
+
+def _emg_map_entries(emg_map):
+    """``emg_map`` as the command line's CHANNEL=MUSCLE[+MUSCLE...] entries: a dict of channel
+    to muscle name or list of names (a setup file's [emg-map] table), or such entries."""
+    if isinstance(emg_map, dict):
+        return [f"{channel}=" + (muscles if isinstance(muscles, str) else "+".join(muscles))
+                for channel, muscles in emg_map.items()]
+    return [emg_map] if isinstance(emg_map, str) else list(emg_map)
 
 
 def read_setup(path):
@@ -78,6 +88,8 @@ def _model_and_data_options(model, kinematics, options, known, paths, scratch):
 
 def _options(model, kinematics, options, scratch):
     """The compiled module's option dict for inverse() arguments."""
+    if options.get("emg_map") is not None:
+        options["emg_map"] = _emg_map_entries(options["emg_map"])
     return _model_and_data_options(model, kinematics, options, INVERSE_OPTIONS, _PATHS, scratch)
 
 
@@ -101,7 +113,10 @@ def inverse(model, kinematics, *, progress=None, raise_on_failure=True, **option
     (optimal force, N·m or N), ``reserve_bound``, ``reserves_weight``, ``minimize_activations``,
     ``tolerance``, ``constraint_tolerance``, ``max_iterations``, ``max_time`` (s),
     ``objective_scaling``, ``initial_guess`` ("bounds" | "static-optimization"), and
-    ``actuators``, ``function_based_paths`` (paths). See ``musco inverse --help``.
+    ``actuators``, ``function_based_paths`` (paths); EMG (docs/emg.md): ``emg`` (path),
+    ``emg_map`` (dict channel → muscle or muscles, or "CHANNEL=M+M" entries), ``emg_mode``
+    ("track" | "bound"), ``emg_weight``, ``emg_band``, ``emg_scale_bounds`` ([lower, upper]),
+    ``emg_filter`` (Hz, -1: none). See ``musco inverse --help``.
 
     ``progress``: called after every Ipopt iteration with a dict (iteration, objective,
     primal_infeasibility, dual_infeasibility, barrier_parameter, restoration); every iteration

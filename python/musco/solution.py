@@ -12,7 +12,8 @@ class Solution:
     - ``states``: coordinate values (rad or m) and speeds (rad/s or m/s), muscle activations
       and normalized tendon forces; ``controls``: excitations and actuator controls;
       ``derivatives``: ``implicitderiv_normalized_tendon_force`` (1/s); column subsets of
-      ``table`` by the header's counts;
+      ``table`` by the header's counts; ``parameters``: dict of the time-invariant values
+      (``emg_scale_<channel>`` with ``emg``, docs/emg.md), empty otherwise;
     - ``outputs``: derived quantities (tendon forces in N, fiber lengths in m, ...; the file of
       ``--outputs``), or None for a solution read from a file;
     - ``objective`` and ``objective_terms`` (dict), ``iterations``, ``status`` (Ipopt's name),
@@ -28,7 +29,7 @@ class Solution:
         self.force_balance_residuals = force_balance_residuals
         a = table.attrs
         counts = [int(a.get(k, 0)) for k in ("num_states", "num_controls", "num_multipliers",
-                                              "num_derivatives")]
+                                              "num_derivatives", "num_parameters")]
         edges = [0]
         for n in counts:
             edges.append(edges[-1] + n)
@@ -37,6 +38,8 @@ class Solution:
         self.controls = table[columns[edges[1]:edges[2]]]
         self.multipliers = table[columns[edges[2]:edges[3]]]
         self.derivatives = table[columns[edges[3]:edges[4]]]
+        # Time-invariant values (the EMG scale factors), one constant column each.
+        self.parameters = {c: float(table[c].iloc[0]) for c in columns[edges[4]:edges[5]]}
         self.success = a.get("success", "false") == "true"
         self.status = a.get("status", "")
         self.objective = float(a.get("objective", "nan"))

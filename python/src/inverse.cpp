@@ -55,6 +55,13 @@ cli::InverseProblemOptions inverseOptionsFrom(const py::dict& d) {
   take(d, "max_time", o.maxTime);
   take(d, "objective_scaling", in.objectiveScaling);
   take(d, "initial_guess", in.initialGuess);
+  take(d, "emg", in.emg.file);
+  take(d, "emg_map", in.emg.map);
+  take(d, "emg_mode", o.emgMode);
+  take(d, "emg_weight", in.emg.weight);
+  take(d, "emg_band", in.emg.band);
+  take(d, "emg_scale_bounds", o.emgScaleBounds);
+  take(d, "emg_filter", in.emg.filterHz);
   in.progress = false;  // progress goes to the Python callback instead of stderr
   return o;
 }

@@ -32,6 +32,10 @@ template <>
 struct Expected<std::vector<std::string>> {
   static constexpr const char* text = "a list of strings";
 };
+template <>
+struct Expected<std::vector<double>> {
+  static constexpr const char* text = "a list of numbers";
+};
 
 template <class T>
 inline void take(const pybind11::dict& d, const char* key, T& target) {

@@ -62,6 +62,30 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
          "bounds (activations 0.5, tendon forces in equilibrium) or static-optimization (per-point "
          "least-effort activations, tendon forces in equilibrium)")
       ->default_val("bounds");
+  EmgOptions& emg = in.emg;
+  cmd->add_option("--emg", emg.file,
+                  "EMG envelopes (.sto/.mot, one column per channel, e.g. normalised to peak 1) "
+                  "that inform the excitations (docs/emg.md)");
+  cmd->add_option("--emg-map", emg.map,
+                  "CHANNEL=MUSCLE[+MUSCLE...] entries, comma separated (setup file: an [emg-map] "
+                  "table); default: every EMG column is a muscle's name")
+      ->delimiter(',');
+  cmd->add_option("--emg-mode", o.emgMode,
+                  "track (cost W ∫Σ(e − s·EMG)² dt) or bound (|e − s·EMG| <= --emg-band)")
+      ->default_val("track");
+  cmd->add_option("--emg-weight", emg.weight,
+                  "Weight W of the EMG tracking cost [track: 50; bound: no tracking cost]");
+  cmd->add_option("--emg-band", emg.band, "Bound mode: half-width of the band (excitation units)")
+      ->default_val(0.1);
+  cmd->add_option("--emg-scale-bounds", o.emgScaleBounds,
+                  "LOWER,UPPER bounds of every channel's scale factor s")
+      ->delimiter(',')
+      ->expected(2)
+      ->default_str("0.01,1");
+  cmd->add_option("--emg-filter", emg.filterHz,
+                  "Zero-phase low-pass cut-off for the EMG before resampling onto the grid (Hz); "
+                  "-1: none")
+      ->default_val(10.0);
 }
 
 void resolveInverseProblemOptions(InverseProblemOptions& o) {
@@ -88,6 +112,18 @@ void resolveInverseProblemOptions(InverseProblemOptions& o) {
   in.maxTime = o.maxTime.value_or(0.0);
   if (in.filterHz <= 0 && in.filterHz != -1.0)
     throw InputError(fmt::format("--filter {}: expected a cut-off frequency > 0 Hz", in.filterHz));
+  if (o.emgMode == "track")
+    in.emg.mode = EmgMode::Track;
+  else if (o.emgMode == "bound")
+    in.emg.mode = EmgMode::Bound;
+  else
+    throw InputError("--emg-mode: expected track or bound, got '" + o.emgMode + "'");
+  if (o.emgScaleBounds.size() != 2) throw InputError("--emg-scale-bounds: expected LOWER,UPPER");
+  in.emg.scaleLower = o.emgScaleBounds[0];
+  in.emg.scaleUpper = o.emgScaleBounds[1];
+  if (in.emg.filterHz <= 0 && in.emg.filterHz != -1.0)
+    throw InputError(fmt::format("--emg-filter {}: expected a cut-off frequency > 0 Hz, or -1",
+                                 in.emg.filterHz));
 }
 
 }  // namespace musco::cli

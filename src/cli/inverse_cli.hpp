@@ -16,6 +16,8 @@ struct InverseProblemOptions {
   std::string transcription = "hermite-simpson", tendon = "model";
   std::vector<std::string> weld;
   std::optional<double> maxTime;  ///< --max-time (s), into inverse.maxTime
+  std::string emgMode = "track";
+  std::vector<double> emgScaleBounds{0.01, 1.0};
 };
 
 /// Adds --model, --kinematics, … --initial-guess to `cmd`, storing into `o`.

@@ -15,6 +15,7 @@
 #include "cli/verification.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
+#include "inverse/emg_summary.hpp"
 #include "inverse/inverse_pipeline.hpp"
 #include "inverse/solution_tables.hpp"
 #include "io/atomic_file.hpp"
@@ -28,7 +29,25 @@ struct InverseCommandOptions {
   std::string output, outputs, verify, plots, report;
   ForwardCliOptions forward;
   bool quiet = false;
+  bool emgCompare = false;
 };
+
+/// Per channel: the scale factor and the correlations (inverse/emg_summary.hpp).
+void printEmgSummary(const std::vector<EmgChannelSummary>& channels, bool compared) {
+  if (channels.empty()) return;
+  fmt::print(
+      "EMG: scale factor s and correlation r of the excitations with the EMG, per "
+      "channel{}\n",
+      compared ? " (least effort: the same problem without EMG)" : "");
+  for (const EmgChannelSummary& c : channels) {
+    std::string muscles;
+    for (const std::string& m : c.muscles) muscles += (muscles.empty() ? "" : "+") + m;
+    fmt::print("  {:<20} {:<28} s = {:.4f}  r = {:.3f}", c.channel, "(" + muscles + ")", c.scale,
+               c.correlation);
+    if (compared) fmt::print("  (least effort r = {:.3f})", c.baselineCorrelation);
+    fmt::print("\n");
+  }
+}
 
 /// The worst force-balance residuals, by coordinate, for the message of a failed solve.
 std::string describeWorstResiduals(const InverseCase& c, const Eigen::MatrixXd& residuals) {
@@ -63,6 +82,7 @@ int runInverse(InverseCommandOptions& o) {
   if (o.output.empty()) throw InputError("--output is required");
   if (!o.report.empty()) checkOutputPath(o.report);
   resolveInverseProblemOptions(o.problem);
+  if (o.emgCompare && in.emg.file.empty()) throw InputError("--emg-compare needs --emg TABLE");
   const auto inverseCase = prepareInverse(in);
   const InverseCase& c = *inverseCase;
   for (const std::string& note : c.notes) progress("{}", note);
@@ -72,6 +92,22 @@ int runInverse(InverseCommandOptions& o) {
            tr.numVariables(), tr.numConstraints());
 
   const InverseSolution solution = solveInverse(c);
+  std::vector<EmgChannelSummary> emgSummary;
+  if (c.problem->getEmg()) {
+    if (o.emgCompare && solution.result.success) {
+      progress("solving the same problem without EMG (--emg-compare)");
+      const auto baselineCase = prepareInverse(withoutEmg(in));
+      const InverseSolution baseline = solveInverse(*baselineCase);
+      if (!baseline.result.success)
+        warning(
+            "the least-effort solve for --emg-compare failed ({}): its correlations are "
+            "those of its last iterate",
+            baseline.result.statusText);
+      emgSummary = summarizeEmg(c, solution.trajectory, baselineCase.get(), &baseline.trajectory);
+    } else {
+      emgSummary = summarizeEmg(c, solution.trajectory);
+    }
+  }
   const auto writeStart = std::chrono::steady_clock::now();
   Table solutionTable = makeSolutionTable(c, solution);
   solutionTable.sourceFile = o.output;  // names it in the report
@@ -99,6 +135,7 @@ int runInverse(InverseCommandOptions& o) {
              r.objectiveScaling);
   for (const auto& [name, value] : r.objectiveTerms)
     fmt::print("  objective_{:<24} {:.10g}\n", name, value);
+  printEmgSummary(emgSummary, o.emgCompare && r.success);
 
   // Largest actuator (reserve) generalized force.
   const MuscleLayout& layout = c.problem->getLayout();
@@ -182,6 +219,9 @@ void addInverseCommand(CLI::App& app) {
   cmd->add_option("--report", o->report,
                   "Also write the HTML page of `musco report` (the solution, its outputs and, "
                   "with --verify, the verification)");
+  cmd->add_flag("--emg-compare", o->emgCompare,
+                "With --emg: also solve the problem without EMG (least effort) and print its "
+                "correlations with the EMG beside the EMG-informed ones");
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runInverse(*o)); });
 }

@@ -87,7 +87,20 @@ std::vector<std::string> expandSetupFile(const std::vector<std::string>& args,
     if (keys != nullptr) checkKey(file, rawKey, key, *keys);
     if (explicitKeys.count(key)) continue;
     std::string value;
-    if (const toml::array* array = node.as_array()) {
+    if (const toml::table* map = node.as_table()) {
+      // A mapping (`[emg-map]`: `gastrocnemius = ["gasmed_r", "gaslat_r"]`): the option's
+      // NAME=VALUE[+VALUE…] entries, comma separated.
+      for (const auto& [name, entry] : *map) {
+        if (!value.empty()) value += ",";
+        value += std::string(name.str()) + "=";
+        if (const toml::array* values = entry.as_array()) {
+          for (size_t i = 0; i < values->size(); ++i)
+            value += (i ? "+" : "") + scalarText(*values->get(i), file, key);
+        } else {
+          value += scalarText(entry, file, key);
+        }
+      }
+    } else if (const toml::array* array = node.as_array()) {
       for (const toml::node& element : *array) {
         if (!value.empty()) value += ",";
         value += scalarText(element, file, key);

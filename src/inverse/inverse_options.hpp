@@ -8,6 +8,24 @@
 
 namespace musco {
 
+/// How measured EMG enters the problem (docs/emg.md): tracked as a cost, or as a hard band.
+enum class EmgMode { Track, Bound };
+
+/// `musco inverse --emg …`: EMG envelopes that inform the excitations (inverse/emg_reference.hpp).
+struct EmgOptions {
+  std::string file;  ///< the EMG table (.sto/.mot); empty: no EMG
+  /// "CHANNEL=MUSCLE[+MUSCLE…]" entries (one channel may drive several muscles); empty: every
+  /// column of the table names a muscle.
+  std::vector<std::string> map;
+  EmgMode mode = EmgMode::Track;
+  /// Weight W of ∫ Σ (e − s·EMG)² dt; unset: 50 when tracking (Moco's exampleEMGTracking), no
+  /// tracking cost in bound mode.
+  std::optional<double> weight;
+  double band = 0.1;  ///< bound mode: |e − s·EMG| ≤ band (excitation units)
+  double scaleLower = 0.01, scaleUpper = 1.0;  ///< bounds of every channel's scale factor s
+  double filterHz = 10.0;  ///< zero-phase low-pass of the EMG before resampling; ≤ 0: none
+};
+
 /// How tendons are modelled: as the model file says (compliant ones in implicit mode), all
 /// rigid, or all compliant in implicit mode.
 enum class TendonChoice { Model, Rigid, Implicit };
@@ -48,6 +66,7 @@ struct InverseOptions {
   std::string initialGuess =
       "bounds";  ///< "bounds" (midpoint activation 0.5) or "static-optimization"
   bool progress = true;
+  EmgOptions emg;
 };
 
 }  // namespace musco

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <set>
 
@@ -111,6 +112,47 @@ void checkMeshInterval(double meshInterval, double t0, double t1) {
         meshInterval, window / meshInterval, t0, t1, kMaxMeshIntervals));
 }
 
+std::string describeEmg(const EmgTracking& t,
+                        const std::vector<DeGrooteFregly2016Muscle>& muscles) {
+  std::string channels;
+  for (const EmgChannel& c : t.reference.channels) {
+    channels += (channels.empty() ? "" : ", ") + c.name + " →";
+    for (size_t i = 0; i < c.muscles.size(); ++i)
+      channels += (i ? "+" : " ") + muscles[c.muscles[i]].getName();
+  }
+  return fmt::format(
+      "EMG {} ({}, {} channel(s): {}; scale factors in [{}, {}])", t.reference.file,
+      t.mode == EmgMode::Track
+          ? fmt::format("tracked with weight {}", t.weight)
+          : fmt::format(
+                "band ±{}{}", t.band,
+                t.weight > 0 ? fmt::format(", tracked with weight {}", t.weight) : std::string()),
+      t.reference.channels.size(), channels, t.scaleBounds.lower, t.scaleBounds.upper);
+}
+
+/// The EMG options checked, the table read, mapped and put on the grid (inverse/emg_reference).
+EmgTracking loadEmgTracking(const EmgOptions& o,
+                            const std::vector<DeGrooteFregly2016Muscle>& muscles,
+                            const std::vector<double>& times) {
+  EmgTracking t;
+  t.mode = o.mode;
+  t.weight = o.weight.value_or(o.mode == EmgMode::Track ? 50.0 : 0.0);
+  if (!(t.weight >= 0) || !std::isfinite(t.weight) || (o.mode == EmgMode::Track && t.weight == 0))
+    throw InputError(fmt::format("--emg-weight {}: expected a finite weight {}", t.weight,
+                                 o.mode == EmgMode::Track ? "> 0" : ">= 0"));
+  if (!(o.band > 0) || !std::isfinite(o.band))
+    throw InputError(fmt::format("--emg-band {}: expected a positive excitation band", o.band));
+  t.band = o.band;
+  if (!(o.scaleLower >= 0) || !(o.scaleLower <= o.scaleUpper) || !std::isfinite(o.scaleUpper))
+    throw InputError(fmt::format("--emg-scale-bounds {},{}: expected 0 <= lower <= upper, finite",
+                                 o.scaleLower, o.scaleUpper));
+  t.scaleBounds = {o.scaleLower, o.scaleUpper};
+  std::vector<std::string> names;
+  for (const DeGrooteFregly2016Muscle& m : muscles) names.push_back(m.getName());
+  t.reference = loadEmgReference(o, names, times);
+  return t;
+}
+
 }  // namespace
 
 InverseCase::InverseCase() = default;
@@ -212,6 +254,14 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   c->transcriptionOptions.scheme = o.scheme;
   c->transcriptionOptions.meshInterval = o.meshInterval;
   const std::vector<double> times = gridTimes(c->transcriptionOptions, c->t0, c->t1);
+  // The EMG before the precompute, so that its errors come at once.
+  std::optional<EmgTracking> emg;
+  if (!o.emg.file.empty()) {
+    emg = loadEmgTracking(o.emg, muscles, times);
+    c->notes.push_back(describeEmg(*emg, muscles));
+  } else if (!o.emg.map.empty()) {
+    throw InputError("--emg-map needs --emg TABLE");
+  }
   MuscleRedundancyData data =
       computeMuscleRedundancyData(*c->model, *c->kinematics, c->loads.get(), *c->geometry,
                                   c->muscleIndices, c->actuatorIndices, times);
@@ -229,6 +279,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
     c->notes.push_back(std::move(note));
   MuscleRedundancyOptions problemOptions;
   problemOptions.activationWeight = o.minimizeActivations;
+  problemOptions.emg = std::move(emg);
   c->problem = std::make_unique<MuscleRedundancyProblem>(std::move(muscles), std::move(actuators),
                                                          std::move(data), problemOptions);
   c->transcription = createTranscription(c->problem->getOcp(), c->transcriptionOptions);

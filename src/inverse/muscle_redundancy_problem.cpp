@@ -2,10 +2,13 @@
 
 #include <algorithm>
 
-#include "inverse/force_balance_function.hpp"
+#include "common/error.hpp"
 #include "dynamics/muscle_dynamics_function.hpp"
+#include "inverse/force_balance_function.hpp"
 #include "inverse/tendon_equilibrium_function.hpp"
+#include "ocp/goals/scaled_tracking_residual.hpp"
 #include "ocp/linear_function.hpp"
+#include "ocp/squared_residual.hpp"
 #include "ocp/sum_of_squares.hpp"
 
 namespace musco {
@@ -49,6 +52,10 @@ MuscleRedundancyProblem::MuscleRedundancyProblem(std::vector<DeGrooteFregly2016M
   const int A = static_cast<int>(actuators_.size());
   data_.validate(M, A);
   layout_ = makeLayout(muscles_, A);
+  if (options.emg) {
+    emg_ = options.emg;
+    layout_.numParameters = static_cast<int>(emg_->reference.channels.size());
+  }
   const int nz = layout_.numPointVariables();
 
   ocp_ = std::make_unique<OcpProblem>(data_.times.front(), data_.times.back());
@@ -72,6 +79,12 @@ MuscleRedundancyProblem::MuscleRedundancyProblem(std::vector<DeGrooteFregly2016M
       ocp_->addAlgebraic(
           {"/forceset/" + muscles_[m].getName() + "/implicitderiv_normalized_tendon_force",
            options.implicitDerivativeBounds});
+  if (emg_) {
+    const Bounds& b = emg_->scaleBounds;
+    const double guess = std::clamp(0.5, b.lower, b.upper);
+    for (const EmgChannel& channel : emg_->reference.channels)
+      ocp_->addParameter({"emg_scale_" + channel.name, b, {}, {}, guess});
+  }
   ocp_->setGridTimes(data_.times);
 
   if (layout_.numStates > 0)
@@ -105,6 +118,8 @@ MuscleRedundancyProblem::MuscleRedundancyProblem(std::vector<DeGrooteFregly2016M
     ocp_->addCost(std::make_shared<SumOfSquares>("activation", nz, activations),
                   options.activationWeight);
 
+  if (emg_) addEmg();
+
   // a_m(t0) = e_m(t0): inputs are [z_0 | z_N].
   std::vector<LinearTerm> link;
   int row = 0;
@@ -118,6 +133,42 @@ MuscleRedundancyProblem::MuscleRedundancyProblem(std::vector<DeGrooteFregly2016M
     ocp_->addEndpointConstraint(
         std::make_shared<LinearFunction>("initial_activation", 2 * nz, row, link));
   ocp_->validate();
+}
+
+void MuscleRedundancyProblem::addEmg() {
+  const int G = data_.numGridPoints();
+  std::vector<int> columns, scaleColumns;
+  std::vector<std::string> names;
+  std::vector<Eigen::VectorXd> references;
+  for (size_t c = 0; c < emg_->reference.channels.size(); ++c) {
+    const EmgChannel& channel = emg_->reference.channels[c];
+    if (static_cast<int>(channel.values.size()) != G)
+      throw Error("EMG channel '" + channel.name + "' is not on the problem's grid");
+    for (int m : channel.muscles) {
+      columns.push_back(layout_.muscles[m].excitation);
+      scaleColumns.push_back(layout_.parameterColumn(static_cast<int>(c)));
+      names.push_back(muscles_[m].getName() + " − s·" + channel.name);
+      references.push_back(Eigen::Map<const Eigen::VectorXd>(channel.values.data(), G));
+    }
+  }
+  Eigen::MatrixXd reference(G, static_cast<Eigen::Index>(references.size()));
+  for (size_t j = 0; j < references.size(); ++j)
+    reference.col(static_cast<Eigen::Index>(j)) = references[j];
+  const int nz = layout_.numPointVariables();
+  if (emg_->weight > 0) {
+    auto residual = std::make_shared<ScaledTrackingResidual>("emg_tracking", nz, columns,
+                                                             scaleColumns, reference, names);
+    ocp_->addCost(
+        std::make_shared<SquaredResidual>(residual, std::vector<double>(columns.size(), 1.0)),
+        emg_->weight);
+  }
+  if (emg_->mode == EmgMode::Bound) {
+    auto band = std::make_shared<ScaledTrackingResidual>("emg band", nz, columns, scaleColumns,
+                                                         reference, names);
+    ocp_->addPathConstraint(band, std::vector<double>(columns.size(), -emg_->band),
+                            std::vector<double>(columns.size(), emg_->band),
+                            /*atMidpoints=*/true);
+  }
 }
 
 Eigen::MatrixXd MuscleRedundancyProblem::calcInitialGuess(double activationGuess) const {
@@ -142,6 +193,9 @@ Eigen::MatrixXd MuscleRedundancyProblem::calcInitialGuess(double activationGuess
       }
     }
   }
+  const auto& parameters = ocp_->getVariables(VariableKind::Parameter);
+  for (size_t j = 0; j < parameters.size(); ++j)
+    guess.col(layout_.parameterColumn(static_cast<int>(j))).setConstant(parameters[j].guess);
   return guess;
 }
 

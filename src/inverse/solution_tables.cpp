@@ -35,8 +35,10 @@ Table makeSolutionTable(const InverseCase& c, const InverseSolution& s) {
     t.labels.push_back(path + "/value");
     t.labels.push_back(path + "/speed");
   }
-  for (VariableKind kind : {VariableKind::State, VariableKind::Control, VariableKind::Algebraic})
+  for (VariableKind kind : {VariableKind::State, VariableKind::Control, VariableKind::Algebraic,
+                            VariableKind::Parameter})
     for (const VariableInfo& v : ocp.getVariables(kind)) t.labels.push_back(v.name);
+  const int np = ocp.numParameters();
 
   t.data.resize(G, t.labels.size());
   Eigen::VectorXd q, u, udot;
@@ -46,10 +48,16 @@ Table makeSolutionTable(const InverseCase& c, const InverseSolution& s) {
       t.data(k, 2 * j) = q[j];
       t.data(k, 2 * j + 1) = u[j];
     }
-    t.data.row(k).tail(nx + nu + nv) = s.trajectory.row(k);
+    t.data.row(k).tail(nx + nu + nv + np) = s.trajectory.row(k);
   }
 
-  t.metadata = makeMocoHeader(s.result, {2 * nc + nx, nu, 0, nv, 0});
+  // Parameters (the EMG scale factors) are constant columns, as in `musco solve`'s solutions,
+  // and header lines, so that a reader of the header alone sees them.
+  t.metadata = makeMocoHeader(s.result, {2 * nc + nx, nu, 0, nv, np});
+  const int p0 = ocp.offsetOf(VariableKind::Parameter);
+  for (int j = 0; j < np; ++j)
+    t.metadata.emplace_back(ocp.getVariables(VariableKind::Parameter)[j].name,
+                            fmt::format("{}", s.trajectory(0, p0 + j)));
   return t;
 }
 
@@ -69,7 +77,8 @@ Eigen::MatrixXd readSolutionTrajectory(const InverseCase& c, const Table& table)
                                    k + 1, table.time[k], data.times[k]));
   Eigen::MatrixXd Z(G, ocp.numPointVariables());
   int col = 0;
-  for (VariableKind kind : {VariableKind::State, VariableKind::Control, VariableKind::Algebraic})
+  for (VariableKind kind : {VariableKind::State, VariableKind::Control, VariableKind::Algebraic,
+                            VariableKind::Parameter})
     for (const VariableInfo& v : ocp.getVariables(kind)) Z.col(col++) = table.column(v.name);
   return Z;
 }

@@ -75,6 +75,10 @@ Eigen::MatrixXd staticOptimizationGuess(const MuscleRedundancyProblem& problem,
     }
     for (int a = 0; a < A; ++a) guess(k, layout.actuatorColumns[a]) = w.y[M + a] * scale[M + a];
   });
+  // The EMG scale factors (parameters) at their guess: the per-point problem ignores EMG.
+  const auto& parameters = problem.getOcp().getVariables(VariableKind::Parameter);
+  for (size_t j = 0; j < parameters.size(); ++j)
+    guess.col(layout.parameterColumn(static_cast<int>(j))).setConstant(parameters[j].guess);
   if (report) {
     report->numGridPoints = G;
     report->numUnconverged = static_cast<int>(std::count(converged.begin(), converged.end(), 0));

@@ -20,6 +20,7 @@
 #include "ocp/function_check.hpp"
 #include "ocp/goals/average_speed_goal.hpp"
 #include "ocp/goals/periodicity_goal.hpp"
+#include "ocp/goals/scaled_tracking_residual.hpp"
 #include "ocp/goals/squared_variables_goals.hpp"
 #include "ocp/goals/state_tracking_goal.hpp"
 #include "ocp/squared_residual.hpp"
@@ -54,6 +55,15 @@ std::vector<std::shared_ptr<const OcpFunction>> registry() {
                                                     std::vector<double>{2.0, 0.5}, reference));
   all.push_back(std::make_shared<StateDeviationConstraint>(
       "state deviation", 4, std::vector<int>{3, 1}, reference, std::vector<std::string>{"a", "b"}));
+  // EMG-style tracking with scale-factor columns (4 shared by rows 0 and 2, 3 by row 1), and
+  // its cost form, whose Hessian holds the (z_c, z_p) products.
+  Eigen::MatrixXd scaled(5, 3);
+  scaled << 0.1, 0.3, 0.2, 0.4, 0.5, 0.0, 1.0, 0.8, 0.7, 0.25, 0.6, 0.9, 0.05, 0.35, 0.45;
+  const auto scaledTracking = std::make_shared<ScaledTrackingResidual>(
+      "scaled tracking", 5, std::vector<int>{0, 1, 2}, std::vector<int>{4, 3, 4}, scaled);
+  all.push_back(scaledTracking);
+  all.push_back(
+      std::make_shared<SquaredResidual>(scaledTracking, std::vector<double>{1.0, 2.0, 0.5}));
   // Endpoint goals over [z_0 | z_N] with n_z = 5 (column 4 the final time when free).
   const auto periodicity = makePeriodicityResidual(
       "periodicity", 5, {{0, 0, false}, {1, 2, true}, {2, 1, false}, {3, 3, true}});
