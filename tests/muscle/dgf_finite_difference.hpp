@@ -42,7 +42,7 @@ Eigen::VectorXd centralGradient(const F& f, const Eigen::VectorXd& x, double ste
 
 /// ∂g/∂x_j by central differences of an exact gradient g: Eigen::VectorXd -> Eigen::VectorXd.
 template <class G>
-Eigen::MatrixXd centralJacobian(const G& g, const Eigen::VectorXd& x) {
+Eigen::MatrixXd centralJacobian(const G& g, const Eigen::VectorXd& x, double stepScale = 1e-3) {
   const Eigen::VectorXd g0 = g(x);
   Eigen::MatrixXd J(g0.size(), x.size());
   for (int j = 0; j < x.size(); ++j) {
@@ -51,7 +51,7 @@ Eigen::MatrixXd centralJacobian(const G& g, const Eigen::VectorXd& x) {
       y[j] += t;
       return g(y);
     };
-    const Eigen::VectorXd column = centralDifference(along, fdStep(x[j]));
+    const Eigen::VectorXd column = centralDifference(along, fdStep(x[j], stepScale));
     for (int i = 0; i < J.rows(); ++i) J(i, j) = column[i];
   }
   return J;
