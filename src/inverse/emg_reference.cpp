@@ -110,7 +110,7 @@ EmgReference loadEmgReference(const EmgOptions& o, const std::vector<std::string
   for (Eigen::Index j = 0; j < table.numColumns(); ++j) {
     const auto it = map.find(table.labels[j]);
     if (it == map.end()) continue;
-    EmgChannel channel;
+    TrackedEmgChannel channel;
     channel.name = it->first;
     for (const std::string& muscle : it->second) {
       const int m = muscleIndex(muscleNames, muscle);
@@ -166,7 +166,7 @@ EmgReference loadEmgReference(const EmgOptions& o, const std::vector<std::string
   return ref;
 }
 
-double emgCorrelation(const EmgChannel& channel, const Eigen::MatrixXd& excitations) {
+double emgCorrelation(const TrackedEmgChannel& channel, const Eigen::MatrixXd& excitations) {
   double n = 0, se = 0, sr = 0, see = 0, srr = 0, ser = 0;
   for (int m : channel.muscles)
     for (Eigen::Index k = 0; k < excitations.rows(); ++k) {

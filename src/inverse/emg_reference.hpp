@@ -22,14 +22,14 @@
 
 namespace musco {
 
-struct EmgChannel {
+struct TrackedEmgChannel {
   std::string name;            ///< the table's column
   std::vector<int> muscles;    ///< indices into the problem's muscles
   std::vector<double> values;  ///< the (filtered) envelope at each grid time
 };
 
 struct EmgReference {
-  std::vector<EmgChannel> channels;  ///< in the table's column order
+  std::vector<TrackedEmgChannel> channels;  ///< in the table's column order
   std::string file;
 };
 
@@ -43,6 +43,6 @@ EmgReference loadEmgReference(const EmgOptions& options,
 /// over the muscles and the grid points: r of the pairs (e_m(t_k), EMG(t_k)) for every muscle
 /// m of the channel and every k. The scale factor does not change r. `excitations`: G × M
 /// (one column per problem muscle). NaN when either side is constant.
-double emgCorrelation(const EmgChannel& channel, const Eigen::MatrixXd& excitations);
+double emgCorrelation(const TrackedEmgChannel& channel, const Eigen::MatrixXd& excitations);
 
 }  // namespace musco

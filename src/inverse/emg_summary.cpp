@@ -31,7 +31,7 @@ std::vector<EmgChannelSummary> summarizeEmg(const InverseCase& c, const Eigen::M
     eBaseline = excitationsOf(*baselineCase, *baseline);
   }
   for (size_t ch = 0; ch < emg->reference.channels.size(); ++ch) {
-    const EmgChannel& channel = emg->reference.channels[ch];
+    const TrackedEmgChannel& channel = emg->reference.channels[ch];
     EmgChannelSummary s;
     s.channel = channel.name;
     for (int m : channel.muscles) s.muscles.push_back(c.problem->getMuscles()[m].getName());

@@ -115,7 +115,7 @@ void checkMeshInterval(double meshInterval, double t0, double t1) {
 std::string describeEmg(const EmgTracking& t,
                         const std::vector<DeGrooteFregly2016Muscle>& muscles) {
   std::string channels;
-  for (const EmgChannel& c : t.reference.channels) {
+  for (const TrackedEmgChannel& c : t.reference.channels) {
     channels += (channels.empty() ? "" : ", ") + c.name + " →";
     for (size_t i = 0; i < c.muscles.size(); ++i)
       channels += (i ? "+" : " ") + muscles[c.muscles[i]].getName();

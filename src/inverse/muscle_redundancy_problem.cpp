@@ -82,7 +82,7 @@ MuscleRedundancyProblem::MuscleRedundancyProblem(std::vector<DeGrooteFregly2016M
   if (emg_) {
     const Bounds& b = emg_->scaleBounds;
     const double guess = std::clamp(0.5, b.lower, b.upper);
-    for (const EmgChannel& channel : emg_->reference.channels)
+    for (const TrackedEmgChannel& channel : emg_->reference.channels)
       ocp_->addParameter({"emg_scale_" + channel.name, b, {}, {}, guess});
   }
   ocp_->setGridTimes(data_.times);
@@ -141,7 +141,7 @@ void MuscleRedundancyProblem::addEmg() {
   std::vector<std::string> names;
   std::vector<Eigen::VectorXd> references;
   for (size_t c = 0; c < emg_->reference.channels.size(); ++c) {
-    const EmgChannel& channel = emg_->reference.channels[c];
+    const TrackedEmgChannel& channel = emg_->reference.channels[c];
     if (static_cast<int>(channel.values.size()) != G)
       throw Error("EMG channel '" + channel.name + "' is not on the problem's grid");
     for (int m : channel.muscles) {

@@ -220,7 +220,7 @@ TEST(EmgTracking, BoundModeKeepsTheExcitationsInTheBand) {
     const EmgTracking& emg = *c->problem->getEmg();
     double worst = 0;
     for (size_t ch = 0; ch < emg.reference.channels.size(); ++ch) {
-      const EmgChannel& channel = emg.reference.channels[ch];
+      const TrackedEmgChannel& channel = emg.reference.channels[ch];
       const double scale = c->problem->getEmgScale(s.trajectory, static_cast<int>(ch));
       if (fixed > 0) EXPECT_DOUBLE_EQ(scale, fixed);
       for (int m : channel.muscles)
