@@ -11,8 +11,9 @@
 
 namespace musco::cli {
 
-/// Adds `--write-setup FILE` to every subcommand of `app` but `batch` (a manifest); `solve`'s writes a problem file
-/// template (solve/problem_template.hpp), its setup being a problem file (docs/solve.md).
+/// Adds `--write-setup FILE` to every subcommand of `app` but `batch` (a manifest); `solve`'s
+/// writes a problem file template (solve/problem_template.hpp), its setup being a problem file
+/// (docs/solve.md).
 void addWriteSetupOptions(CLI::App& app);
 
 /// The text of the setup file at `path` for `command`'s options as parsed.

@@ -10,8 +10,9 @@
 // Everything else (masses, mass centers, path points, wrap objects, functions) is read as
 // written. OpenSim's results on 3.x files, its test references included, are those of the
 // rounded model: on gait10dof18musc the joint frames move by up to 2.1e-7 m (the back; the
-// ankles 1.1e-7 m: tests/io/osim_upgrade_precision_test.cpp), which moved muscle lengths by 1.5e-7 m and inverse-dynamics moments by ~1e-6 of their peak before
-// we did the same (tests/model/geometry_reference_test.cpp, id_reference_test.cpp).
+// ankles 1.1e-7 m: tests/io/osim_upgrade_precision_test.cpp), which moved muscle lengths by 1.5e-7
+// m and inverse-dynamics moments by ~1e-6 of their peak before we did the same
+// (tests/model/geometry_reference_test.cpp, id_reference_test.cpp).
 #include <array>
 
 namespace musco::internal {

@@ -191,7 +191,7 @@ TEST(ReportCommand, TrackAndSolveWriteThePageWithTheirConvergence) {
   const std::string fromTrack = slurp(trackPage);
   const int iterations = std::stoi(readTable(track).metadataValue("num_iterations").value());
   EXPECT_EQ(convergencePoints(fromTrack), iterations + 1);
-  EXPECT_NE(fromTrack.find("drift"), std::string::npos);  // the replay's section
+  EXPECT_NE(fromTrack.find("drift"), std::string::npos);                   // the replay's section
   EXPECT_NE(fromTrack.find("control-weight = 0.001"), std::string::npos);  // the run's options
   // Besides the convergence, the page `musco report` draws from the written files.
   const MuscoRun again =
