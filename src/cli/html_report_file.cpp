@@ -1,5 +1,7 @@
 #include "cli/html_report_file.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -42,6 +44,18 @@ int writeHtmlReport(const std::string& path, const Table& solution, const Report
   if (!sources.pngDir.empty()) writePngFigures(sources.pngDir, figures);
   writeFileAtomically(path, html);
   return static_cast<int>(figures.size());
+}
+
+void writeSolveReport(const std::string& path, const Table& solution, const SolveResult& result,
+                      const Table* outputs, const std::string& verifyPath,
+                      const std::string& runOptions) {
+  ReportSources sources;
+  sources.outputs = outputs;
+  sources.verifyPath = result.success ? verifyPath : "";
+  sources.history = &result.history;
+  sources.runOptions = runOptions;
+  writeHtmlReport(path, solution, sources);
+  fmt::print("report: {}\n", path);
 }
 
 }  // namespace musco::cli

@@ -22,6 +22,14 @@ struct ReportSources {
   std::string runOptions;
 };
 
+/// `--report PATH` of a solving command (inverse, track, solve), written whatever the verdict
+/// (a failed solve is worth a look): the page of `solution` with Ipopt's convergence from
+/// `result`, its `outputs` (may be null), the verification at `verifyPath` only when the solve
+/// succeeded (a failed one is not verified) and the run's options. Prints `report: PATH`.
+void writeSolveReport(const std::string& path, const Table& solution, const SolveResult& result,
+                      const Table* outputs, const std::string& verifyPath,
+                      const std::string& runOptions);
+
 /// Returns the number of figures. Throws InputError naming the file on a bad verification
 /// report or a table without the columns a report draws.
 int writeHtmlReport(const std::string& path, const Table& solution, const ReportSources& sources);

@@ -169,14 +169,8 @@ int runInverse(InverseCommandOptions& o) {
   if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
   // The page is written whatever the verdict: a failed solve or verification is worth a look.
   const auto writeReport = [&](int code) {
-    if (o.report.empty()) return code;
-    ReportSources sources;
-    sources.outputs = &outputsTable;
-    sources.verifyPath = r.success ? o.verify : "";
-    sources.runOptions = o.runOptions;
-    sources.history = &r.history;
-    writeHtmlReport(o.report, solutionTable, sources);
-    fmt::print("report: {}\n", o.report);
+    if (!o.report.empty())
+      writeSolveReport(o.report, solutionTable, r, &outputsTable, o.verify, o.runOptions);
     return code;
   };
   if (!r.success) {

@@ -71,12 +71,9 @@ int runSolve(const SolveCommandOptions& o) {
   fmt::print("output: {}\n", file.output);
   // The page is written whatever the verdict, as `musco inverse --report` does.
   if (!o.report.empty()) {
-    ReportSources sources;
-    sources.history = &r.history;
-    std::ifstream problemText(o.problem, std::ios::binary);  // read whole by readProblemFile
-    sources.runOptions.assign(std::istreambuf_iterator<char>(problemText), {});
-    writeHtmlReport(o.report, table, sources);
-    fmt::print("report: {}\n", o.report);
+    std::ifstream problem(o.problem, std::ios::binary);  // the run's options, read once more
+    writeSolveReport(o.report, table, r, nullptr, "",
+                     std::string(std::istreambuf_iterator<char>(problem), {}));
   }
   if (!r.success) {
     const std::string message =

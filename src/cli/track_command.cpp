@@ -166,14 +166,8 @@ int runTrack(TrackCommandOptions& o) {
   if (!o.outputs.empty()) fmt::print("outputs: {}\n", o.outputs);
   // The page is written whatever the verdict, as `musco inverse --report` does.
   const auto writeReport = [&](int code) {
-    if (o.report.empty()) return code;
-    ReportSources sources;
-    sources.outputs = &outputsTable;
-    sources.verifyPath = s.result.success ? o.verify : "";
-    sources.runOptions = o.runOptions;
-    sources.history = &s.result.history;
-    writeHtmlReport(o.report, table, sources);
-    fmt::print("report: {}\n", o.report);
+    if (!o.report.empty())
+      writeSolveReport(o.report, table, s.result, &outputsTable, o.verify, o.runOptions);
     return code;
   };
   if (!s.result.success) {
