@@ -29,3 +29,13 @@ class SolverError(MuscoError):
         super().__init__(message)
         self.solution = solution
         self.status = solution.status if solution is not None else ""
+
+
+def raise_if_failed(solution, failure_message, raise_on_failure):
+    """Raises SolverError with the command line's failure message, reworded for Python (the last
+    iterate is the error's ``.solution``), when the solve failed and the caller asked for it."""
+    if solution.success or not raise_on_failure:
+        return
+    raise SolverError(failure_message.replace(
+        "the last iterate was written with success=false",
+        "the last iterate is attached as the error's .solution (success=False)"), solution)

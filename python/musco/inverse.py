@@ -8,7 +8,7 @@ import tomllib
 import pandas as pd
 
 from . import _musco, tables
-from .errors import SolverError
+from .errors import raise_if_failed
 from .model import Model
 from .solution import Solution
 
@@ -140,9 +140,5 @@ def inverse(model, kinematics, *, progress=None, raise_on_failure=True, **option
     solution = Solution(tables.dict_to_frame(run.solution_table()),
                         outputs=tables.dict_to_frame(run.outputs_table()), notes=case.notes,
                         force_balance_residuals=run.force_balance_residuals(), case=case)
-    if not solution.success and raise_on_failure:
-        message = run.failure_message().replace(
-            "the last iterate was written with success=false",
-            "the last iterate is attached as the error's .solution (success=False)")
-        raise SolverError(message, solution)
+    raise_if_failed(solution, run.failure_message(), raise_on_failure)
     return solution

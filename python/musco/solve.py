@@ -3,7 +3,7 @@
 import os
 
 from . import _musco, tables
-from .errors import SolverError
+from .errors import raise_if_failed
 from .inverse import _log_progress
 from .solution import Solution
 
@@ -23,9 +23,5 @@ def solve(problem_file, *, progress=None, raise_on_failure=True):
 
     raw = _musco.solve_problem(os.fspath(problem_file), on_iteration)
     solution = Solution(tables.dict_to_frame(raw["table"]), notes=raw["notes"])
-    if not solution.success and raise_on_failure:
-        message = raw["failure"].replace(
-            "the last iterate was written with success=false",
-            "the last iterate is attached as the error's .solution (success=False)")
-        raise SolverError(message, solution)
+    raise_if_failed(solution, raw["failure"], raise_on_failure)
     return solution

@@ -7,7 +7,7 @@ import tempfile
 import pandas as pd
 
 from . import _musco, tables
-from .errors import SolverError
+from .errors import raise_if_failed
 from .inverse import _log_progress, _model_and_data_options, log
 from .solution import Solution
 
@@ -73,9 +73,5 @@ def track(model, states_reference, *, progress=None, raise_on_failure=True, **op
         [(rms, worst, "rad" if rotational else "m") for _, rotational, rms, worst in
          raw["tracking_errors"]],
         index=[name for name, *_ in raw["tracking_errors"]], columns=["rms", "max", "unit"])
-    if not solution.success and raise_on_failure:
-        message = raw["failure"].replace(
-            "the last iterate was written with success=false",
-            "the last iterate is attached as the error's .solution (success=False)")
-        raise SolverError(message, solution)
+    raise_if_failed(solution, raw["failure"], raise_on_failure)
     return solution
