@@ -54,7 +54,7 @@ add_link_options("$<${musco_is_executable}:LINKER:--push-state,--no-as-needed>"
 
 # Every library folder is one CMake target (musco_<folder>); lower layers never link higher ones.
 set(MUSCO_LAYERS common io signal model muscle ocp dynamics transcription nlp static_optimization
-  solve inverse track verify compare report batch)
+  solve inverse track calibrate verify compare report batch)
 foreach(layer ${MUSCO_LAYERS})
   add_subdirectory(src/${layer})
 endforeach()

@@ -67,25 +67,16 @@ void checkKey(const std::string& file, const toml::key& rawKey, const std::strin
 
 bool isPathKey(const std::string& key) { return kPathKeys.count(key) > 0; }
 
-std::vector<std::string> expandSetupFile(const std::vector<std::string>& args,
-                                         const SetupKeys* keys) {
-  if (args.empty() || !endsWith(args[0], ".toml")) return args;
-  const std::string file = args[0];
-  const toml::table table = parseTomlFile(file, "setup file");
+std::vector<std::string> tableArguments(const toml::table& table, const std::string& file,
+                                        const SetupKeys* keys,
+                                        const std::set<std::string>& skipKeys) {
   const fs::path base = fs::path(file).parent_path();
-
-  std::set<std::string> explicitKeys;
-  for (size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a.rfind("--", 0) == 0) explicitKeys.insert(a.substr(2, a.find('=') - 2));
-  }
-
   std::vector<std::string> expanded;
   for (const auto& [rawKey, node] : table) {
     std::string key(rawKey.str());
     std::replace(key.begin(), key.end(), '_', '-');
     if (keys != nullptr) checkKey(file, rawKey, key, *keys);
-    if (explicitKeys.count(key)) continue;
+    if (skipKeys.count(key)) continue;
     std::string value;
     if (const toml::table* map = node.as_table()) {
       // A mapping (`[emg-map]`: `gastrocnemius = ["gasmed_r", "gaslat_r"]`): the option's
@@ -116,6 +107,20 @@ std::vector<std::string> expandSetupFile(const std::vector<std::string>& args,
     }
     expanded.push_back("--" + key + "=" + value);
   }
+  return expanded;
+}
+
+std::vector<std::string> expandSetupFile(const std::vector<std::string>& args,
+                                         const SetupKeys* keys) {
+  if (args.empty() || !endsWith(args[0], ".toml")) return args;
+  const std::string file = args[0];
+  const toml::table table = parseTomlFile(file, "setup file");
+  std::set<std::string> explicitKeys;
+  for (size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) == 0) explicitKeys.insert(a.substr(2, a.find('=') - 2));
+  }
+  std::vector<std::string> expanded = tableArguments(table, file, keys, explicitKeys);
   expanded.insert(expanded.end(), args.begin() + 1, args.end());
   return expanded;
 }

@@ -3,6 +3,9 @@
 // names without dashes (`mesh-interval = 0.02`; `mesh_interval` is accepted too). Options given
 // on the command line win over the file. Relative paths in the file are relative to the file.
 // `musco <command> --write-setup F.toml` writes such a file (setup_writer.hpp).
+#include <toml++/toml.h>
+
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,14 @@ struct SetupKeys {
 /// the line and the key with the closest known key (did_you_mean.hpp).
 std::vector<std::string> expandSetupFile(const std::vector<std::string>& args,
                                          const SetupKeys* keys = nullptr);
+
+/// The `--key=value` arguments of a table of option keys, in the file's order: arrays joined
+/// by commas, mappings as NAME=VALUE[+VALUE…] entries, `false` flags dropped, relative paths of
+/// path keys made relative to `file`'s folder; keys in `skipKeys` left out. With `keys`, an
+/// unknown key is an InputError naming the file and line.
+std::vector<std::string> tableArguments(const toml::table& table, const std::string& file,
+                                        const SetupKeys* keys,
+                                        const std::set<std::string>& skipKeys = {});
 
 /// Keys whose values are file or folder paths: relative to the setup file's folder.
 bool isPathKey(const std::string& key);

@@ -128,7 +128,8 @@ void addWriteSetupOptions(CLI::App& app) {
           ->type_name("FILE");
       continue;
     }
-    if (command->get_name() == "batch") continue;  // a manifest, not options
+    if (command->get_name() == "batch" || command->get_name() == "calibrate")
+      continue;  // a manifest, not options
     // CLI11 runs option callbacks in the order the options were added, and all of them before
     // it checks the required options: this one, added last, sees every value parsed and ends
     // the run (CLI::Success: exit 0) before the command's own callback or any requirement.

@@ -287,6 +287,20 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
   return c;
 }
 
+IpoptOptions ipoptOptionsOf(const InverseOptions& o) {
+  IpoptOptions ipopt;
+  ipopt.tolerance = o.tolerance;
+  ipopt.constraintTolerance = o.constraintTolerance;
+  ipopt.maxIterations = o.maxIterations;
+  ipopt.maxWallTime = o.maxTime;
+  if (o.objectiveScaling) {
+    if (!(*o.objectiveScaling > 0)) throw InputError("--objective-scaling must be positive");
+    ipopt.objectiveScaling = *o.objectiveScaling;
+  }
+  ipopt.progress = o.progress;
+  return ipopt;
+}
+
 InverseSolution solveInverse(const InverseCase& c, const IterationCallback& onIteration) {
   const Clock::time_point start = Clock::now();
   Eigen::MatrixXd guess;
@@ -297,17 +311,7 @@ InverseSolution solveInverse(const InverseCase& c, const IterationCallback& onIt
   else
     throw InputError("--initial-guess: expected 'bounds' or 'static-optimization', got '" +
                      c.options.initialGuess + "'");
-  IpoptOptions ipopt;
-  ipopt.tolerance = c.options.tolerance;
-  ipopt.constraintTolerance = c.options.constraintTolerance;
-  ipopt.maxIterations = c.options.maxIterations;
-  ipopt.maxWallTime = c.options.maxTime;
-  if (c.options.objectiveScaling) {
-    if (!(*c.options.objectiveScaling > 0))
-      throw InputError("--objective-scaling must be positive");
-    ipopt.objectiveScaling = *c.options.objectiveScaling;
-  }
-  ipopt.progress = c.options.progress;
+  IpoptOptions ipopt = ipoptOptionsOf(c.options);
   ipopt.onIteration = onIteration;
   InverseSolution s;
   s.result = solveWithIpopt(*c.transcription, c.transcription->packTrajectory(guess), ipopt);

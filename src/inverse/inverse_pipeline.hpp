@@ -51,6 +51,10 @@ struct InverseSolution {
   double solveSeconds = 0;
 };
 
+/// The Ipopt settings of inverse options (tolerances, limits, objective scaling, progress);
+/// InputError for a non-positive objective scaling.
+IpoptOptions ipoptOptionsOf(const InverseOptions& options);
+
 /// `onIteration` (optional) is called after every Ipopt iteration; returning false stops the
 /// solve at that iterate (SolveStatus::UserStop).
 InverseSolution solveInverse(const InverseCase& inverseCase,

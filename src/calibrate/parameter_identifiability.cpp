@@ -1,0 +1,65 @@
+#include "calibrate/parameter_identifiability.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace musco {
+
+std::vector<ParameterIdentifiability> assessIdentifiability(const CalibrationProblem& problem,
+                                                            const Eigen::MatrixXd& trajectory) {
+  const std::vector<CalibrationParameter>& parameters = problem.getParameters();
+  const std::vector<double> estimates = problem.extractParameters(trajectory);
+  std::vector<ParameterIdentifiability> out(parameters.size());
+  std::vector<double> sumF(parameters.size(), 0), sumR(parameters.size(), 0),
+      sumT(parameters.size(), 0);
+  int count = 0;
+  for (int i = 0; i < problem.numTrials(); ++i) {
+    const MuscleRedundancyProblem& trial = *problem.getTrial(i).problem;
+    const MuscleRedundancyData& data = trial.getData();
+    const Eigen::MatrixXd z = problem.extractTrial(trajectory, i);
+    for (int k = 0; k < data.numGridPoints(); ++k, ++count) {
+      for (size_t p = 0; p < parameters.size(); ++p) {
+        const CalibrationParameter& q = parameters[p];
+        const DeGrooteFregly2016Muscle& muscle = trial.getMuscles()[q.muscleIndex];
+        const MuscleColumns& c = trial.getLayout().muscles[q.muscleIndex];
+        MuscleParameterValues theta = nominalParameterValues(muscle);
+        for (size_t o = 0; o < parameters.size(); ++o)  // this muscle's estimates
+          if (parameters[o].muscleIndex == q.muscleIndex) {
+            if (parameters[o].kind == MuscleParameter::OptimalFiberLength)
+              theta.optimalFiberLengthScale = estimates[o];
+            if (parameters[o].kind == MuscleParameter::TendonSlackLength)
+              theta.tendonSlackLengthScale = estimates[o];
+            if (parameters[o].kind == MuscleParameter::TendonStiffness)
+              theta.tendonStiffness = estimates[o];
+          }
+        const double a = z(k, c.activation);
+        const CompliantResidualPartials r = calcEquilibriumResidualParameterPartials(
+            muscle, data.muscleLengths(k, q.muscleIndex), data.muscleSpeeds(k, q.muscleIndex), a,
+            z(k, c.normTendonForce), z(k, c.tendonForceDerivative), theta);
+        const int at = 3 + static_cast<int>(q.kind);
+        const double dF = muscle.getMaxIsometricForce() * r.gradient[at] / r.gradient[1] *
+                          q.nominal;
+        const double arm = data.momentArms[k].col(q.muscleIndex).norm();
+        out[p].peakActivation = std::max(out[p].peakActivation, a);
+        sumF[p] += dF * dF;
+        sumR[p] += arm * arm;
+        sumT[p] += arm * arm * dF * dF;
+      }
+    }
+  }
+  for (size_t p = 0; p < parameters.size(); ++p) {
+    ParameterIdentifiability& e = out[p];
+    const double fmax =
+        problem.getTrial(0).problem->getMuscles()[parameters[p].muscleIndex].getMaxIsometricForce();
+    e.forceSensitivity = std::sqrt(sumF[p] / count);
+    e.momentArm = std::sqrt(sumR[p] / count);
+    e.momentSensitivity = std::sqrt(sumT[p] / count);
+    e.identifiable = e.momentSensitivity >= kMinMomentSensitivity;
+    if (!e.identifiable)
+      e.reason = e.forceSensitivity / fmax < kMinForceFraction ? "activation-limited"
+                                                               : "moment-arm-limited";
+  }
+  return out;
+}
+
+}  // namespace musco

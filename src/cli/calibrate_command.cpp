@@ -1,0 +1,198 @@
+// `musco calibrate MANIFEST.toml`: muscle parameters estimated from several trials of one
+// subject in one NLP (docs/calibrate.md). Thin: manifest → inverse cases → calibration problem
+// → calibrated model, estimates table and per-trial solutions.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "calibrate/calibration_solve.hpp"
+#include "calibrate/parameter_identifiability.hpp"
+#include "cli/calibration_manifest.hpp"
+#include "cli/command_registry.hpp"
+#include "cli/solve_failure.hpp"
+#include "common/error.hpp"
+#include "common/log.hpp"
+#include "inverse/solution_tables.hpp"
+#include "io/atomic_file.hpp"
+#include "io/osim_muscle_property_edit.hpp"
+#include "io/table_writer.hpp"
+#include "muscle/degroote_fregly_curves.hpp"
+
+namespace musco::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CalibrateOptions {
+  std::string manifest, outputModel, estimates, solutions;
+  bool quiet = false;
+};
+
+std::string readWhole(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read the model file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The model property value of an estimate: lopt₀λo, lTs₀λs, or the tendon strain at one
+/// normalised force of kT (εT0 = ln((1 + c3)/c1)/kT + c2 − 1, the inverse of the muscle's kT).
+double propertyValue(const DeGrooteFregly2016Muscle& m, MuscleParameter kind, double estimate) {
+  switch (kind) {
+    case MuscleParameter::OptimalFiberLength:
+      return estimate * m.getParameters().optimalFiberLength;
+    case MuscleParameter::TendonSlackLength:
+      return estimate * m.getParameters().tendonSlackLength;
+    case MuscleParameter::TendonStiffness:
+      return std::log((1.0 + dgf::kTendonC3) / dgf::kTendonC1) / estimate + dgf::kTendonC2 - 1.0;
+  }
+  return estimate;
+}
+
+MuscleProperty propertyOf(MuscleParameter kind) {
+  switch (kind) {
+    case MuscleParameter::OptimalFiberLength: return MuscleProperty::OptimalFiberLength;
+    case MuscleParameter::TendonSlackLength: return MuscleProperty::TendonSlackLength;
+    case MuscleParameter::TendonStiffness: break;
+  }
+  return MuscleProperty::TendonStrainAtOneNormForce;
+}
+
+int runCalibrate(CalibrateOptions& o) {
+  setQuiet(o.quiet);
+  CalibrationManifest manifest = readCalibrationManifest(o.manifest);
+  const std::string model = manifest.trials.front().inverse.model;
+  for (const CalibrationTrialOptions& t : manifest.trials)
+    if (fs::path(t.inverse.model).lexically_normal() != fs::path(model).lexically_normal())
+      throw InputError(fmt::format(
+          "{}: trial '{}' uses model '{}', trial '{}' '{}': a calibration is of one model",
+          o.manifest, t.name, t.inverse.model, manifest.trials.front().name, model));
+  if (o.estimates.empty())
+    o.estimates = (fs::path(o.outputModel).parent_path() /
+                   (fs::path(o.outputModel).stem().string() + "_estimates.tsv"))
+                      .string();
+  checkOutputPath(o.outputModel);
+  checkOutputPath(o.estimates);
+  std::error_code same;
+  if (fs::exists(o.outputModel) && fs::equivalent(o.outputModel, model, same))
+    throw InputError("--output-model: '" + o.outputModel +
+                     "' is the input model; write the calibrated model to another file");
+  if (!o.solutions.empty() && !fs::is_directory(o.solutions))
+    throw InputError("--solutions: '" + o.solutions + "' is not a folder");
+
+  std::vector<std::unique_ptr<InverseCase>> cases;
+  std::vector<const InverseCase*> trials;
+  std::vector<std::string> names;
+  for (CalibrationTrialOptions& t : manifest.trials) {
+    t.inverse.progress = !o.quiet;
+    progress("trial '{}': {:.4g}–{:.4g} s", t.name, *t.inverse.t0, *t.inverse.t1);
+    cases.push_back(prepareInverse(t.inverse));
+    trials.push_back(cases.back().get());
+    names.push_back(t.name);
+  }
+  const CalibrationProblem problem(trials, names, manifest.spec);
+  CalibrationSolution solution = solveCalibration(problem);
+  const SolveResult& r = solution.result;
+  const Transcription& tr = *solution.transcription;
+
+  const std::vector<CalibrationParameter>& parameters = problem.getParameters();
+  const std::vector<ParameterIdentifiability> identifiability =
+      assessIdentifiability(problem, solution.trajectory);
+  const auto& muscles = problem.getTrial(0).problem->getMuscles();
+
+  fmt::print("musco calibrate: model '{}', {} trials, {} parameters of {} muscles\n",
+             cases.front()->spec.name, trials.size(), parameters.size(),
+             manifest.spec.muscles.size());
+  fmt::print("transcription: {}, {} intervals per trial; {} variables, {} constraints\n",
+             toString(cases.front()->transcriptionOptions.scheme), tr.getMesh().numIntervals,
+             tr.numVariables(), tr.numConstraints());
+  for (int i = 0; i < problem.numTrials(); ++i)
+    fmt::print("  trial {:<16} {:.4g}–{:.4g} s\n", names[i], cases[i]->t0, cases[i]->t1);
+  fmt::print("ipopt: {} ({}), {} iterations, objective {:.10g}, {:.3f} s\n", r.statusText,
+             r.success ? "success" : "FAILED", r.iterations, r.objective, solution.solveSeconds);
+
+  // Estimates: the table and the model edits.
+  std::string table =
+      "muscle\tparameter\tnominal\testimate\tscale\tchange_percent\tidentifiable\treason\t"
+      "moment_sensitivity\tforce_sensitivity\tmoment_arm\tpeak_activation\n";
+  std::vector<MusclePropertyEdit> edits;
+  fmt::print("{:<16} {:<22} {:>12} {:>12} {:>9}  {}\n", "muscle", "parameter", "nominal",
+             "estimate", "change", "identifiable (moment sensitivity, N·m)");
+  for (size_t p = 0; p < parameters.size(); ++p) {
+    const CalibrationParameter& q = parameters[p];
+    const DeGrooteFregly2016Muscle& m = muscles[q.muscleIndex];
+    const double estimate = solution.estimates[p];
+    const double nominalValue = propertyValue(m, q.kind, q.nominal);
+    const double value = propertyValue(m, q.kind, estimate);
+    const double change = 100.0 * (estimate / q.nominal - 1.0);
+    const ParameterIdentifiability& id = identifiability[p];
+    const char* kind = toString(q.kind);
+    // The table lists kT itself; the model takes the strain it implies.
+    const double listedNominal = q.kind == MuscleParameter::TendonStiffness ? q.nominal : nominalValue;
+    const double listed = q.kind == MuscleParameter::TendonStiffness ? estimate : value;
+    table += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.6g}\n",
+                         q.muscle, kind, listedNominal, listed, estimate / q.nominal, change,
+                         id.identifiable ? "yes" : "no", id.identifiable ? "-" : id.reason,
+                         id.momentSensitivity, id.forceSensitivity, id.momentArm,
+                         id.peakActivation);
+    fmt::print("{:<16} {:<22} {:>12.6g} {:>12.6g} {:>+8.2f}%  {} ({:.3g})\n", q.muscle, kind,
+               listedNominal, listed, change, id.identifiable ? "yes" : "no: " + id.reason,
+               id.momentSensitivity);
+    edits.push_back({q.muscle, propertyOf(q.kind), value});
+  }
+
+  if (!o.solutions.empty())
+    for (int i = 0; i < problem.numTrials(); ++i) {
+      InverseSolution trial;
+      trial.result = r;
+      trial.trajectory = problem.extractTrial(solution.trajectory, i);
+      const std::string path = (fs::path(o.solutions) / (names[i] + ".sto")).string();
+      writeTable(path, makeSolutionTable(*cases[i], trial));
+      fmt::print("solution: {}\n", path);
+    }
+  if (!r.success) {
+    std::string message = describeSolveFailure(r, {"max-iterations", "max-time"},
+                                               cases.front()->options.maxIterations,
+                                               cases.front()->options.maxTime);
+    message += describeViolatedConstraints(tr, r.x, cases.front()->options.constraintTolerance);
+    message += describeVariablesAtBounds(tr, r.x, kMusclesAtBoundsSuggestion);
+    message += "\nno calibrated model or estimates were written";
+    std::fprintf(stderr, "error: %s\n", message.c_str());
+    return kFailed;
+  }
+  writeFileAtomically(o.outputModel, editMuscleProperties(readWhole(model), model, edits));
+  writeFileAtomically(o.estimates, table);
+  fmt::print("calibrated model: {}\nestimates: {}\n", o.outputModel, o.estimates);
+  return kSuccess;
+}
+
+void addCalibrateCommand(CLI::App& app) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate",
+      "Estimate muscle parameters (optimal fiber length, tendon slack length, tendon "
+      "stiffness) from several trials of one subject in one problem (docs/calibrate.md)");
+  cmd->add_option("manifest", o->manifest, "The calibration manifest (TOML: trials, [calibrate])")
+      ->required();
+  cmd->add_option("--output-model", o->outputModel,
+                  "The calibrated .osim: the input model with only the estimated properties "
+                  "changed")
+      ->required();
+  cmd->add_option("--estimates", o->estimates,
+                  "Table of the estimates (TSV; default: <output-model stem>_estimates.tsv)");
+  cmd->add_option("--solutions", o->solutions,
+                  "Folder for each trial's solution (<trial>.sto, musco inverse's layout)");
+  cmd->add_flag("--quiet", o->quiet, "No progress lines");
+  cmd->callback([o] { setExitCode(runCalibrate(*o)); });
+}
+
+}  // namespace
+
+MUSCO_REGISTER_COMMAND(44, addCalibrateCommand);
+
+}  // namespace musco::cli
