@@ -89,3 +89,10 @@ foreach(page ${doc_pages})
             --root ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR} ${page})
   set_tests_properties(docs.${page_name} PROPERTIES LABELS docs TIMEOUT 900)
 endforeach()
+
+# `musco calibrate`: the multi-trial parameter estimation (library and executable).
+musco_add_test_area(calibrate musco_calibrate)
+if(TARGET test_calibrate)
+  target_compile_definitions(test_calibrate PRIVATE MUSCO_EXE="$<TARGET_FILE:musco>")
+  add_dependencies(test_calibrate musco)
+endif()

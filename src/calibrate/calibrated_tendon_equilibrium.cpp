@@ -10,8 +10,9 @@ namespace musco {
 namespace {
 
 int countCompliant(const MuscleLayout& layout) {
-  return static_cast<int>(std::count_if(layout.muscles.begin(), layout.muscles.end(),
-                                        [](const MuscleColumns& c) { return c.normTendonForce >= 0; }));
+  return static_cast<int>(
+      std::count_if(layout.muscles.begin(), layout.muscles.end(),
+                    [](const MuscleColumns& c) { return c.normTendonForce >= 0; }));
 }
 
 }  // namespace
@@ -36,9 +37,8 @@ CalibratedTendonEquilibriumFunction::CalibratedTendonEquilibriumFunction(
     }
     Row row{&muscles[m], static_cast<int>(m), muscles[m].getMaxIsometricForce(), {}, {}, 0, {}};
     row.nominal = nominalParameterValues(muscles[m]);
-    row.cols = {columns[c.activation], columns[c.normTendonForce],
-                columns[c.tendonForceDerivative], parameters[m][0], parameters[m][1],
-                parameters[m][2]};
+    row.cols = {columns[c.activation], columns[c.normTendonForce], columns[c.tendonForceDerivative],
+                parameters[m][0],      parameters[m][1],           parameters[m][2]};
     const int r = static_cast<int>(rows_.size());
     row.jacobianBegin = static_cast<int>(jacobian.size());
     for (int i = 0; i < 6; ++i)
@@ -61,8 +61,8 @@ CompliantResidualPartials CalibratedTendonEquilibriumFunction::partials(const Po
   if (row.cols[5] >= 0) theta.tendonStiffness = z[row.cols[5]];
   return calcEquilibriumResidualParameterPartials(
       *row.muscle, data_.muscleLengths(ctx.grid, row.muscleIndex),
-      data_.muscleSpeeds(ctx.grid, row.muscleIndex), z[row.cols[0]], z[row.cols[1]],
-      z[row.cols[2]], theta);
+      data_.muscleSpeeds(ctx.grid, row.muscleIndex), z[row.cols[0]], z[row.cols[1]], z[row.cols[2]],
+      theta);
 }
 
 void CalibratedTendonEquilibriumFunction::calc(const PointContext& ctx, const double* z,

@@ -43,10 +43,10 @@ class CalibratedTendonEquilibriumFunction : public OcpFunction {
   struct Row {
     const DeGrooteFregly2016Muscle* muscle;
     int muscleIndex;
-    double scale;                     // Fmax (N)
-    std::array<int, 6> cols;          // Z columns of (a, F̃T, ζ, λo, λs, kT); −1: constant
-    MuscleParameterValues nominal;    // θ where a parameter is constant
-    int jacobianBegin = 0;            // first Jacobian entry; then one per present column
+    double scale;                   // Fmax (N)
+    std::array<int, 6> cols;        // Z columns of (a, F̃T, ζ, λo, λs, kT); −1: constant
+    MuscleParameterValues nominal;  // θ where a parameter is constant
+    int jacobianBegin = 0;          // first Jacobian entry; then one per present column
     std::array<std::array<int, 6>, 6> hessian;  // Hessian entry of (i, j), −1 when absent
   };
   CompliantResidualPartials partials(const PointContext& ctx, const double* z,

@@ -15,9 +15,12 @@ namespace musco {
 
 const char* toString(MuscleParameter parameter) {
   switch (parameter) {
-    case MuscleParameter::OptimalFiberLength: return "optimal_fiber_length";
-    case MuscleParameter::TendonSlackLength: return "tendon_slack_length";
-    case MuscleParameter::TendonStiffness: return "tendon_stiffness";
+    case MuscleParameter::OptimalFiberLength:
+      return "optimal_fiber_length";
+    case MuscleParameter::TendonSlackLength:
+      return "tendon_slack_length";
+    case MuscleParameter::TendonStiffness:
+      return "tendon_stiffness";
   }
   return "?";
 }
@@ -64,15 +67,14 @@ int findMuscle(const std::vector<DeGrooteFregly2016Muscle>& muscles, const std::
     if (muscles[m].getName() == name) return static_cast<int>(m);
   std::string known;
   for (const auto& m : muscles) known += (known.empty() ? "" : ", ") + m.getName();
-  throw InputError(fmt::format("calibration: '{}' is not a muscle of the problem (muscles: {})",
-                               name, known));
+  throw InputError(
+      fmt::format("calibration: '{}' is not a muscle of the problem (muscles: {})", name, known));
 }
 
 }  // namespace
 
 CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
-                                       std::vector<std::string> names,
-                                       const CalibrationSpec& spec)
+                                       std::vector<std::string> names, const CalibrationSpec& spec)
     : trials_(std::move(trials)), names_(std::move(names)) {
   checkTrials(trials_, names_);
   const auto& muscles = trials_.front()->problem->getMuscles();
@@ -88,10 +90,18 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
         info.name = names_[i] + ":" + info.name;
         int index = -1;
         switch (kind) {
-          case VariableKind::State: index = ocp_->addState(info); break;
-          case VariableKind::Control: index = ocp_->addControl(info); break;
-          case VariableKind::Algebraic: index = ocp_->addAlgebraic(info); break;
-          case VariableKind::Parameter: index = ocp_->addParameter(info); break;
+          case VariableKind::State:
+            index = ocp_->addState(info);
+            break;
+          case VariableKind::Control:
+            index = ocp_->addControl(info);
+            break;
+          case VariableKind::Algebraic:
+            index = ocp_->addAlgebraic(info);
+            break;
+          case VariableKind::Parameter:
+            index = ocp_->addParameter(info);
+            break;
         }
         local[i].push_back({kind, index});
       }
@@ -166,8 +176,8 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
       ocp_->addEndpointConstraint(wrap(v.function, true, 1.0), v.lower, v.upper);
   }
   if (!dynamics.empty())
-    ocp_->setDynamics(std::make_shared<StackedFunction>("dynamics", ocp_->numStates(),
-                                                        std::move(dynamics)));
+    ocp_->setDynamics(
+        std::make_shared<StackedFunction>("dynamics", ocp_->numStates(), std::move(dynamics)));
   if (!parameters_.empty() && spec.regularization > 0) {
     std::vector<SquaredTerm> terms;
     for (const CalibrationParameter& p : parameters_)

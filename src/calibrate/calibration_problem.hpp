@@ -34,6 +34,15 @@ struct CalibrationSpec {
   Bounds tendonSlackLengthScale{0.8, 1.2};   ///< λs
   Bounds tendonStiffnessScale{0.5, 2.0};     ///< kT / kT₀
   double regularization = 0.01;              ///< w_θ
+
+  /// The same estimates with every bound closed at the nominal value (phase 1 of
+  /// calibration_solve.hpp).
+  CalibrationSpec withParametersFixed() const {
+    CalibrationSpec fixed = *this;
+    fixed.optimalFiberLengthScale = fixed.tendonSlackLengthScale = fixed.tendonStiffnessScale =
+        Bounds::fixed(1.0);
+    return fixed;
+  }
 };
 
 /// One estimated parameter: which muscle, which property, its column in Z.

@@ -1,8 +1,15 @@
 #pragma once
 // Transcribes and solves a calibration problem (calibration_problem.hpp) with the first
-// trial's transcription and Ipopt settings (the trials of a manifest share them): the grid is
-// the trials' common N intervals on τ ∈ [0, 1], the guess every trial's own inverse guess
-// with θ nominal.
+// trial's transcription and Ipopt settings (the trials of a manifest share them), on the
+// trials' common N intervals on τ ∈ [0, 1], in two phases:
+//   1. θ held at its nominal value (the same problem with θ's bounds closed), from every trial's
+//      own inverse guess: the trials' inverse solutions;
+//   2. θ free, from phase 1's solution.
+// Why: from the inverse's cold guess (activations 0.5) the first iterations move θ far while
+// the excitations are still nowhere near the data, and Ipopt then settles in another local
+// minimum. On the synthetic gait10dof18musc case started at the true θ, a one-phase solve
+// ended at objective 1.025 with θ up to 17 % off; closing θ's bounds gave 0.9513 at the
+// true θ, and the two-phase solve stays there.
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -16,13 +23,17 @@ namespace musco {
 
 struct CalibrationSolution {
   SolveResult result;
-  Eigen::MatrixXd trajectory;    ///< G × n_Z
-  std::vector<double> estimates; ///< per CalibrationProblem::getParameters() entry
+  Eigen::MatrixXd trajectory;     ///< G × n_Z
+  std::vector<double> estimates;  ///< per CalibrationProblem::getParameters() entry
   double solveSeconds = 0;
+  int phaseOneIterations = 0;
   std::unique_ptr<Transcription> transcription;  ///< what was solved (for failure messages)
 };
 
+/// `fixedParameters`: `problem` with every θ bound closed at its nominal value (phase 1;
+/// null: a one-phase solve). The two must have the same variables.
 CalibrationSolution solveCalibration(const CalibrationProblem& problem,
+                                     const CalibrationProblem* fixedParameters,
                                      const IterationCallback& onIteration = {});
 
 }  // namespace musco

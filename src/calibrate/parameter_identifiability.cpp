@@ -1,5 +1,6 @@
 #include "calibrate/parameter_identifiability.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
@@ -10,15 +11,17 @@ std::vector<ParameterIdentifiability> assessIdentifiability(const CalibrationPro
   const std::vector<CalibrationParameter>& parameters = problem.getParameters();
   const std::vector<double> estimates = problem.extractParameters(trajectory);
   std::vector<ParameterIdentifiability> out(parameters.size());
-  std::vector<double> sumF(parameters.size(), 0), sumR(parameters.size(), 0),
-      sumT(parameters.size(), 0);
-  int count = 0;
+  const int P = static_cast<int>(parameters.size());
+  std::vector<double> sumF(P, 0), sumR(P, 0);
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(P, P);
+  int count = 0, rows = 0;
   for (int i = 0; i < problem.numTrials(); ++i) {
     const MuscleRedundancyProblem& trial = *problem.getTrial(i).problem;
     const MuscleRedundancyData& data = trial.getData();
     const Eigen::MatrixXd z = problem.extractTrial(trajectory, i);
     for (int k = 0; k < data.numGridPoints(); ++k, ++count) {
-      for (size_t p = 0; p < parameters.size(); ++p) {
+      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(data.numCoordinates(), P);
+      for (int p = 0; p < P; ++p) {
         const CalibrationParameter& q = parameters[p];
         const DeGrooteFregly2016Muscle& muscle = trial.getMuscles()[q.muscleIndex];
         const MuscleColumns& c = trial.getLayout().muscles[q.muscleIndex];
@@ -37,24 +40,33 @@ std::vector<ParameterIdentifiability> assessIdentifiability(const CalibrationPro
             muscle, data.muscleLengths(k, q.muscleIndex), data.muscleSpeeds(k, q.muscleIndex), a,
             z(k, c.normTendonForce), z(k, c.tendonForceDerivative), theta);
         const int at = 3 + static_cast<int>(q.kind);
-        const double dF = muscle.getMaxIsometricForce() * r.gradient[at] / r.gradient[1] *
-                          q.nominal;
+        const double dF =
+            muscle.getMaxIsometricForce() * r.gradient[at] / r.gradient[1] * q.nominal;
         const double arm = data.momentArms[k].col(q.muscleIndex).norm();
+
         out[p].peakActivation = std::max(out[p].peakActivation, a);
         sumF[p] += dF * dF;
         sumR[p] += arm * arm;
-        sumT[p] += arm * arm * dF * dF;
+        J.col(p) = data.momentArms[k].col(q.muscleIndex) * dF;
       }
+      G += J.transpose() * J;
+      rows += data.numCoordinates();
     }
   }
-  for (size_t p = 0; p < parameters.size(); ++p) {
+  G /= std::max(rows, 1);
+  // (G⁻¹)_pp through a rank-revealing factorisation: a parameter in G's null space has S_c = 0.
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(G);
+  const Eigen::MatrixXd inverse = cod.pseudoInverse();
+  for (int p = 0; p < P; ++p) {
     ParameterIdentifiability& e = out[p];
     const double fmax =
         problem.getTrial(0).problem->getMuscles()[parameters[p].muscleIndex].getMaxIsometricForce();
     e.forceSensitivity = std::sqrt(sumF[p] / count);
     e.momentArm = std::sqrt(sumR[p] / count);
-    e.momentSensitivity = std::sqrt(sumT[p] / count);
-    e.identifiable = e.momentSensitivity >= kMinMomentSensitivity;
+    e.momentSensitivity = std::sqrt(G(p, p));
+    e.conditionalSensitivity =
+        cod.rank() == P && inverse(p, p) > 0 ? 1.0 / std::sqrt(inverse(p, p)) : 0.0;
+    e.identifiable = e.conditionalSensitivity >= kMinConditionalSensitivity;
     if (!e.identifiable)
       e.reason = e.forceSensitivity / fmax < kMinForceFraction ? "activation-limited"
                                                                : "moment-arm-limited";

@@ -33,7 +33,8 @@ TrialFunction::TrialFunction(std::shared_ptr<const OcpFunction> inner, std::vect
   for (int h = 0; h < halves; ++h)
     for (int c : columns) map_.push_back(c + h * globalPointVariables);
   SparsityPattern jacobian, hessian;
-  for (const SparsityEntry& e : inner_->getJacobianPattern()) jacobian.push_back({e.row, map_[e.col]});
+  for (const SparsityEntry& e : inner_->getJacobianPattern())
+    jacobian.push_back({e.row, map_[e.col]});
   for (const SparsityEntry& e : inner_->getHessianPattern())
     hessian.push_back({map_[e.row], map_[e.col]});
   setSparsity(std::move(jacobian), std::move(hessian));
@@ -58,8 +59,7 @@ void TrialFunction::calc(const PointContext& ctx, const double* z, double* value
     for (int r = 0; r < numOutputs(); ++r) values[r] *= scale_;
 }
 
-void TrialFunction::calcJacobian(const PointContext& ctx, const double* z,
-                                 double* jacobian) const {
+void TrialFunction::calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const {
   inner_->calcJacobian(trialContext(ctx), gather(z), jacobian);
   if (scale_ != 1.0)
     for (size_t i = 0; i < getJacobianPattern().size(); ++i) jacobian[i] *= scale_;

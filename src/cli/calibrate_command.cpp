@@ -56,9 +56,12 @@ double propertyValue(const DeGrooteFregly2016Muscle& m, MuscleParameter kind, do
 
 MuscleProperty propertyOf(MuscleParameter kind) {
   switch (kind) {
-    case MuscleParameter::OptimalFiberLength: return MuscleProperty::OptimalFiberLength;
-    case MuscleParameter::TendonSlackLength: return MuscleProperty::TendonSlackLength;
-    case MuscleParameter::TendonStiffness: break;
+    case MuscleParameter::OptimalFiberLength:
+      return MuscleProperty::OptimalFiberLength;
+    case MuscleParameter::TendonSlackLength:
+      return MuscleProperty::TendonSlackLength;
+    case MuscleParameter::TendonStiffness:
+      break;
   }
   return MuscleProperty::TendonStrainAtOneNormForce;
 }
@@ -96,7 +99,9 @@ int runCalibrate(CalibrateOptions& o) {
     names.push_back(t.name);
   }
   const CalibrationProblem problem(trials, names, manifest.spec);
-  CalibrationSolution solution = solveCalibration(problem);
+  const CalibrationProblem fixed(trials, names, manifest.spec.withParametersFixed());
+  progress("phase 1: the trials with the nominal parameters; phase 2: the parameters free");
+  CalibrationSolution solution = solveCalibration(problem, &fixed);
   const SolveResult& r = solution.result;
   const Transcription& tr = *solution.transcription;
 
@@ -113,16 +118,22 @@ int runCalibrate(CalibrateOptions& o) {
              tr.numVariables(), tr.numConstraints());
   for (int i = 0; i < problem.numTrials(); ++i)
     fmt::print("  trial {:<16} {:.4g}–{:.4g} s\n", names[i], cases[i]->t0, cases[i]->t1);
-  fmt::print("ipopt: {} ({}), {} iterations, objective {:.10g}, {:.3f} s\n", r.statusText,
-             r.success ? "success" : "FAILED", r.iterations, r.objective, solution.solveSeconds);
+  fmt::print(
+      "ipopt: {} ({}), {} iterations ({} with the nominal parameters first), objective "
+      "{:.10g}, {:.3f} s\n",
+      r.statusText, r.success ? "success" : "FAILED", r.iterations, solution.phaseOneIterations,
+      r.objective, solution.solveSeconds);
+  for (const auto& [name, value] : r.objectiveTerms)
+    fmt::print("  objective_{:<28} {:.10g}\n", name, value);
 
   // Estimates: the table and the model edits.
   std::string table =
       "muscle\tparameter\tnominal\testimate\tscale\tchange_percent\tidentifiable\treason\t"
-      "moment_sensitivity\tforce_sensitivity\tmoment_arm\tpeak_activation\n";
+      "conditional_sensitivity\tmoment_sensitivity\tforce_sensitivity\tmoment_arm\t"
+      "peak_activation\n";
   std::vector<MusclePropertyEdit> edits;
   fmt::print("{:<16} {:<22} {:>12} {:>12} {:>9}  {}\n", "muscle", "parameter", "nominal",
-             "estimate", "change", "identifiable (moment sensitivity, N·m)");
+             "estimate", "change", "identifiable (sensitivity, N·m: conditional / alone)");
   for (size_t p = 0; p < parameters.size(); ++p) {
     const CalibrationParameter& q = parameters[p];
     const DeGrooteFregly2016Muscle& m = muscles[q.muscleIndex];
@@ -133,16 +144,17 @@ int runCalibrate(CalibrateOptions& o) {
     const ParameterIdentifiability& id = identifiability[p];
     const char* kind = toString(q.kind);
     // The table lists kT itself; the model takes the strain it implies.
-    const double listedNominal = q.kind == MuscleParameter::TendonStiffness ? q.nominal : nominalValue;
+    const double listedNominal =
+        q.kind == MuscleParameter::TendonStiffness ? q.nominal : nominalValue;
     const double listed = q.kind == MuscleParameter::TendonStiffness ? estimate : value;
-    table += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.6g}\n",
-                         q.muscle, kind, listedNominal, listed, estimate / q.nominal, change,
-                         id.identifiable ? "yes" : "no", id.identifiable ? "-" : id.reason,
-                         id.momentSensitivity, id.forceSensitivity, id.momentArm,
-                         id.peakActivation);
-    fmt::print("{:<16} {:<22} {:>12.6g} {:>12.6g} {:>+8.2f}%  {} ({:.3g})\n", q.muscle, kind,
-               listedNominal, listed, change, id.identifiable ? "yes" : "no: " + id.reason,
-               id.momentSensitivity);
+    table += fmt::format(
+        "{}\t{}\t{}\t{}\t{}\t{:.6g}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.6g}\n", q.muscle,
+        kind, listedNominal, listed, estimate / q.nominal, change, id.identifiable ? "yes" : "no",
+        id.identifiable ? "-" : id.reason, id.conditionalSensitivity, id.momentSensitivity,
+        id.forceSensitivity, id.momentArm, id.peakActivation);
+    fmt::print("{:<16} {:<22} {:>12.6g} {:>12.6g} {:>+8.2f}%  {} ({:.3g} / {:.3g})\n", q.muscle,
+               kind, listedNominal, listed, change, id.identifiable ? "yes" : "no: " + id.reason,
+               id.conditionalSensitivity, id.momentSensitivity);
     edits.push_back({q.muscle, propertyOf(q.kind), value});
   }
 
@@ -156,9 +168,9 @@ int runCalibrate(CalibrateOptions& o) {
       fmt::print("solution: {}\n", path);
     }
   if (!r.success) {
-    std::string message = describeSolveFailure(r, {"max-iterations", "max-time"},
-                                               cases.front()->options.maxIterations,
-                                               cases.front()->options.maxTime);
+    std::string message =
+        describeSolveFailure(r, {"max-iterations", "max-time"},
+                             cases.front()->options.maxIterations, cases.front()->options.maxTime);
     message += describeViolatedConstraints(tr, r.x, cases.front()->options.constraintTolerance);
     message += describeVariablesAtBounds(tr, r.x, kMusclesAtBoundsSuggestion);
     message += "\nno calibrated model or estimates were written";

@@ -158,7 +158,8 @@ CalibrationManifest readCalibrationManifest(const std::string& path) {
   for (const CalibrationTrialOptions& t : m.trials)
     longest = std::max(longest, *t.inverse.t1 - *t.inverse.t0);
   if (!(interval > 0) || !(longest > 0))
-    throw InputError(path, "mesh-interval", "expected windows t1 > t0 and a positive mesh interval");
+    throw InputError(path, "mesh-interval",
+                     "expected windows t1 > t0 and a positive mesh interval");
   const double intervals = std::ceil(longest / interval - 1e-9);
   for (CalibrationTrialOptions& t : m.trials)
     t.inverse.meshInterval = (*t.inverse.t1 - *t.inverse.t0) / intervals;

@@ -15,7 +15,8 @@ namespace {
 using internal::XmlFile;
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /// One change of the text: replace [begin, end) with `text`.
@@ -39,8 +40,8 @@ pugi::xml_node findMuscle(const XmlFile& xml, const std::string& name) {
   if (count == 0)
     throw InputError(fmt::format("{}: no muscle named '{}' in the model", xml.file(), name));
   if (count > 1)
-    throw InputError(fmt::format("{}:{}: {} muscles are named '{}'", xml.file(),
-                                 xml.lineOf(found), count, name));
+    throw InputError(fmt::format("{}:{}: {} muscles are named '{}'", xml.file(), xml.lineOf(found),
+                                 count, name));
   return found;
 }
 
@@ -48,14 +49,18 @@ pugi::xml_node findMuscle(const XmlFile& xml, const std::string& name) {
 std::vector<std::string> propertyPath(const XmlFile& xml, pugi::xml_node muscle,
                                       MuscleProperty property) {
   switch (property) {
-    case MuscleProperty::OptimalFiberLength: return {"optimal_fiber_length"};
-    case MuscleProperty::TendonSlackLength: return {"tendon_slack_length"};
-    case MuscleProperty::TendonStrainAtOneNormForce: break;
+    case MuscleProperty::OptimalFiberLength:
+      return {"optimal_fiber_length"};
+    case MuscleProperty::TendonSlackLength:
+      return {"tendon_slack_length"};
+    case MuscleProperty::TendonStrainAtOneNormForce:
+      break;
   }
   const std::string type = muscle.name();
   if (type == "DeGrooteFregly2016Muscle") return {"tendon_strain_at_one_norm_force"};
   if (type == "Thelen2003Muscle") return {"FmaxTendonStrain"};
-  if (type.rfind("Millard2012", 0) == 0) return {"TendonForceLengthCurve", "strain_at_one_norm_force"};
+  if (type.rfind("Millard2012", 0) == 0)
+    return {"TendonForceLengthCurve", "strain_at_one_norm_force"};
   xml.fail(muscle, "a " + type + " has no tendon strain property that musco can write");
 }
 
@@ -69,7 +74,8 @@ std::string childIndent(const std::string& text, pugi::xml_node parent) {
     while (to < at && (text[to] == ' ' || text[to] == '\t')) ++to;
     return text.substr(from, to - from);
   };
-  if (const pugi::xml_node first = parent.first_child(); first && first.type() == pugi::node_element)
+  if (const pugi::xml_node first = parent.first_child();
+      first && first.type() == pugi::node_element)
     return lineIndent(static_cast<size_t>(first.offset_debug()));
   return lineIndent(static_cast<size_t>(parent.offset_debug())) + "\t";
 }
@@ -116,8 +122,8 @@ std::string editMuscleProperties(const std::string& text, const std::string& fil
   std::vector<Splice> splices;
   for (const MusclePropertyEdit& e : edits) {
     const pugi::xml_node muscle = findMuscle(xml, e.muscle);
-    splices.push_back(
-        spliceFor(xml, text, muscle, propertyPath(xml, muscle, e.property), fmt::format("{}", e.value)));
+    splices.push_back(spliceFor(xml, text, muscle, propertyPath(xml, muscle, e.property),
+                                fmt::format("{}", e.value)));
   }
   // Apply from the end so earlier offsets stay valid; two inserts at one place keep their order.
   std::stable_sort(splices.begin(), splices.end(),

@@ -1,0 +1,99 @@
+// Every function of the calibration OCP (each trial's inverse functions through their column
+// maps, the tendon equilibrium with λo and λs as variables, the regularisation) has its exact
+// Jacobian and Hessian checked against central differences (ocp/function_check.hpp) at every
+// grid point, mesh points and Hermite–Simpson midpoints alike, of the synthetic case's
+// calibrated solution and of its initial guess moved to θ = 0.9 and 1.1 (parameters off their
+// nominal values, where the parameter derivatives matter).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "ocp/function_check.hpp"
+#include "synthetic_gait.hpp"
+#include "transcription/transcription.hpp"
+
+namespace musco {
+namespace {
+
+struct Worst {
+  double jacobian = 0, hessian = 0;
+  std::string jacobianWhere, hessianWhere;
+  int checks = 0, midpointChecks = 0, parameterRows = 0;
+};
+
+void checkAll(const CalibrationProblem& problem, const Eigen::MatrixXd& Z, const char* which,
+              Worst& worst) {
+  TranscriptionOptions options = problem.getTrial(0).transcriptionOptions;
+  options.numIntervals = problem.getTrial(0).transcription->getMesh().numIntervals;
+  options.threads = 1;
+  const std::unique_ptr<Transcription> tr = createTranscription(problem.getOcp(), options);
+  const NlpLayout& layout = tr->getLayout();
+  const int G = layout.numGridPoints(), nz = layout.numPointVariables();
+  ASSERT_EQ(Z.rows(), G);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> weight(-2, 2);
+  for (const OcpFunction* f : problem.getOcp().functions()) {
+    const bool endpoint = f->numInputs() == 2 * nz;
+    for (int k = 0; k < (endpoint ? 1 : G); ++k) {
+      std::vector<double> z(f->numInputs()), w(f->numOutputs());
+      for (int j = 0; j < nz; ++j) {
+        z[j] = Z(endpoint ? 0 : k, j);
+        if (endpoint) z[nz + j] = Z(G - 1, j);
+      }
+      for (double& v : w) v = weight(rng);
+      const PointContext ctx{endpoint ? -1 : k, tr->gridTimes()[endpoint ? 0 : k],
+                             !endpoint && layout.isMidpoint(k)};
+      const FunctionCheck check = checkFunction(*f, ctx, z, w);
+      const std::string where = std::string(which) + ", " + f->getName() + " at grid " +
+                                std::to_string(k) + (ctx.midpoint ? " (midpoint)" : "");
+      EXPECT_TRUE(check.finite) << where;
+      EXPECT_EQ(check.undeclaredJacobian, 0) << where << ": " << check.describe();
+      EXPECT_EQ(check.undeclaredHessian, 0) << where << ": " << check.describe();
+      if (check.jacobianError > worst.jacobian) {
+        worst.jacobian = check.jacobianError;
+        worst.jacobianWhere = where + ": " + check.jacobianWorst;
+      }
+      if (check.hessianError > worst.hessian) {
+        worst.hessian = check.hessianError;
+        worst.hessianWhere = where + ": " + check.hessianWorst;
+      }
+      ++worst.checks;
+      worst.midpointChecks += ctx.midpoint;
+      const int firstParameter = problem.getParameters().front().column;
+      for (const SparsityEntry& e : f->getJacobianPattern())
+        if (e.col % nz >= firstParameter) {
+          ++worst.parameterRows;
+          break;
+        }
+    }
+  }
+}
+
+TEST(CalibrationDerivatives, EveryFunctionAtEveryGridPointWithTheParametersFree) {
+  const test::SyntheticCalibration c = test::calibrateSynthetic(test::syntheticGait().nominalModel);
+  ASSERT_TRUE(c.solution.result.success) << c.solution.result.statusText;
+  Worst worst;
+  checkAll(*c.problem, c.solution.trajectory, "solution", worst);
+  for (double theta : {0.9, 1.1}) {
+    Eigen::MatrixXd guess = c.problem->calcInitialGuess();
+    for (const CalibrationParameter& p : c.problem->getParameters())
+      guess.col(p.column).setConstant(theta * p.nominal);
+    checkAll(*c.problem, guess, theta < 1 ? "guess at 0.9" : "guess at 1.1", worst);
+  }
+  std::printf(
+      "%d function checks (%d at midpoints, %d depending on θ): worst Jacobian error %.2e (%s), "
+      "worst Hessian error %.2e (%s)\n",
+      worst.checks, worst.midpointChecks, worst.parameterRows, worst.jacobian,
+      worst.jacobianWhere.c_str(), worst.hessian, worst.hessianWhere.c_str());
+  EXPECT_GT(worst.midpointChecks, 0);
+  EXPECT_GT(worst.parameterRows, 0);
+  // The worst Hessian entry is ∂²/∂λo² of a tendon equilibrium row (Fmax ≈ 10³ N) at a midpoint
+  // of the solution: 3.65e-6 at δ = 1e-6, 3.67e-4 at δ = 1e-5 (measured), i.e. the central
+  // differences' own O(δ²) truncation, not the exact derivative, hence 1e-5 there.
+  EXPECT_LT(worst.jacobian, 1e-6) << worst.jacobianWhere;
+  EXPECT_LT(worst.hessian, 1e-5) << worst.hessianWhere;
+}
+
+}  // namespace
+}  // namespace musco
