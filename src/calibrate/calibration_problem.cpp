@@ -111,6 +111,12 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
   std::vector<std::pair<CalibrationParameter, int>> added;  // with the parameter index
   for (const std::string& name : spec.muscles) {
     const int m = findMuscle(muscles, name);
+    for (size_t i = 0; i < trials_.size(); ++i)
+      if (trials_[i]->problem->getLayout().muscles[m].normTendonForce < 0)
+        throw InputError(fmt::format(
+            "muscle '{}' has a rigid tendon in trial '{}': calibration needs compliant tendons "
+            "(tendon = \"implicit\")",
+            name, names_[i]));
     const double kT = nominalParameterValues(muscles[m]).tendonStiffness;
     const Bounds scaled[kNumMuscleParameters] = {
         spec.optimalFiberLengthScale,

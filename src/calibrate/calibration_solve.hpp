@@ -8,8 +8,8 @@
 // Why: from the inverse's cold guess (activations 0.5) the first iterations move θ far while
 // the excitations are still nowhere near the data, and Ipopt then settles in another local
 // minimum. On the synthetic gait10dof18musc case started at the true θ, a one-phase solve
-// ended at objective 1.025 with θ up to 17 % off; closing θ's bounds gave 0.9513 at the
-// true θ, and the two-phase solve stays there.
+// ended at objective 1.0104 with θ up to 18 % off; closing θ's bounds gives 1.0034 at the
+// true θ, and the two-phase solve stays within 1.6 % of it (tests/calibrate).
 #include <Eigen/Core>
 #include <memory>
 #include <vector>

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -98,8 +99,22 @@ int runCalibrate(CalibrateOptions& o) {
     trials.push_back(cases.back().get());
     names.push_back(t.name);
   }
-  const CalibrationProblem problem(trials, names, manifest.spec);
-  const CalibrationProblem fixed(trials, names, manifest.spec.withParametersFixed());
+  if (std::none_of(cases.begin(), cases.end(),
+                   [](const auto& c) { return c->problem->getEmg() != nullptr; }))
+    warning(
+        "no trial has EMG (emg = \"…\"): the parameters will only lower the effort, not fit "
+        "measurements; see docs/calibrate.md");
+  // The problem's InputErrors (a muscle not in the model, a rigid tendon) name the manifest.
+  std::unique_ptr<CalibrationProblem> built, builtFixed;
+  try {
+    built = std::make_unique<CalibrationProblem>(trials, names, manifest.spec);
+    builtFixed =
+        std::make_unique<CalibrationProblem>(trials, names, manifest.spec.withParametersFixed());
+  } catch (const InputError& e) {
+    throw InputError(o.manifest + ": [calibrate]: " + e.what());
+  }
+  const CalibrationProblem& problem = *built;
+  const CalibrationProblem& fixed = *builtFixed;
   progress("phase 1: the trials with the nominal parameters; phase 2: the parameters free");
   CalibrationSolution solution = solveCalibration(problem, &fixed);
   const SolveResult& r = solution.result;
@@ -119,9 +134,9 @@ int runCalibrate(CalibrateOptions& o) {
   for (int i = 0; i < problem.numTrials(); ++i)
     fmt::print("  trial {:<16} {:.4g}–{:.4g} s\n", names[i], cases[i]->t0, cases[i]->t1);
   fmt::print(
-      "ipopt: {} ({}), {} iterations ({} with the nominal parameters first), objective "
-      "{:.10g}, {:.3f} s\n",
-      r.statusText, r.success ? "success" : "FAILED", r.iterations, solution.phaseOneIterations,
+      "ipopt: {} ({}), {} iterations with the nominal parameters, then {} with them free; "
+      "objective {:.10g}, {:.3f} s\n",
+      r.statusText, r.success ? "success" : "FAILED", solution.phaseOneIterations, r.iterations,
       r.objective, solution.solveSeconds);
   for (const auto& [name, value] : r.objectiveTerms)
     fmt::print("  objective_{:<28} {:.10g}\n", name, value);

@@ -20,15 +20,6 @@ const char* const kCalibrateKeys =
     "muscles, parameters, optimal-fiber-length-bounds, tendon-slack-length-bounds, "
     "tendon-stiffness-bounds, regularization";
 
-/// A [calibrate] key, dashes or underscores.
-std::string key(TomlTable& t, const std::string& dashed) {
-  std::string underscored = dashed;
-  std::replace(underscored.begin(), underscored.end(), '-', '_');
-  for (const std::string& k : t.keys())
-    if (k == underscored) return underscored;
-  return dashed;
-}
-
 CalibrationSpec readSpec(TomlTable t) {
   CalibrationSpec spec;
   spec.muscles = t.getStringList("muscles");
@@ -50,8 +41,13 @@ CalibrationSpec readSpec(TomlTable t) {
     }
   }
   auto bounds = [&](const std::string& name, Bounds& out) {
-    const std::string k = key(t, name);
-    if (const std::optional<Bounds> b = t.getBounds(k)) {
+    std::string k = name;  // dashes, or underscores
+    std::optional<Bounds> b = t.getBounds(k);
+    if (!b) {
+      std::replace(k.begin(), k.end(), '-', '_');
+      b = t.getBounds(k);
+    }
+    if (b) {
       if (!(b->lower > 0) || !(b->upper < 10) || b->lower > 1 || b->upper < 1)
         t.fail(k, "expected scale factors [lower, upper] with 0 < lower ≤ 1 ≤ upper < 10");
       out = *b;

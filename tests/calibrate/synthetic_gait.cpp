@@ -23,24 +23,13 @@ std::string readText(const std::string& path) {
   return s.str();
 }
 
-std::string actuatorsXml() {
-  std::string xml =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n<OpenSimDocument Version=\"40000\">\n"
-      "<ForceSet name=\"residuals_but_the_right_leg\">\n<objects>\n";
-  for (const char* c : {"pelvis_tilt", "pelvis_tx", "pelvis_ty", "lumbar_extension",
-                        "hip_flexion_l", "knee_angle_l", "ankle_angle_l"})
-    xml += std::string("<CoordinateActuator name=\"reserve_") + c + "\"><coordinate>" + c +
-           "</coordinate><optimal_force>100</optimal_force></CoordinateActuator>\n";
-  return xml + "</objects>\n</ForceSet>\n</OpenSimDocument>\n";
-}
-
 SyntheticGait build() {
   SyntheticGait s;
   s.folder = std::string(MUSCO_BINARY_DIR) + "/calibrate_synthetic";
   std::filesystem::create_directories(s.folder);
   s.nominalModel = source("models/gait10dof18musc/subject01.osim");
   s.alteredModel = s.folder + "/altered.osim";
-  s.actuators = s.folder + "/actuators.xml";
+  s.actuators = source("examples/gait10dof18musc_reserves_except_right_leg.xml");
   s.truth = {{"soleus_r", {1.15, 0.98}},     {"gastroc_r", {0.85, 1.02}},
              {"vasti_r", {1.15, 0.90}},      {"glut_max_r", {0.85, 1.15}},
              {"hamstrings_r", {1.15, 0.98}}, {"tib_ant_r", {0.85, 1.02}}};
@@ -48,7 +37,6 @@ SyntheticGait build() {
                   "tib_ant_r", "bifemsh_r", "iliopsoas_r", "rect_fem_r"};
   s.trials = {{"first", s.folder + "/first_emg.sto", 0.62, 1.22},
               {"second", s.folder + "/second_emg.sto", 1.22, 1.85}};
-  writeFileAtomically(s.actuators, actuatorsXml());
 
   // The altered model: the nominal values from the model's own reader, scaled.
   const std::unique_ptr<InverseCase> nominal =
@@ -126,7 +114,7 @@ CalibrationSpec syntheticSpec() {
   return spec;
 }
 
-SyntheticCalibration calibrateSynthetic(const std::string& model) {
+SyntheticCalibration calibrateSynthetic(const std::string& model, int phases) {
   const SyntheticGait& s = syntheticGait();
   SyntheticCalibration c;
   std::vector<const InverseCase*> trials;
@@ -137,9 +125,10 @@ SyntheticCalibration calibrateSynthetic(const std::string& model) {
     names.push_back(s.trials[i].name);
   }
   const CalibrationSpec spec = syntheticSpec();
-  c.problem = std::make_unique<CalibrationProblem>(trials, names, spec);
+  c.problem = std::make_unique<CalibrationProblem>(trials, names,
+                                                   phases == 0 ? spec.withParametersFixed() : spec);
   const CalibrationProblem fixed(trials, names, spec.withParametersFixed());
-  c.solution = solveCalibration(*c.problem, &fixed);
+  c.solution = solveCalibration(*c.problem, phases == 2 ? &fixed : nullptr);
   c.identifiability = assessIdentifiability(*c.problem, c.solution.trajectory);
   return c;
 }

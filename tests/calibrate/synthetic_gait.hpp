@@ -50,6 +50,8 @@ struct SyntheticCalibration {
   CalibrationSolution solution;
   std::vector<ParameterIdentifiability> identifiability;
 };
-SyntheticCalibration calibrateSynthetic(const std::string& model);
+/// `phases`: 2 (calibration_solve.hpp's default), 1 (θ free from the cold guess) or 0 (θ held
+/// at its nominal value: the trials' own inverse problems side by side).
+SyntheticCalibration calibrateSynthetic(const std::string& model, int phases = 2);
 
 }  // namespace musco::test

@@ -67,5 +67,21 @@ TEST(SyntheticRecovery, StaysAtTheTruthWhenStartedThere) {
   EXPECT_LT(worst, 0.02);
 }
 
+// Why two phases: from the cold guess with θ free, Ipopt settles in another local minimum above
+// the truth's objective (docs/calibrate.md: 1.0104 against 1.0034, θ up to 18 % off).
+TEST(SyntheticRecovery, OnePhaseFromTheColdGuessLeavesTheTruth) {
+  const std::string truth = test::syntheticGait().alteredModel;
+  const test::SyntheticCalibration held = test::calibrateSynthetic(truth, 0);
+  const test::SyntheticCalibration one = test::calibrateSynthetic(truth, 1);
+  ASSERT_TRUE(held.solution.result.success && one.solution.result.success);
+  double drift = 0;
+  for (double e : one.solution.estimates) drift = std::max(drift, std::abs(e - 1.0));
+  std::printf("objective at the truth %.4f; one phase %.4f, drift up to %.1f%%\n",
+              held.solution.result.objective, one.solution.result.objective, 100 * drift);
+  EXPECT_NEAR(held.solution.result.objective, 1.0034, 0.003);
+  EXPECT_GT(one.solution.result.objective, held.solution.result.objective + 0.003);
+  EXPECT_GT(drift, 0.10);
+}
+
 }  // namespace
 }  // namespace musco
