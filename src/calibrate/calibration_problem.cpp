@@ -4,9 +4,11 @@
 
 #include <algorithm>
 
+#include "calibrate/fiber_length_targets.hpp"
 #include "calibrate/trial_function.hpp"
 #include "common/error.hpp"
 #include "inverse/tendon_equilibrium_function.hpp"
+#include "ocp/squared_residual.hpp"
 #include "ocp/stacked_function.hpp"
 #include "ocp/sum_of_squares.hpp"
 #include "transcription/mesh.hpp"
@@ -27,15 +29,15 @@ const char* toString(MuscleParameter parameter) {
 
 namespace {
 
-void checkTrials(const std::vector<const InverseCase*>& trials,
-                 const std::vector<std::string>& names) {
+void checkTrials(const std::vector<CalibrationTrial>& trials) {
   if (trials.empty()) throw InputError("calibration: no trials");
-  MUSCO_ASSERT(names.size() == trials.size());
-  const InverseCase& first = *trials.front();
+  std::vector<std::string> names;
+  for (const CalibrationTrial& t : trials) names.push_back(t.name);
+  const InverseCase& first = *trials.front().inverseCase;
   const auto& muscles = first.problem->getMuscles();
   const int points = first.problem->getData().numGridPoints();
   for (size_t i = 1; i < trials.size(); ++i) {
-    const InverseCase& t = *trials[i];
+    const InverseCase& t = *trials[i].inverseCase;
     const auto& other = t.problem->getMuscles();
     if (other.size() != muscles.size())
       throw InputError(fmt::format(
@@ -73,11 +75,11 @@ int findMuscle(const std::vector<DeGrooteFregly2016Muscle>& muscles, const std::
 
 }  // namespace
 
-CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
-                                       std::vector<std::string> names, const CalibrationSpec& spec)
-    : trials_(std::move(trials)), names_(std::move(names)) {
-  checkTrials(trials_, names_);
-  const auto& muscles = trials_.front()->problem->getMuscles();
+CalibrationProblem::CalibrationProblem(std::vector<CalibrationTrial> trials,
+                                       const CalibrationSpec& spec)
+    : trials_(std::move(trials)) {
+  checkTrials(trials_);
+  const auto& muscles = getTrial(0).problem->getMuscles();
   ocp_ = std::make_unique<OcpProblem>(0.0, 1.0);
 
   // Variables, kind by kind, trial by trial; then the shared parameters.
@@ -85,9 +87,9 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
   for (int k = 0; k < kNumVariableKinds; ++k) {
     const auto kind = static_cast<VariableKind>(k);
     for (size_t i = 0; i < trials_.size(); ++i) {
-      const OcpProblem& trial = trials_[i]->problem->getOcp();
+      const OcpProblem& trial = getTrial(static_cast<int>(i)).problem->getOcp();
       for (VariableInfo info : trial.getVariables(kind)) {
-        info.name = names_[i] + ":" + info.name;
+        info.name = trials_[i].name + ":" + info.name;
         int index = -1;
         switch (kind) {
           case VariableKind::State:
@@ -112,11 +114,11 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
   for (const std::string& name : spec.muscles) {
     const int m = findMuscle(muscles, name);
     for (size_t i = 0; i < trials_.size(); ++i)
-      if (trials_[i]->problem->getLayout().muscles[m].normTendonForce < 0)
+      if (getTrial(static_cast<int>(i)).problem->getLayout().muscles[m].normTendonForce < 0)
         throw InputError(fmt::format(
             "muscle '{}' has a rigid tendon in trial '{}': calibration needs compliant tendons "
             "(tendon = \"implicit\")",
-            name, names_[i]));
+            name, trials_[i].name));
     const double kT = nominalParameterValues(muscles[m]).tendonStiffness;
     const Bounds scaled[kNumMuscleParameters] = {
         spec.optimalFiberLengthScale,
@@ -143,9 +145,10 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
     for (const auto& [kind, index] : local[i]) columns_[i].push_back(ocp_->offsetOf(kind) + index);
 
   // Functions, each trial's through its column map.
+  fiberLengthMuscles_.resize(trials_.size());
   std::vector<StackedFunction::Part> dynamics;
   for (size_t i = 0; i < trials_.size(); ++i) {
-    const MuscleRedundancyProblem& problem = *trials_[i]->problem;
+    const MuscleRedundancyProblem& problem = *getTrial(static_cast<int>(i)).problem;
     const OcpProblem& trial = problem.getOcp();
     const std::vector<double>& times = problem.getData().times;
     const double duration = trial.getFinalTime() - trial.getInitialTime();
@@ -180,6 +183,19 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
     }
     for (const EndpointConstraint& v : trial.getEndpointConstraints())
       ocp_->addEndpointConstraint(wrap(v.function, true, 1.0), v.lower, v.upper);
+    if (!trials_[i].fiberLengths.empty() && spec.fiberLengthWeight > 0) {
+      std::vector<std::string> muscleNames;
+      for (const auto& m : problem.getMuscles()) muscleNames.push_back(m.getName());
+      std::vector<FiberLengthTarget> targets =
+          loadFiberLengthTargets(trials_[i].fiberLengths, muscleNames, times);
+      for (const FiberLengthTarget& t : targets) fiberLengthMuscles_[i].push_back(t.muscle);
+      auto residual = std::make_shared<FiberLengthResidual>(
+          problem.getMuscles(), problem.getLayout(), problem.getData(), c, parameterColumns,
+          std::move(targets), n);
+      const std::vector<double> ones(residual->numOutputs(), 1.0);
+      ocp_->addCost(std::make_shared<SquaredResidual>(residual, ones),
+                    spec.fiberLengthWeight * duration);
+    }
   }
   if (!dynamics.empty())
     ocp_->setDynamics(
@@ -192,17 +208,17 @@ CalibrationProblem::CalibrationProblem(std::vector<const InverseCase*> trials,
         std::make_shared<SumOfSquares>("parameter regularization", 2 * n, std::move(terms)),
         spec.regularization);
   }
-  TranscriptionOptions mesh = trials_.front()->transcriptionOptions;
-  mesh.numIntervals = trials_.front()->transcription->getMesh().numIntervals;
+  TranscriptionOptions mesh = getTrial(0).transcriptionOptions;
+  mesh.numIntervals = getTrial(0).transcription->getMesh().numIntervals;
   ocp_->setGridTimes(gridTimes(mesh, 0.0, 1.0));
   ocp_->validate();
 }
 
 Eigen::MatrixXd CalibrationProblem::calcInitialGuess() const {
-  const int points = trials_.front()->problem->getData().numGridPoints();
+  const int points = getTrial(0).problem->getData().numGridPoints();
   Eigen::MatrixXd guess(points, ocp_->numPointVariables());
   for (size_t i = 0; i < trials_.size(); ++i) {
-    const Eigen::MatrixXd trial = trials_[i]->problem->calcInitialGuess();
+    const Eigen::MatrixXd trial = getTrial(static_cast<int>(i)).problem->calcInitialGuess();
     for (size_t j = 0; j < columns_[i].size(); ++j) guess.col(columns_[i][j]) = trial.col(j);
   }
   for (const CalibrationParameter& p : parameters_) guess.col(p.column).setConstant(p.nominal);

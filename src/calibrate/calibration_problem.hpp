@@ -6,10 +6,11 @@
 //   subject to every trial's own constraints, its tendon equilibrium with θ
 //   (calibrated_tendon_equilibrium.hpp), and θ within bounds,
 // where J_i is trial i's inverse objective (effort, reserves, ζ term, EMG tracking when it has
-// EMG). The trials sit side by side in one grid-point vector on a normalised grid τ ∈ [0, 1]
-// with the same number of mesh intervals N (trial_function.hpp): each trial's mesh is its own
-// window cut into N equal intervals, so its functions and precomputed kinematics are used
-// unchanged. A sum term only couples trials through θ, so the KKT matrix stays banded in τ.
+// EMG), plus, for a trial with fiber-length targets, W_L ∫ Σ_m ((lM_m − L_m)/lopt₀,m)² dt
+// (fiber_length_residual.hpp). The trials sit side by side in one grid-point vector on a normalised
+// grid τ ∈ [0, 1] with the same number of mesh intervals N (trial_function.hpp): each trial's mesh
+// is its own window cut into N equal intervals, so its functions and precomputed kinematics are
+// used unchanged. A sum term only couples trials through θ, so the KKT matrix stays banded in τ.
 // Only the terms of θ that are estimated appear; a parameter not estimated stays nominal.
 #include <Eigen/Core>
 #include <memory>
@@ -34,6 +35,7 @@ struct CalibrationSpec {
   Bounds tendonSlackLengthScale{0.8, 1.2};   ///< λs
   Bounds tendonStiffnessScale{0.5, 2.0};     ///< kT / kT₀
   double regularization = 0.01;              ///< w_θ
+  double fiberLengthWeight = 1000;           ///< W_L of fiber-length targets
 
   /// The same estimates with every bound closed at the nominal value (phase 1 of
   /// calibration_solve.hpp).
@@ -43,6 +45,13 @@ struct CalibrationSpec {
         Bounds::fixed(1.0);
     return fixed;
   }
+};
+
+/// One trial: its inverse case (not owned) and, optionally, its fiber-length targets' table.
+struct CalibrationTrial {
+  std::string name;
+  const InverseCase* inverseCase = nullptr;
+  std::string fiberLengths;  ///< fiber_length_targets.hpp; empty: none
 };
 
 /// One estimated parameter: which muscle, which property, its column in Z.
@@ -58,16 +67,19 @@ class CalibrationProblem {
  public:
   /// The trials must share the model's muscles (same names, same order) and have the same
   /// number of grid points; throws InputError naming the first trial and muscle that do not.
-  CalibrationProblem(std::vector<const InverseCase*> trials, std::vector<std::string> names,
-                     const CalibrationSpec& spec);
+  CalibrationProblem(std::vector<CalibrationTrial> trials, const CalibrationSpec& spec);
   CalibrationProblem(const CalibrationProblem&) = delete;
   CalibrationProblem& operator=(const CalibrationProblem&) = delete;
 
   const OcpProblem& getOcp() const { return *ocp_; }
   int numTrials() const { return static_cast<int>(trials_.size()); }
-  const InverseCase& getTrial(int i) const { return *trials_[i]; }
-  const std::string& getTrialName(int i) const { return names_[i]; }
+  const InverseCase& getTrial(int i) const { return *trials_[i].inverseCase; }
+  const std::string& getTrialName(int i) const { return trials_[i].name; }
   const std::vector<CalibrationParameter>& getParameters() const { return parameters_; }
+  /// The muscles (indices) with fiber-length targets in trial i.
+  const std::vector<int>& getFiberLengthMuscles(int trial) const {
+    return fiberLengthMuscles_[trial];
+  }
   /// Trial i's z index → Z index.
   const std::vector<int>& getColumns(int trial) const { return columns_[trial]; }
 
@@ -79,9 +91,9 @@ class CalibrationProblem {
   std::vector<double> extractParameters(const Eigen::MatrixXd& trajectory) const;
 
  private:
-  std::vector<const InverseCase*> trials_;
-  std::vector<std::string> names_;
+  std::vector<CalibrationTrial> trials_;
   std::vector<std::vector<int>> columns_;
+  std::vector<std::vector<int>> fiberLengthMuscles_;
   std::vector<CalibrationParameter> parameters_;
   std::unique_ptr<OcpProblem> ocp_;
 };

@@ -5,6 +5,31 @@
 #include <cmath>
 
 namespace musco {
+namespace {
+
+/// θ of muscle m at the estimates (nominal where a parameter is not estimated).
+MuscleParameterValues thetaOf(const std::vector<CalibrationParameter>& parameters,
+                              const std::vector<double>& estimates,
+                              const DeGrooteFregly2016Muscle& muscle, int m) {
+  MuscleParameterValues theta = nominalParameterValues(muscle);
+  for (size_t p = 0; p < parameters.size(); ++p) {
+    if (parameters[p].muscleIndex != m) continue;
+    switch (parameters[p].kind) {
+      case MuscleParameter::OptimalFiberLength:
+        theta.optimalFiberLengthScale = estimates[p];
+        break;
+      case MuscleParameter::TendonSlackLength:
+        theta.tendonSlackLengthScale = estimates[p];
+        break;
+      case MuscleParameter::TendonStiffness:
+        theta.tendonStiffness = estimates[p];
+        break;
+    }
+  }
+  return theta;
+}
+
+}  // namespace
 
 std::vector<ParameterIdentifiability> assessIdentifiability(const CalibrationProblem& problem,
                                                             const Eigen::MatrixXd& trajectory) {
@@ -25,16 +50,7 @@ std::vector<ParameterIdentifiability> assessIdentifiability(const CalibrationPro
         const CalibrationParameter& q = parameters[p];
         const DeGrooteFregly2016Muscle& muscle = trial.getMuscles()[q.muscleIndex];
         const MuscleColumns& c = trial.getLayout().muscles[q.muscleIndex];
-        MuscleParameterValues theta = nominalParameterValues(muscle);
-        for (size_t o = 0; o < parameters.size(); ++o)  // this muscle's estimates
-          if (parameters[o].muscleIndex == q.muscleIndex) {
-            if (parameters[o].kind == MuscleParameter::OptimalFiberLength)
-              theta.optimalFiberLengthScale = estimates[o];
-            if (parameters[o].kind == MuscleParameter::TendonSlackLength)
-              theta.tendonSlackLengthScale = estimates[o];
-            if (parameters[o].kind == MuscleParameter::TendonStiffness)
-              theta.tendonStiffness = estimates[o];
-          }
+        const MuscleParameterValues theta = thetaOf(parameters, estimates, muscle, q.muscleIndex);
         const double a = z(k, c.activation);
         const CompliantResidualPartials r = calcEquilibriumResidualParameterPartials(
             muscle, data.muscleLengths(k, q.muscleIndex), data.muscleSpeeds(k, q.muscleIndex), a,
@@ -51,6 +67,21 @@ std::vector<ParameterIdentifiability> assessIdentifiability(const CalibrationPro
       }
       G += J.transpose() * J;
       rows += data.numCoordinates();
+      // Fiber-length targets: one row per target muscle.
+      for (int m : problem.getFiberLengthMuscles(i)) {
+        Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(P);
+        const DeGrooteFregly2016Muscle& muscle = trial.getMuscles()[m];
+        const MuscleColumns& c = trial.getLayout().muscles[m];
+        const MuscleParameterValues theta = thetaOf(parameters, estimates, muscle, m);
+        const FiberLengthPartials l = calcFiberLengthParameterPartials(
+            muscle, data.muscleLengths(k, m), z(k, c.normTendonForce), theta);
+        for (int p = 0; p < P; ++p)
+          if (parameters[p].muscleIndex == m)
+            row[p] = kFiberLengthToMoment * l.gradient[1 + static_cast<int>(parameters[p].kind)] *
+                     parameters[p].nominal / muscle.getParameters().optimalFiberLength;
+        G += row.transpose() * row;
+        ++rows;
+      }
     }
   }
   G /= std::max(rows, 1);

@@ -11,6 +11,8 @@
 //   moment arm               ρ   = RMS_k ‖r_m(k)‖                            m
 //   moment sensitivity       S_τ = √G_pp                                     N·m per unit δ
 //   conditional sensitivity  S_c = 1/√((G⁻¹)_pp)                             N·m per unit δ
+// A trial's fiber-length targets add rows for their muscles, in the same units through
+// kFiberLengthToMoment: J_(k,m),p = c ∂lM_m/∂θ_p θ₀ / lopt₀,m (c N·m per optimal fiber length).
 // S_c is what is left of S_τ once every other estimated parameter may move to mimic this one
 // (the other muscles crossing the same joints, and the muscle's own other parameters: λo and
 // λs both set the fiber length). A parameter is identifiable when S_c ≥ kMinConditionalSensitivity.
@@ -42,6 +44,9 @@ struct ParameterIdentifiability {
 /// the two below it (bifemsh_r's, S_c 0.14–0.16) were 10–12 % off.
 constexpr double kMinConditionalSensitivity = 0.25;
 constexpr double kMinForceFraction = 0.02;  ///< S_F / Fmax
+/// c: a fiber-length change of 1e-3 optimal fiber lengths (what a 2 % change of a parameter
+/// with sensitivity 0.05 gives) counts as much as the moment threshold's 5e-3 N·m.
+constexpr double kFiberLengthToMoment = 5.0;
 
 /// One entry per CalibrationProblem::getParameters() entry, at a calibration trajectory.
 std::vector<ParameterIdentifiability> assessIdentifiability(const CalibrationProblem& problem,

@@ -90,26 +90,27 @@ int runCalibrate(CalibrateOptions& o) {
     throw InputError("--solutions: '" + o.solutions + "' is not a folder");
 
   std::vector<std::unique_ptr<InverseCase>> cases;
-  std::vector<const InverseCase*> trials;
+  std::vector<CalibrationTrial> trials;
   std::vector<std::string> names;
   for (CalibrationTrialOptions& t : manifest.trials) {
     t.inverse.progress = !o.quiet;
     progress("trial '{}': {:.4g}–{:.4g} s", t.name, *t.inverse.t0, *t.inverse.t1);
     cases.push_back(prepareInverse(t.inverse));
-    trials.push_back(cases.back().get());
+    trials.push_back({t.name, cases.back().get(), t.fiberLengths});
     names.push_back(t.name);
   }
   if (std::none_of(cases.begin(), cases.end(),
-                   [](const auto& c) { return c->problem->getEmg() != nullptr; }))
+                   [](const auto& c) { return c->problem->getEmg() != nullptr; }) &&
+      std::all_of(trials.begin(), trials.end(),
+                  [](const CalibrationTrial& t) { return t.fiberLengths.empty(); }))
     warning(
-        "no trial has EMG (emg = \"…\"): the parameters will only lower the effort, not fit "
-        "measurements; see docs/calibrate.md");
+        "no trial has EMG (emg = \"…\") or fiber-length targets: the parameters will only "
+        "lower the effort, not fit measurements; see docs/calibrate.md");
   // The problem's InputErrors (a muscle not in the model, a rigid tendon) name the manifest.
   std::unique_ptr<CalibrationProblem> built, builtFixed;
   try {
-    built = std::make_unique<CalibrationProblem>(trials, names, manifest.spec);
-    builtFixed =
-        std::make_unique<CalibrationProblem>(trials, names, manifest.spec.withParametersFixed());
+    built = std::make_unique<CalibrationProblem>(trials, manifest.spec);
+    builtFixed = std::make_unique<CalibrationProblem>(trials, manifest.spec.withParametersFixed());
   } catch (const InputError& e) {
     throw InputError(o.manifest + ": [calibrate]: " + e.what());
   }

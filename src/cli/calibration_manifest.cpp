@@ -18,7 +18,7 @@ namespace {
 
 const char* const kCalibrateKeys =
     "muscles, parameters, optimal-fiber-length-bounds, tendon-slack-length-bounds, "
-    "tendon-stiffness-bounds, regularization";
+    "tendon-stiffness-bounds, regularization, fiber-length-weight";
 
 CalibrationSpec readSpec(TomlTable t) {
   CalibrationSpec spec;
@@ -59,6 +59,13 @@ CalibrationSpec readSpec(TomlTable t) {
   if (const std::optional<double> w = t.getNumber("regularization")) {
     if (!(*w >= 0) || !std::isfinite(*w)) t.fail("regularization", "expected a weight ≥ 0");
     spec.regularization = *w;
+  }
+  std::optional<double> weight = t.getNumber("fiber-length-weight");
+  if (!weight) weight = t.getNumber("fiber_length_weight");
+  if (weight) {
+    if (!(*weight >= 0) || !std::isfinite(*weight))
+      t.fail("fiber-length-weight", "expected a weight ≥ 0");
+    spec.fiberLengthWeight = *weight;
   }
   t.checkNoUnknownKeys(kCalibrateKeys);
   return spec;
@@ -137,8 +144,11 @@ CalibrationManifest readCalibrationManifest(const std::string& path) {
     trial.name = *name;
     std::optional<std::string> trialSetup = t.getString("setup");
     if (trialSetup) *trialSetup = resolved(*trialSetup, path);
+    std::optional<std::string> fiberLengths = t.getString("fiber-lengths");
+    if (!fiberLengths) fiberLengths = t.getString("fiber_lengths");
+    if (fiberLengths) trial.fiberLengths = resolved(*fiberLengths, path);
     toml::table own = trialArray ? *trialArray->get(i)->as_table() : toml::table{};
-    for (const char* k : {"name", "setup"}) own.erase(k);
+    for (const char* k : {"name", "setup", "fiber-lengths", "fiber_lengths"}) own.erase(k);
     std::vector<std::string> args;
     if (trialSetup || setup) args.push_back(trialSetup ? *trialSetup : *setup);
     for (std::string& a : tableArguments(common, path, &keys, keysOf(own))) args.push_back(a);

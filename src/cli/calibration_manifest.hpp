@@ -12,11 +12,14 @@
 //   tendon-slack-length-bounds = [0.8, 1.2]
 //   tendon-stiffness-bounds = [0.5, 2.0]
 //   regularization = 0.01                    # w_θ (calibrate/calibration_problem.hpp)
+//   fiber-length-weight = 1000               # W_L of the trials' fiber-length targets
 //   [[trial]]
 //   name = "walk1"                           # required, unique: names its solution file
 //   setup = "walk1.toml"                     # optional: this trial's own setup file
 //   t0 = 0.62                                # required, with t1: the trial's window
 //   t1 = 1.22
+//   fiber-lengths = "walk1_us.sto"           # optional: fiber-length targets (m), columns named
+//                                            #   by muscle (calibrate/fiber_length_targets.hpp)
 //   emg = "walk1_emg.sto"                    # any other key: an inverse option of this trial
 //
 // Relative paths are relative to the file that holds them. The mesh: every trial's window is
@@ -33,6 +36,7 @@ namespace musco::cli {
 struct CalibrationTrialOptions {
   std::string name;
   InverseOptions inverse;
+  std::string fiberLengths;  ///< empty: none
 };
 
 struct CalibrationManifest {

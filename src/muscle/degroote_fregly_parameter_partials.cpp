@@ -74,4 +74,20 @@ RigidForcePartials calcRigidNormTendonForceParameterPartials(const DeGrooteFregl
   return partialsOf<3, RigidForcePartials>(F);
 }
 
+FiberLengthPartials calcFiberLengthParameterPartials(const DeGrooteFregly2016Muscle& m, double lMT,
+                                                     double x, const MuscleParameterValues& theta) {
+  using D = Dual2<4>;
+  using std::log;
+  using std::sqrt;
+  const DeGrooteFregly2016Parameters& p = m.getParameters();
+  const D X = D::variable(x, 0);
+  const D lopt = D::variable(theta.optimalFiberLengthScale, 1) * p.optimalFiberLength;
+  const D lTs = D::variable(theta.tendonSlackLengthScale, 2) * p.tendonSlackLength;
+  const D kT = D::variable(theta.tendonStiffness, 3);
+  const D tendonLength = lTs * (log((X + dgf::kTendonC3) / dgf::kTendonC1) / kT + dgf::kTendonC2);
+  const D along = lMT - tendonLength;
+  const D width = lopt * std::sin(p.pennationAngleAtOptimal);
+  return partialsOf<4, FiberLengthPartials>(sqrt(along * along + width * width));
+}
+
 }  // namespace musco

@@ -11,7 +11,9 @@
 //   R = x − (a f_L(l̃M) f_V(ṽM) + f_PE(l̃M) + β ṽM) cos α
 // Rigid tendon, in y = (a, λo, λs): lT = lTs, vT = 0, the same fiber quantities, and
 //   F̃T = (a f_L f_V + f_PE + β ṽM) cos α           (tendon force Fmax·F̃T)
-// At θ = (1, 1, kT of the muscle) these are the muscle's own R and F̃T. Forward-mode Dual2
+// Fiber length (fiber-length targets: ultrasound), compliant tendon, in y = (x, λo, λs, kT):
+//   lM = √((lMT − lTs·l̃T(x))² + (lopt sin α_opt)²)                     (m)
+// At θ = (1, 1, kT of the muscle) these are the muscle's own R, F̃T and lM. Forward-mode Dual2
 // numbers (dual.hpp) give the gradient and the full Hessian (no finite differences). Not the
 // hot path of `musco inverse`: 1 + 6 + 36 doubles per intermediate.
 #include <Eigen/Core>
@@ -41,6 +43,12 @@ struct RigidForcePartials {
   Eigen::Matrix<double, 3, 3> hessian;
 };
 
+struct FiberLengthPartials {
+  double value = 0;                      ///< lM (m)
+  Eigen::Matrix<double, 4, 1> gradient;  ///< in (x, λo, λs, kT)
+  Eigen::Matrix<double, 4, 4> hessian;
+};
+
 CompliantResidualPartials calcEquilibriumResidualParameterPartials(
     const DeGrooteFregly2016Muscle& muscle, double lMT, double vMT, double activation,
     double normTendonForce, double normTendonForceDerivative, const MuscleParameterValues& theta);
@@ -49,5 +57,9 @@ RigidForcePartials calcRigidNormTendonForceParameterPartials(const DeGrooteFregl
                                                              double lMT, double vMT,
                                                              double activation,
                                                              const MuscleParameterValues& theta);
+
+FiberLengthPartials calcFiberLengthParameterPartials(const DeGrooteFregly2016Muscle& muscle,
+                                                     double lMT, double normTendonForce,
+                                                     const MuscleParameterValues& theta);
 
 }  // namespace musco

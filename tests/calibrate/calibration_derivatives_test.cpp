@@ -1,5 +1,6 @@
 // Every function of the calibration OCP (each trial's inverse functions through their column
-// maps, the tendon equilibrium with λo and λs as variables, the regularisation) has its exact
+// maps, the tendon equilibrium with λo and λs as variables, bifemsh_r's fiber-length targets,
+// the regularisation) has its exact
 // Jacobian and Hessian checked against central differences (ocp/function_check.hpp) at every
 // grid point, mesh points and Hermite–Simpson midpoints alike, of the synthetic case's
 // calibrated solution and of its initial guess moved to θ = 0.9 and 1.1 (parameters off their
@@ -71,7 +72,8 @@ void checkAll(const CalibrationProblem& problem, const Eigen::MatrixXd& Z, const
 }
 
 TEST(CalibrationDerivatives, EveryFunctionAtEveryGridPointWithTheParametersFree) {
-  const test::SyntheticCalibration c = test::calibrateSynthetic(test::syntheticGait().nominalModel);
+  const test::SyntheticCalibration c =
+      test::calibrateSynthetic(test::syntheticGait().nominalModel, 2, true);
   ASSERT_TRUE(c.solution.result.success) << c.solution.result.statusText;
   Worst worst;
   checkAll(*c.problem, c.solution.trajectory, "solution", worst);
@@ -88,9 +90,10 @@ TEST(CalibrationDerivatives, EveryFunctionAtEveryGridPointWithTheParametersFree)
       worst.jacobianWhere.c_str(), worst.hessian, worst.hessianWhere.c_str());
   EXPECT_GT(worst.midpointChecks, 0);
   EXPECT_GT(worst.parameterRows, 0);
-  // The worst Hessian entry is ∂²/∂λo² of a tendon equilibrium row (Fmax ≈ 10³ N) at a midpoint
-  // of the solution: 3.65e-6 at δ = 1e-6, 3.67e-4 at δ = 1e-5 (measured), i.e. the central
-  // differences' own O(δ²) truncation, not the exact derivative, hence 1e-5 there.
+  // The Hessian's worst entries are ∂²/∂λo² of tendon equilibrium rows (Fmax ≈ 10³ N) at
+  // midpoints: 9.4e-7 here; without the fiber-length targets (another solution) 3.65e-6 at
+  // δ = 1e-6 and 3.67e-4 at δ = 1e-5 (measured), i.e. the central differences' own O(δ²)
+  // truncation, not the exact derivative, hence 1e-5 for the Hessian.
   EXPECT_LT(worst.jacobian, 1e-6) << worst.jacobianWhere;
   EXPECT_LT(worst.hessian, 1e-5) << worst.hessianWhere;
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,8 @@
 
 namespace musco::test {
 namespace {
+
+const char* const kFiberLengthMuscles[] = {"bifemsh_r"};
 
 std::string source(const std::string& path) { return std::string(MUSCO_SOURCE_DIR) + "/" + path; }
 
@@ -35,8 +38,9 @@ SyntheticGait build() {
              {"hamstrings_r", {1.15, 0.98}}, {"tib_ant_r", {0.85, 1.02}}};
   s.calibrated = {"soleus_r",  "gastroc_r", "vasti_r",     "glut_max_r", "hamstrings_r",
                   "tib_ant_r", "bifemsh_r", "iliopsoas_r", "rect_fem_r"};
-  s.trials = {{"first", s.folder + "/first_emg.sto", 0.62, 1.22},
-              {"second", s.folder + "/second_emg.sto", 1.22, 1.85}};
+  s.trials = {
+      {"first", s.folder + "/first_emg.sto", s.folder + "/first_fiber_lengths.sto", 0.62, 1.22},
+      {"second", s.folder + "/second_emg.sto", s.folder + "/second_fiber_lengths.sto", 1.22, 1.85}};
 
   // The altered model: the nominal values from the model's own reader, scaled.
   const std::unique_ptr<InverseCase> nominal =
@@ -72,6 +76,29 @@ SyntheticGait build() {
           truth.trajectory.col(c->problem->getLayout().muscles[m].excitation);
     }
     writeTable(s.trials[i].emg, emg);
+    // The measured fiber lengths ("ultrasound") of the muscles in kFiberLengthMuscles.
+    Table lengths = emg;
+    lengths.name = "synthetic_fiber_lengths";
+    lengths.labels.clear();
+    lengths.data.resize(emg.data.rows(), 0);
+    const MuscleRedundancyData& data = c->problem->getData();
+    for (size_t m = 0; m < muscles.size(); ++m) {
+      if (std::find(std::begin(kFiberLengthMuscles), std::end(kFiberLengthMuscles),
+                    muscles[m].getName()) == std::end(kFiberLengthMuscles))
+        continue;
+      const MuscleColumns& col = c->problem->getLayout().muscles[m];
+      lengths.labels.push_back(muscles[m].getName());
+      lengths.data.conservativeResize(Eigen::NoChange, lengths.data.cols() + 1);
+      for (Eigen::Index k = 0; k < lengths.data.rows(); ++k)
+        lengths.data(k, lengths.data.cols() - 1) =
+            muscles[m]
+                .calcOutputs(data.muscleLengths(k, m), data.muscleSpeeds(k, m),
+                             truth.trajectory(k, col.activation),
+                             truth.trajectory(k, col.normTendonForce),
+                             truth.trajectory(k, col.tendonForceDerivative))
+                .fiberLength;
+    }
+    writeTable(s.trials[i].fiberLengths, lengths);
   }
   return s;
 }
@@ -114,20 +141,19 @@ CalibrationSpec syntheticSpec() {
   return spec;
 }
 
-SyntheticCalibration calibrateSynthetic(const std::string& model, int phases) {
+SyntheticCalibration calibrateSynthetic(const std::string& model, int phases, bool fiberLengths) {
   const SyntheticGait& s = syntheticGait();
   SyntheticCalibration c;
-  std::vector<const InverseCase*> trials;
-  std::vector<std::string> names;
+  std::vector<CalibrationTrial> trials;
   for (int i = 0; i < static_cast<int>(s.trials.size()); ++i) {
     c.cases.push_back(prepareInverse(s.trialOptions(i, model, true)));
-    trials.push_back(c.cases.back().get());
-    names.push_back(s.trials[i].name);
+    trials.push_back(
+        {s.trials[i].name, c.cases.back().get(), fiberLengths ? s.trials[i].fiberLengths : ""});
   }
   const CalibrationSpec spec = syntheticSpec();
-  c.problem = std::make_unique<CalibrationProblem>(trials, names,
-                                                   phases == 0 ? spec.withParametersFixed() : spec);
-  const CalibrationProblem fixed(trials, names, spec.withParametersFixed());
+  c.problem =
+      std::make_unique<CalibrationProblem>(trials, phases == 0 ? spec.withParametersFixed() : spec);
+  const CalibrationProblem fixed(trials, spec.withParametersFixed());
   c.solution = solveCalibration(*c.problem, phases == 2 ? &fixed : nullptr);
   c.identifiability = assessIdentifiability(*c.problem, c.solution.trajectory);
   return c;

@@ -23,7 +23,7 @@ namespace musco::test {
 struct SyntheticGait {
   std::string folder, nominalModel, alteredModel, actuators;
   struct Trial {
-    std::string name, emg;
+    std::string name, emg, fiberLengths;
     double t0, t1;
   };
   std::vector<Trial> trials;
@@ -52,6 +52,8 @@ struct SyntheticCalibration {
 };
 /// `phases`: 2 (calibration_solve.hpp's default), 1 (θ free from the cold guess) or 0 (θ held
 /// at its nominal value: the trials' own inverse problems side by side).
-SyntheticCalibration calibrateSynthetic(const std::string& model, int phases = 2);
+/// `fiberLengths`: with the trials' fiber-length targets (bifemsh_r's, from the truth).
+SyntheticCalibration calibrateSynthetic(const std::string& model, int phases = 2,
+                                        bool fiberLengths = false);
 
 }  // namespace musco::test

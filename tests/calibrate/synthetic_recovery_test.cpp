@@ -83,5 +83,25 @@ TEST(SyntheticRecovery, OnePhaseFromTheColdGuessLeavesTheTruth) {
   EXPECT_GT(drift, 0.10);
 }
 
+// Fiber-length targets ("ultrasound", from the truth) of bifemsh_r, the one muscle the EMG alone
+// cannot calibrate, recover its parameters too.
+TEST(SyntheticRecovery, FiberLengthTargetsRecoverWhatTheMomentsCannot) {
+  const test::SyntheticCalibration c =
+      test::calibrateSynthetic(test::syntheticGait().nominalModel, 2, true);
+  ASSERT_TRUE(c.solution.result.success) << c.solution.result.statusText;
+  double worst = 0;
+  for (size_t p = 0; p < c.problem->getParameters().size(); ++p) {
+    const CalibrationParameter& q = c.problem->getParameters()[p];
+    const double error = std::abs(c.solution.estimates[p] / truthOf(q) - 1.0);
+    std::printf("%-13s %-21s error %5.2f%%  S_c %.3f  %s\n", q.muscle.c_str(), toString(q.kind),
+                100 * error, c.identifiability[p].conditionalSensitivity,
+                c.identifiability[p].identifiable ? "identifiable" : "not");
+    EXPECT_TRUE(c.identifiability[p].identifiable) << q.muscle << " " << toString(q.kind);
+    worst = std::max(worst, error);
+  }
+  std::printf("worst error %.2f%%\n", 100 * worst);
+  EXPECT_LT(worst, 0.02);
+}
+
 }  // namespace
 }  // namespace musco

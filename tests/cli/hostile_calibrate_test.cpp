@@ -89,6 +89,28 @@ std::vector<HostileCase> calibrateCases() {
                        "/models/gait10dof18musc/gait10dof18musc.osim\"\n",
                    false, {"a calibration is of one model"}),
   };
+  // Fiber-length targets: a column that is no muscle, a window the samples do not cover.
+  const std::string lengths =
+      "lengths\nversion=1\nnRows=2\nnColumns=2\ninDegrees=no\nendheader\ntime\tCOLUMN\n"
+      "0.5\t0.1\nEND\t0.1\n";
+  auto lengthsCase = [&](std::string name, const std::string& column, const std::string& end,
+                         std::vector<std::string> mentions) {
+    std::string table = lengths;
+    table.replace(table.find("COLUMN"), 6, column);
+    table.replace(table.find("END"), 3, end);
+    HostileCase c = manifestCase(
+        std::move(name),
+        common() + kCalibrate +
+            "[[trial]]\nname = \"a\"\nt0 = 0.62\nt1 = 1.0\nfiber-lengths = \"lengths.sto\"\n",
+        false, std::move(mentions));
+    c.files.emplace_back("lengths.sto", table);
+    c.file = "{dir}/lengths.sto";
+    return c;
+  };
+  cases.push_back(lengthsCase("CalibrateFiberLengthsUnknownColumn", "solues_r", "1.5",
+                              {"column 'solues_r'", "names no muscle"}));
+  cases.push_back(
+      lengthsCase("CalibrateFiberLengthsShortWindow", "soleus_r", "0.9", {"cover [0.5, 0.9] s"}));
   // The calibrated model may not replace its input.
   HostileCase same =
       manifestCase("CalibrateOutputIsTheInputModel",

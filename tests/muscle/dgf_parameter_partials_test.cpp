@@ -110,3 +110,44 @@ TEST(DgfParameterPartials, GradientAndHessianMatchFiniteDifferences) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+// The fiber length of fiber-length targets: the muscle's own at the nominal parameters, and its
+// gradient and Hessian in (F̃T, λo, λs, kT) match fourth-order finite differences.
+TEST(DgfParameterPartials, FiberLengthIsTheMusclesOwnAndMatchesFiniteDifferences) {
+  const DeGrooteFregly2016Muscle m = pennatedMuscle(false);
+  const MuscleParameterValues nominal = nominalParameterValues(m);
+  int checked = 0;
+  for (double lMT : {0.29, 0.30, 0.31})
+    for (double x : {0.05, 0.6, 1.2}) {
+      EXPECT_NEAR(calcFiberLengthParameterPartials(m, lMT, x, nominal).value,
+                  m.calcOutputs(lMT, 0.0, 0.4, x, 0.0).fiberLength, 1e-14);
+      for (double scale : {0.88, 1.12}) {
+        Eigen::VectorXd y(4);
+        y << x, scale, 1.3 - 0.3 * scale, 30.0 + 8 * (scale - 1);
+        auto L = [&](const Eigen::VectorXd& v) {
+          return calcFiberLengthParameterPartials(m, lMT, v[0], {v[1], v[2], v[3]}).value;
+        };
+        auto gradL = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+          return calcFiberLengthParameterPartials(m, lMT, v[0], {v[1], v[2], v[3]}).gradient;
+        };
+        const FiberLengthPartials f =
+            calcFiberLengthParameterPartials(m, lMT, y[0], {y[1], y[2], y[3]});
+        const Eigen::VectorXd g = test::centralGradient(L, y, kStep);
+        const Eigen::MatrixXd H = test::centralJacobian(gradL, y, kStep);
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_TRUE(test::derivativeMatches(f.gradient[i], g[i])) << "∂lM/∂y" << i;
+          for (int j = 0; j < 4; ++j)
+            EXPECT_TRUE(test::derivativeMatches(f.hessian(i, j), H(i, j)))
+                << "∂²lM/∂y" << i << "∂y" << j;
+        }
+        ++checked;
+      }
+    }
+  EXPECT_EQ(checked, 18);
+}
+
+}  // namespace
+}  // namespace musco
