@@ -35,18 +35,12 @@ CalibratedTendonEquilibriumFunction::CalibratedTendonEquilibriumFunction(
             muscles[m].getName()));
       continue;
     }
-    Row row{&muscles[m], static_cast<int>(m), muscles[m].getMaxIsometricForce(), {}, {}, 0, {}};
+    Row row{&muscles[m], static_cast<int>(m), muscles[m].getMaxIsometricForce(), {}, {}};
     row.nominal = nominalParameterValues(muscles[m]);
-    row.cols = {columns[c.activation], columns[c.normTendonForce], columns[c.tendonForceDerivative],
-                parameters[m][0],      parameters[m][1],           parameters[m][2]};
-    const int r = static_cast<int>(rows_.size());
-    row.jacobianBegin = static_cast<int>(jacobian.size());
-    for (int i = 0; i < 6; ++i)
-      if (row.cols[i] >= 0) jacobian.push_back({r, row.cols[i]});
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 6; ++j)
-        row.hessian[i][j] =
-            row.cols[i] >= 0 && row.cols[j] >= 0 && j <= i ? hessian(row.cols[i], row.cols[j]) : -1;
+    row.block.cols = {
+        columns[c.activation], columns[c.normTendonForce], columns[c.tendonForceDerivative],
+        parameters[m][0],      parameters[m][1],           parameters[m][2]};
+    row.block.declare(static_cast<int>(rows_.size()), jacobian, hessian);
     rows_.push_back(row);
   }
   setSparsity(std::move(jacobian), hessian.pattern());
@@ -56,13 +50,13 @@ CompliantResidualPartials CalibratedTendonEquilibriumFunction::partials(const Po
                                                                         const double* z,
                                                                         const Row& row) const {
   MuscleParameterValues theta = row.nominal;
-  if (row.cols[3] >= 0) theta.optimalFiberLengthScale = z[row.cols[3]];
-  if (row.cols[4] >= 0) theta.tendonSlackLengthScale = z[row.cols[4]];
-  if (row.cols[5] >= 0) theta.tendonStiffness = z[row.cols[5]];
+  if (row.block.cols[3] >= 0) theta.optimalFiberLengthScale = z[row.block.cols[3]];
+  if (row.block.cols[4] >= 0) theta.tendonSlackLengthScale = z[row.block.cols[4]];
+  if (row.block.cols[5] >= 0) theta.tendonStiffness = z[row.block.cols[5]];
   return calcEquilibriumResidualParameterPartials(
       *row.muscle, data_.muscleLengths(ctx.grid, row.muscleIndex),
-      data_.muscleSpeeds(ctx.grid, row.muscleIndex), z[row.cols[0]], z[row.cols[1]], z[row.cols[2]],
-      theta);
+      data_.muscleSpeeds(ctx.grid, row.muscleIndex), z[row.block.cols[0]], z[row.block.cols[1]],
+      z[row.block.cols[2]], theta);
 }
 
 void CalibratedTendonEquilibriumFunction::calc(const PointContext& ctx, const double* z,
@@ -73,26 +67,17 @@ void CalibratedTendonEquilibriumFunction::calc(const PointContext& ctx, const do
 
 void CalibratedTendonEquilibriumFunction::calcJacobian(const PointContext& ctx, const double* z,
                                                        double* jacobian) const {
-  for (const Row& row : rows_) {
-    const CompliantResidualPartials p = partials(ctx, z, row);
-    int n = row.jacobianBegin;
-    for (int i = 0; i < 6; ++i)
-      if (row.cols[i] >= 0) jacobian[n++] = row.scale * p.gradient[i];
-  }
+  for (const Row& row : rows_)
+    row.block.scatterJacobian(partials(ctx, z, row).gradient, row.scale, jacobian);
 }
 
 void CalibratedTendonEquilibriumFunction::calcHessian(const PointContext& ctx, const double* z,
                                                       const double* weights,
                                                       double* hessian) const {
   std::fill(hessian, hessian + getHessianPattern().size(), 0.0);
-  for (size_t r = 0; r < rows_.size(); ++r) {
-    const Row& row = rows_[r];
-    const CompliantResidualPartials p = partials(ctx, z, row);
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j <= i; ++j)
-        if (row.hessian[i][j] >= 0)
-          hessian[row.hessian[i][j]] += row.scale * weights[r] * p.hessian(i, j);
-  }
+  for (size_t r = 0; r < rows_.size(); ++r)
+    rows_[r].block.addHessian(partials(ctx, z, rows_[r]).hessian, rows_[r].scale * weights[r],
+                              hessian);
 }
 
 }  // namespace musco

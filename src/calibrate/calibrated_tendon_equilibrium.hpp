@@ -15,6 +15,7 @@
 #include "dynamics/muscle_layout.hpp"
 #include "inverse/muscle_redundancy_data.hpp"
 #include "muscle/degroote_fregly_parameter_partials.hpp"
+#include "ocp/dense_row_block.hpp"
 #include "ocp/ocp_function.hpp"
 
 namespace musco {
@@ -44,10 +45,8 @@ class CalibratedTendonEquilibriumFunction : public OcpFunction {
     const DeGrooteFregly2016Muscle* muscle;
     int muscleIndex;
     double scale;                   // Fmax (N)
-    std::array<int, 6> cols;        // Z columns of (a, F̃T, ζ, λo, λs, kT); −1: constant
+    DenseRowBlock<6> block;         // Z columns of (a, F̃T, ζ, λo, λs, kT); −1: constant
     MuscleParameterValues nominal;  // θ where a parameter is constant
-    int jacobianBegin = 0;          // first Jacobian entry; then one per present column
-    std::array<std::array<int, 6>, 6> hessian;  // Hessian entry of (i, j), −1 when absent
   };
   CompliantResidualPartials partials(const PointContext& ctx, const double* z,
                                      const Row& row) const;

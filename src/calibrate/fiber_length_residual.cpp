@@ -27,18 +27,11 @@ FiberLengthResidual::FiberLengthResidual(const std::vector<DeGrooteFregly2016Mus
           "fiber-length target of muscle '{}': its tendon is rigid (tendon = \"implicit\")",
           m.getName()));
     MUSCO_ASSERT(static_cast<int>(t.values.size()) == data.numGridPoints());
-    Row row{&m, t.muscle, 1.0 / m.getParameters().optimalFiberLength, {}, {}, 0, {}, {}};
+    Row row{&m, t.muscle, 1.0 / m.getParameters().optimalFiberLength, {}, {}, {}};
     row.nominal = nominalParameterValues(m);
-    row.cols = {columns[c.normTendonForce], parameters[t.muscle][0], parameters[t.muscle][1],
-                parameters[t.muscle][2]};
-    const int r = static_cast<int>(rows_.size());
-    row.jacobianBegin = static_cast<int>(jacobian.size());
-    for (int i = 0; i < 4; ++i)
-      if (row.cols[i] >= 0) jacobian.push_back({r, row.cols[i]});
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j)
-        row.hessian[i][j] =
-            row.cols[i] >= 0 && row.cols[j] >= 0 && j <= i ? hessian(row.cols[i], row.cols[j]) : -1;
+    row.block.cols = {columns[c.normTendonForce], parameters[t.muscle][0], parameters[t.muscle][1],
+                      parameters[t.muscle][2]};
+    row.block.declare(static_cast<int>(rows_.size()), jacobian, hessian);
     row.target = std::move(t.values);
     rows_.push_back(std::move(row));
   }
@@ -48,11 +41,11 @@ FiberLengthResidual::FiberLengthResidual(const std::vector<DeGrooteFregly2016Mus
 FiberLengthPartials FiberLengthResidual::partials(const PointContext& ctx, const double* z,
                                                   const Row& row) const {
   MuscleParameterValues theta = row.nominal;
-  if (row.cols[1] >= 0) theta.optimalFiberLengthScale = z[row.cols[1]];
-  if (row.cols[2] >= 0) theta.tendonSlackLengthScale = z[row.cols[2]];
-  if (row.cols[3] >= 0) theta.tendonStiffness = z[row.cols[3]];
+  if (row.block.cols[1] >= 0) theta.optimalFiberLengthScale = z[row.block.cols[1]];
+  if (row.block.cols[2] >= 0) theta.tendonSlackLengthScale = z[row.block.cols[2]];
+  if (row.block.cols[3] >= 0) theta.tendonStiffness = z[row.block.cols[3]];
   return calcFiberLengthParameterPartials(
-      *row.muscle, data_.muscleLengths(ctx.grid, row.muscleIndex), z[row.cols[0]], theta);
+      *row.muscle, data_.muscleLengths(ctx.grid, row.muscleIndex), z[row.block.cols[0]], theta);
 }
 
 void FiberLengthResidual::calc(const PointContext& ctx, const double* z, double* values) const {
@@ -62,25 +55,16 @@ void FiberLengthResidual::calc(const PointContext& ctx, const double* z, double*
 
 void FiberLengthResidual::calcJacobian(const PointContext& ctx, const double* z,
                                        double* jacobian) const {
-  for (const Row& row : rows_) {
-    const FiberLengthPartials p = partials(ctx, z, row);
-    int n = row.jacobianBegin;
-    for (int i = 0; i < 4; ++i)
-      if (row.cols[i] >= 0) jacobian[n++] = row.scale * p.gradient[i];
-  }
+  for (const Row& row : rows_)
+    row.block.scatterJacobian(partials(ctx, z, row).gradient, row.scale, jacobian);
 }
 
 void FiberLengthResidual::calcHessian(const PointContext& ctx, const double* z,
                                       const double* weights, double* hessian) const {
   std::fill(hessian, hessian + getHessianPattern().size(), 0.0);
-  for (size_t r = 0; r < rows_.size(); ++r) {
-    const Row& row = rows_[r];
-    const FiberLengthPartials p = partials(ctx, z, row);
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j <= i; ++j)
-        if (row.hessian[i][j] >= 0)
-          hessian[row.hessian[i][j]] += row.scale * weights[r] * p.hessian(i, j);
-  }
+  for (size_t r = 0; r < rows_.size(); ++r)
+    rows_[r].block.addHessian(partials(ctx, z, rows_[r]).hessian, rows_[r].scale * weights[r],
+                              hessian);
 }
 
 }  // namespace musco

@@ -12,6 +12,7 @@
 #include "calibrate/calibrated_tendon_equilibrium.hpp"
 #include "dynamics/muscle_layout.hpp"
 #include "inverse/muscle_redundancy_data.hpp"
+#include "ocp/dense_row_block.hpp"
 #include "ocp/ocp_function.hpp"
 
 namespace musco {
@@ -40,11 +41,9 @@ class FiberLengthResidual : public OcpFunction {
   struct Row {
     const DeGrooteFregly2016Muscle* muscle;
     int muscleIndex;
-    double scale;             // 1 / lopt₀
-    std::array<int, 4> cols;  // Z columns of (F̃T, λo, λs, kT); −1: constant
+    double scale;            // 1 / lopt₀
+    DenseRowBlock<4> block;  // Z columns of (F̃T, λo, λs, kT); −1: constant
     MuscleParameterValues nominal;
-    int jacobianBegin = 0;
-    std::array<std::array<int, 4>, 4> hessian;
     std::vector<double> target;
   };
   FiberLengthPartials partials(const PointContext& ctx, const double* z, const Row& row) const;

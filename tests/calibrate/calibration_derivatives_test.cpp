@@ -8,19 +8,16 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <random>
 
-#include "ocp/function_check.hpp"
+#include "../shared/grid_function_checks.hpp"
 #include "synthetic_gait.hpp"
 #include "transcription/transcription.hpp"
 
 namespace musco {
 namespace {
 
-struct Worst {
-  double jacobian = 0, hessian = 0;
-  std::string jacobianWhere, hessianWhere;
-  int checks = 0, midpointChecks = 0, parameterRows = 0;
+struct Worst : test::WorstChecks {
+  int parameterRows = 0;
 };
 
 void checkAll(const CalibrationProblem& problem, const Eigen::MatrixXd& Z, const char* which,
@@ -29,46 +26,16 @@ void checkAll(const CalibrationProblem& problem, const Eigen::MatrixXd& Z, const
   options.numIntervals = problem.getTrial(0).transcription->getMesh().numIntervals;
   options.threads = 1;
   const std::unique_ptr<Transcription> tr = createTranscription(problem.getOcp(), options);
-  const NlpLayout& layout = tr->getLayout();
-  const int G = layout.numGridPoints(), nz = layout.numPointVariables();
-  ASSERT_EQ(Z.rows(), G);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> weight(-2, 2);
-  for (const OcpFunction* f : problem.getOcp().functions()) {
-    const bool endpoint = f->numInputs() == 2 * nz;
-    for (int k = 0; k < (endpoint ? 1 : G); ++k) {
-      std::vector<double> z(f->numInputs()), w(f->numOutputs());
-      for (int j = 0; j < nz; ++j) {
-        z[j] = Z(endpoint ? 0 : k, j);
-        if (endpoint) z[nz + j] = Z(G - 1, j);
-      }
-      for (double& v : w) v = weight(rng);
-      const PointContext ctx{endpoint ? -1 : k, tr->gridTimes()[endpoint ? 0 : k],
-                             !endpoint && layout.isMidpoint(k)};
-      const FunctionCheck check = checkFunction(*f, ctx, z, w);
-      const std::string where = std::string(which) + ", " + f->getName() + " at grid " +
-                                std::to_string(k) + (ctx.midpoint ? " (midpoint)" : "");
-      EXPECT_TRUE(check.finite) << where;
-      EXPECT_EQ(check.undeclaredJacobian, 0) << where << ": " << check.describe();
-      EXPECT_EQ(check.undeclaredHessian, 0) << where << ": " << check.describe();
-      if (check.jacobianError > worst.jacobian) {
-        worst.jacobian = check.jacobianError;
-        worst.jacobianWhere = where + ": " + check.jacobianWorst;
-      }
-      if (check.hessianError > worst.hessian) {
-        worst.hessian = check.hessianError;
-        worst.hessianWhere = where + ": " + check.hessianWorst;
-      }
-      ++worst.checks;
-      worst.midpointChecks += ctx.midpoint;
-      const int firstParameter = problem.getParameters().front().column;
-      for (const SparsityEntry& e : f->getJacobianPattern())
-        if (e.col % nz >= firstParameter) {
-          ++worst.parameterRows;
-          break;
-        }
-    }
-  }
+  const int nz = tr->getLayout().numPointVariables();
+  const int firstParameter = problem.getParameters().front().column;
+  test::checkEveryFunctionAtEveryGridPoint(problem.getOcp(), *tr, Z, which, worst,
+                                           [&](const OcpFunction& f, int) {
+                                             for (const SparsityEntry& e : f.getJacobianPattern())
+                                               if (e.col % nz >= firstParameter) {
+                                                 ++worst.parameterRows;
+                                                 break;
+                                               }
+                                           });
 }
 
 TEST(CalibrationDerivatives, EveryFunctionAtEveryGridPointWithTheParametersFree) {

@@ -11,57 +11,19 @@
 #include <cstdio>
 #include <random>
 
+#include "../shared/grid_function_checks.hpp"
 #include "example_options.hpp"
 #include "inverse/inverse_pipeline.hpp"
-#include "ocp/function_check.hpp"
 #include "transcription/transcription.hpp"
 
 namespace musco {
 namespace {
 
-struct Worst {
-  double jacobian = 0, hessian = 0;
-  std::string jacobianWhere, hessianWhere;
-  int checks = 0, midpointChecks = 0;
-};
+using Worst = test::WorstChecks;
 
 // Every function at every grid point of trajectory Z (endpoint functions at [z_0 | z_N]).
 void checkAll(const InverseCase& c, const Eigen::MatrixXd& Z, const char* which, Worst& worst) {
-  const Transcription& tr = *c.transcription;
-  const NlpLayout& layout = tr.getLayout();
-  const int G = layout.numGridPoints(), nz = layout.numPointVariables();
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> weight(-2, 2);
-  for (const OcpFunction* f : c.problem->getOcp().functions()) {
-    const bool endpoint = f->numInputs() == 2 * nz;
-    ASSERT_TRUE(endpoint || f->numInputs() == nz) << f->getName();
-    for (int k = 0; k < (endpoint ? 1 : G); ++k) {
-      std::vector<double> z(f->numInputs()), w(f->numOutputs());
-      for (int j = 0; j < nz; ++j) {
-        z[j] = Z(endpoint ? 0 : k, j);
-        if (endpoint) z[nz + j] = Z(G - 1, j);
-      }
-      for (double& v : w) v = weight(rng);
-      const PointContext ctx{endpoint ? -1 : k, tr.gridTimes()[endpoint ? 0 : k],
-                             !endpoint && layout.isMidpoint(k)};
-      const FunctionCheck check = checkFunction(*f, ctx, z, w);
-      const std::string where = std::string(which) + ", " + f->getName() + " at grid " +
-                                std::to_string(k) + (ctx.midpoint ? " (midpoint)" : "");
-      EXPECT_TRUE(check.finite) << where;
-      EXPECT_EQ(check.undeclaredJacobian, 0) << where << ": " << check.describe();
-      EXPECT_EQ(check.undeclaredHessian, 0) << where << ": " << check.describe();
-      if (check.jacobianError > worst.jacobian) {
-        worst.jacobian = check.jacobianError;
-        worst.jacobianWhere = where + ": " + check.jacobianWorst;
-      }
-      if (check.hessianError > worst.hessian) {
-        worst.hessian = check.hessianError;
-        worst.hessianWhere = where + ": " + check.hessianWorst;
-      }
-      ++worst.checks;
-      worst.midpointChecks += ctx.midpoint;
-    }
-  }
+  test::checkEveryFunctionAtEveryGridPoint(c.problem->getOcp(), *c.transcription, Z, which, worst);
 }
 
 TEST(Rajagopal18Derivatives, EveryFunctionAtEveryGridPointOfTheSolutionAndTheGuess) {
