@@ -49,10 +49,7 @@ CalibratedTendonEquilibriumFunction::CalibratedTendonEquilibriumFunction(
 CompliantResidualPartials CalibratedTendonEquilibriumFunction::partials(const PointContext& ctx,
                                                                         const double* z,
                                                                         const Row& row) const {
-  MuscleParameterValues theta = row.nominal;
-  if (row.block.cols[3] >= 0) theta.optimalFiberLengthScale = z[row.block.cols[3]];
-  if (row.block.cols[4] >= 0) theta.tendonSlackLengthScale = z[row.block.cols[4]];
-  if (row.block.cols[5] >= 0) theta.tendonStiffness = z[row.block.cols[5]];
+  const MuscleParameterValues theta = parametersAt(z, &row.block.cols[3], row.nominal);
   return calcEquilibriumResidualParameterPartials(
       *row.muscle, data_.muscleLengths(ctx.grid, row.muscleIndex),
       data_.muscleSpeeds(ctx.grid, row.muscleIndex), z[row.block.cols[0]], z[row.block.cols[1]],

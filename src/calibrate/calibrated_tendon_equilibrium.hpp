@@ -23,6 +23,16 @@ namespace musco {
 /// Z's columns of one muscle's calibration parameters (λo, λs, kT); −1: not estimated.
 using MuscleParameterColumns = std::array<int, 3>;
 
+/// θ at a grid point: z[column] where a parameter is a variable (column ≥ 0), else `nominal`'s.
+/// `columns` points at the three columns of (λo, λs, kT).
+inline MuscleParameterValues parametersAt(const double* z, const int* columns,
+                                          MuscleParameterValues nominal) {
+  if (columns[0] >= 0) nominal.optimalFiberLengthScale = z[columns[0]];
+  if (columns[1] >= 0) nominal.tendonSlackLengthScale = z[columns[1]];
+  if (columns[2] >= 0) nominal.tendonStiffness = z[columns[2]];
+  return nominal;
+}
+
 class CalibratedTendonEquilibriumFunction : public OcpFunction {
  public:
   /// `columns`: the trial's column map (its z index → Z index); `parameters`: per muscle of the

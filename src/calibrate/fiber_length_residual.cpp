@@ -40,10 +40,7 @@ FiberLengthResidual::FiberLengthResidual(const std::vector<DeGrooteFregly2016Mus
 
 FiberLengthPartials FiberLengthResidual::partials(const PointContext& ctx, const double* z,
                                                   const Row& row) const {
-  MuscleParameterValues theta = row.nominal;
-  if (row.block.cols[1] >= 0) theta.optimalFiberLengthScale = z[row.block.cols[1]];
-  if (row.block.cols[2] >= 0) theta.tendonSlackLengthScale = z[row.block.cols[2]];
-  if (row.block.cols[3] >= 0) theta.tendonStiffness = z[row.block.cols[3]];
+  const MuscleParameterValues theta = parametersAt(z, &row.block.cols[1], row.nominal);
   return calcFiberLengthParameterPartials(
       *row.muscle, data_.muscleLengths(ctx.grid, row.muscleIndex), z[row.block.cols[0]], theta);
 }
