@@ -81,8 +81,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> fromSetupFile;  // the `--key=value` arguments the file gave
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
-    // `musco solve PROBLEM.toml` and `musco batch MANIFEST.toml`: files of their own structure
-    // (docs/solve.md, docs/batch.md), read by the command, not setup files of option names.
+    // `musco solve PROBLEM.toml`, `musco batch MANIFEST.toml` and `musco calibrate
+    // MANIFEST.toml`: files of their own structure (docs/solve.md, docs/batch.md,
+    // docs/calibrate.md), read by the command, not setup files of option names.
     if (args.size() >= 2 && args[0] != "solve" && args[0] != "batch" && args[0] != "calibrate") {
       const std::vector<std::string> given(args.begin() + 1, args.end());
       CLI::App* command = findCommand(app, args[0]);
