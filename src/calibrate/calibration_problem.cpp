@@ -7,6 +7,7 @@
 #include "calibrate/fiber_length_targets.hpp"
 #include "calibrate/trial_function.hpp"
 #include "common/error.hpp"
+#include "inverse/static_optimization_guess.hpp"
 #include "inverse/tendon_equilibrium_function.hpp"
 #include "ocp/squared_residual.hpp"
 #include "ocp/stacked_function.hpp"
@@ -218,7 +219,11 @@ Eigen::MatrixXd CalibrationProblem::calcInitialGuess() const {
   const int points = getTrial(0).problem->getData().numGridPoints();
   Eigen::MatrixXd guess(points, ocp_->numPointVariables());
   for (size_t i = 0; i < trials_.size(); ++i) {
-    const Eigen::MatrixXd trial = getTrial(static_cast<int>(i)).problem->calcInitialGuess();
+    // The trial's own choice of guess (`initial-guess`), as `musco inverse` would start it.
+    const InverseCase& c = getTrial(static_cast<int>(i));
+    const Eigen::MatrixXd trial = c.options.initialGuess == "static-optimization"
+                                      ? staticOptimizationGuess(*c.problem)
+                                      : c.problem->calcInitialGuess();
     for (size_t j = 0; j < columns_[i].size(); ++j) guess.col(columns_[i][j]) = trial.col(j);
   }
   for (const CalibrationParameter& p : parameters_) guess.col(p.column).setConstant(p.nominal);

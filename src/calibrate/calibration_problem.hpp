@@ -83,7 +83,8 @@ class CalibrationProblem {
   /// Trial i's z index → Z index.
   const std::vector<int>& getColumns(int trial) const { return columns_[trial]; }
 
-  /// Every trial's own initial guess side by side, θ nominal.
+  /// Every trial's own initial guess side by side (its `initial-guess`: bounds or
+  /// static-optimization), θ nominal.
   Eigen::MatrixXd calcInitialGuess() const;
   /// Trial i's trajectory (G × n_z,i) out of a calibration trajectory (G × n_Z).
   Eigen::MatrixXd extractTrial(const Eigen::MatrixXd& trajectory, int trial) const;
