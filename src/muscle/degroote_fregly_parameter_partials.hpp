@@ -3,7 +3,7 @@
 // (issue 17; degroote_fregly_muscle.hpp for the model), with exact first and second
 // derivatives in the variables and the parameters together:
 //   θ = (λo, λs, kT):  lopt = λo·lopt₀,  lTs = λs·lTs₀,  kT the tendon stiffness
-//                      (DeGrooteFregly's kT = ln((1 + c3)/c1)/εT0, 35 at εT0 = 0.049)
+//                      (DeGrooteFregly's kT = ln((1 + c3)/c1)/εT0 = ln 6 / εT0, 36.6 at εT0 = 0.049)
 // Compliant tendon, implicit mode, in y = (a, x, ζ, λo, λs, kT):
 //   l̃T = ln((x + c3)/c1)/kT + c2,  lT = lTs·l̃T,  lM = √((lMT − lT)² + (lopt sin α_opt)²)
 //   cos α = (lMT − lT)/lM,  l̃M = lM/lopt,  vT = lTs·ζ/(kT (x + c3)),

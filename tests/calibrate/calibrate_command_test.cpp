@@ -4,6 +4,7 @@
 // lower the effort.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "../cli/run_musco.hpp"
@@ -21,10 +22,9 @@ std::vector<std::string> linesOf(const std::string& text) {
 TEST(CalibrateCommand, WritesAModelThatDiffersOnlyInTheEstimates) {
   test::TempDir dir;
   const std::string source = MUSCO_SOURCE_DIR;
-  const test::MuscoRun run =
-      test::runMusco("calibrate " + source + "/examples/gait10dof18musc_calibrate.toml" +
-                     " --output-model " + dir.file("calibrated.osim") + " --solutions " +
-                     dir.path().string() + " --quiet");
+  const test::MuscoRun run = test::runMusco(
+      "calibrate " + source + "/examples/gait10dof18musc_calibrate.toml" + " --output-model " +
+      dir.file("calibrated.osim") + " --solutions " + dir.path().string() + " --quiet");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.err.find("no trial has EMG"), std::string::npos) << run.err;
   EXPECT_EQ(test::runMusco("info " + dir.file("calibrated.osim")).exitCode, 0);
@@ -49,6 +49,56 @@ TEST(CalibrateCommand, WritesAModelThatDiffersOnlyInTheEstimates) {
   EXPECT_EQ(table[0].substr(0, 26), "muscle\tparameter\tnominal\te");
   for (const char* trial : {"first_half.sto", "second_half.sto"})
     EXPECT_FALSE(test::slurp(dir.file(trial)).empty()) << trial;
+}
+
+}  // namespace
+}  // namespace musco
+
+namespace musco {
+namespace {
+
+// The tendon stiffness goes into the model as the strain it implies, where the muscle type
+// reads it: Millard's TendonForceLengthCurve holds only a comment in this model, so the
+// strain is inserted there, εT0 = ln 6 / kT of the estimates table.
+TEST(CalibrateCommand, WritesTheStiffnessAsTheTendonStrainItImplies) {
+  test::TempDir dir;
+  const std::string source = MUSCO_SOURCE_DIR;
+  std::string manifest = test::slurp(source + "/examples/gait10dof18musc_calibrate.toml");
+  const auto at = manifest.find("parameters = [");
+  manifest.replace(at, manifest.find('\n', at) - at, "parameters = [\"tendon_stiffness\"]");
+  for (const char* path : {"../models/", "../data/", "gait10dof18musc_reserves"}) {
+    const std::string absolute = std::string(path).rfind("../", 0) == 0
+                                     ? source + "/" + std::string(path).substr(3)
+                                     : source + "/examples/" + path;
+    for (auto i = manifest.find(path); i != std::string::npos;
+         i = manifest.find(path, i + absolute.size()))
+      manifest.replace(i, std::string(path).size(), absolute);
+  }
+  dir.write("stiffness.toml", manifest);
+  const test::MuscoRun run = test::runMusco("calibrate " + dir.file("stiffness.toml") +
+                                            " --output-model " + dir.file("k.osim") + " --quiet");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const std::vector<std::string> table = linesOf(test::slurp(dir.file("k_estimates.tsv")));
+  ASSERT_EQ(table.size(), 10u);  // 9 muscles
+  const std::string model = test::slurp(dir.file("k.osim"));
+  for (size_t r = 1; r < table.size(); ++r) {
+    std::istringstream row(table[r]);
+    std::string muscle, parameter;
+    double nominal = 0, estimate = 0;
+    std::getline(row, muscle, '\t');
+    std::getline(row, parameter, '\t');
+    row >> nominal >> estimate;
+    EXPECT_EQ(parameter, "tendon_stiffness");
+    EXPECT_NEAR(nominal, std::log(6.0) / 0.049, 1e-9) << muscle;  // the model's default strain
+    // The muscle's inserted strain reads back as ln 6 / kT.
+    const auto start = model.find("<Millard2012EquilibriumMuscle name=\"" + muscle + "\">");
+    ASSERT_NE(start, std::string::npos) << muscle;
+    const auto curve = model.find("<TendonForceLengthCurve", start);
+    const auto value = model.find("<strain_at_one_norm_force>", curve);
+    ASSERT_LT(value, model.find("</TendonForceLengthCurve>", curve)) << muscle;
+    const double strain = std::stod(model.substr(value + 26));
+    EXPECT_NEAR(strain, std::log(6.0) / estimate, 1e-12) << muscle;
+  }
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // the regularisation) has its exact
 // Jacobian and Hessian checked against central differences (ocp/function_check.hpp) at every
 // grid point, mesh points and Hermite–Simpson midpoints alike, of the synthetic case's
-// calibrated solution and of its initial guess moved to θ = 0.9 and 1.1 (parameters off their
+// calibrated solution, of its initial guess moved to θ = 1.1, and of the solution with the tendon
+// stiffness estimated too and θ moved (parameters off their
 // nominal values, where the parameter derivatives matter).
 #include <gtest/gtest.h>
 
@@ -44,12 +45,31 @@ TEST(CalibrationDerivatives, EveryFunctionAtEveryGridPointWithTheParametersFree)
   ASSERT_TRUE(c.solution.result.success) << c.solution.result.statusText;
   Worst worst;
   checkAll(*c.problem, c.solution.trajectory, "solution", worst);
-  for (double theta : {0.9, 1.1}) {
+  for (double theta : {1.1}) {
     Eigen::MatrixXd guess = c.problem->calcInitialGuess();
     for (const CalibrationParameter& p : c.problem->getParameters())
       guess.col(p.column).setConstant(theta * p.nominal);
-    checkAll(*c.problem, guess, theta < 1 ? "guess at 0.9" : "guess at 1.1", worst);
+    checkAll(*c.problem, guess, "guess at 1.1", worst);
   }
+  // The tendon stiffness too (kT, 27 parameters), at the solution's states with θ moved.
+  CalibrationSpec all = test::syntheticSpec();
+  all.estimate[2] = true;
+  std::vector<CalibrationTrial> trials;
+  for (int i = 0; i < c.problem->numTrials(); ++i)
+    trials.push_back({c.problem->getTrialName(i), &c.problem->getTrial(i),
+                      test::syntheticGait().trials[i].fiberLengths});
+  const CalibrationProblem withStiffness(trials, all);
+  ASSERT_EQ(withStiffness.getParameters().size(), 27u);
+  Eigen::MatrixXd z = withStiffness.calcInitialGuess();
+  for (int i = 0; i < c.problem->numTrials(); ++i) {
+    const Eigen::MatrixXd trial = c.problem->extractTrial(c.solution.trajectory, i);
+    for (size_t j = 0; j < withStiffness.getColumns(i).size(); ++j)
+      z.col(withStiffness.getColumns(i)[j]) = trial.col(static_cast<Eigen::Index>(j));
+  }
+  for (const CalibrationParameter& p : withStiffness.getParameters())
+    z.col(p.column).setConstant((p.kind == MuscleParameter::TendonStiffness ? 1.15 : 0.95) *
+                                p.nominal);
+  checkAll(withStiffness, z, "with kT", worst);
   std::printf(
       "%d function checks (%d at midpoints, %d depending on θ): worst Jacobian error %.2e (%s), "
       "worst Hessian error %.2e (%s)\n",
