@@ -5,6 +5,14 @@
 # report (-fno-sanitize-recover: the test aborts) or leak fails the test that caused it.
 # Suppressions, each justified in its file: tools/sanitize/lsan.supp, tools/sanitize/ubsan.supp.
 # Example: tools/sanitize.sh -L io   (only the io tests)
+#
+# Two passes. The Python tests and the docs pages (whose blocks run /usr/bin/python3 with the
+# sanitized extension module) need the ASan runtime loaded before the uninstrumented
+# interpreter, so the second pass preloads it (LD_PRELOAD=libasan, libubsan) and turns leak
+# detection off there: with the runtime preloaded into every process of a page (bash, sed, the
+# interpreter), LeakSanitizer reports the interpreter's and the shell's own allocations at exit,
+# which are not ours. Every C++ path those tests reach is leak-checked in the first pass through
+# the command-line tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -f build-asan/CMakeCache.txt ] || cmake --preset asan > build-asan.log 2>&1 || { cat build-asan.log; exit 1; }
@@ -15,4 +23,11 @@ export UBSAN_OPTIONS="suppressions=$PWD/tools/sanitize/ubsan.supp:print_stacktra
 # Excluded, not suppressed: the SolverHeap tests measure glibc malloc's behaviour under mallopt
 # (freed blocks reused without page faults, huge-page advice on the arena), and ASan replaces
 # glibc's allocator with its own, so they cannot hold here (20481 faults on reuse, no advice).
-ctest --test-dir build-asan -j2 --output-on-failure --timeout 1200 -E '^SolverHeap\.' "$@"
+status=0
+ctest --test-dir build-asan -j2 --output-on-failure --timeout 1200 -E '^SolverHeap\.' \
+  -LE 'python|docs' "$@" || status=$?
+runtime="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
+LD_PRELOAD="$runtime" ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
+  ctest --test-dir build-asan -j2 --output-on-failure --timeout 1200 -L 'python|docs' "$@" ||
+  status=$?
+exit "$status"
