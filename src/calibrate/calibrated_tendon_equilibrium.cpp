@@ -18,10 +18,11 @@ int countCompliant(const MuscleLayout& layout) {
 }  // namespace
 
 CalibratedTendonEquilibriumFunction::CalibratedTendonEquilibriumFunction(
-    const std::vector<DeGrooteFregly2016Muscle>& muscles, const MuscleLayout& layout,
-    const MuscleRedundancyData& data, const std::vector<int>& columns,
+    const std::string& trial, const std::vector<DeGrooteFregly2016Muscle>& muscles,
+    const MuscleLayout& layout, const MuscleRedundancyData& data, const std::vector<int>& columns,
     const std::vector<MuscleParameterColumns>& parameters, int globalPointVariables)
-    : OcpFunction("tendon equilibrium", globalPointVariables, countCompliant(layout)), data_(data) {
+    : OcpFunction(trial + ":tendon equilibrium", globalPointVariables, countCompliant(layout)),
+      data_(data) {
   MUSCO_ASSERT(parameters.size() == muscles.size() && layout.muscles.size() == muscles.size());
   SparsityPattern jacobian;
   LowerTriangleBuilder hessian;

@@ -35,9 +35,11 @@ inline MuscleParameterValues parametersAt(const double* z, const int* columns,
 
 class CalibratedTendonEquilibriumFunction : public OcpFunction {
  public:
-  /// `columns`: the trial's column map (its z index → Z index); `parameters`: per muscle of the
-  /// trial. Throws musco::Error when a calibrated muscle has a rigid tendon.
-  CalibratedTendonEquilibriumFunction(const std::vector<DeGrooteFregly2016Muscle>& muscles,
+  /// Named "<trial>:tendon equilibrium". `columns`: the trial's column map (its z index → Z
+  /// index); `parameters`: per muscle of the trial. Throws InputError when a calibrated muscle
+  /// has a rigid tendon.
+  CalibratedTendonEquilibriumFunction(const std::string& trial,
+                                      const std::vector<DeGrooteFregly2016Muscle>& muscles,
                                       const MuscleLayout& layout, const MuscleRedundancyData& data,
                                       const std::vector<int>& columns,
                                       const std::vector<MuscleParameterColumns>& parameters,

@@ -155,7 +155,8 @@ CalibrationProblem::CalibrationProblem(std::vector<CalibrationTrial> trials,
     const double duration = trial.getFinalTime() - trial.getInitialTime();
     const std::vector<int>& c = columns_[i];
     auto wrap = [&](std::shared_ptr<const OcpFunction> f, bool endpoint, double scale) {
-      return std::make_shared<TrialFunction>(std::move(f), c, n, endpoint, scale, times);
+      return std::make_shared<TrialFunction>(trials_[i].name, std::move(f), c, n, endpoint, scale,
+                                             times);
     };
     MUSCO_ASSERT(!trial.getMidpointCorrection() && !trial.hasFreeFinalTime());
     if (trial.getDynamics()) {
@@ -171,7 +172,8 @@ CalibrationProblem::CalibrationProblem(std::vector<CalibrationTrial> trials,
       std::shared_ptr<const OcpFunction> f;
       if (dynamic_cast<const TendonEquilibriumFunction*>(g.function.get()))
         f = std::make_shared<CalibratedTendonEquilibriumFunction>(
-            problem.getMuscles(), problem.getLayout(), problem.getData(), c, parameterColumns, n);
+            trials_[i].name, problem.getMuscles(), problem.getLayout(), problem.getData(), c,
+            parameterColumns, n);
       else
         f = wrap(g.function, false, 1.0);
       ocp_->addPathConstraint(f, g.lower, g.upper, g.atMidpoints);
@@ -191,8 +193,8 @@ CalibrationProblem::CalibrationProblem(std::vector<CalibrationTrial> trials,
           loadFiberLengthTargets(trials_[i].fiberLengths, muscleNames, times);
       for (const FiberLengthTarget& t : targets) fiberLengthMuscles_[i].push_back(t.muscle);
       auto residual = std::make_shared<FiberLengthResidual>(
-          problem.getMuscles(), problem.getLayout(), problem.getData(), c, parameterColumns,
-          std::move(targets), n);
+          trials_[i].name, problem.getMuscles(), problem.getLayout(), problem.getData(), c,
+          parameterColumns, std::move(targets), n);
       const std::vector<double> ones(residual->numOutputs(), 1.0);
       ocp_->addCost(std::make_shared<SquaredResidual>(residual, ones),
                     spec.fiberLengthWeight * duration);

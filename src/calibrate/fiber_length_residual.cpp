@@ -8,14 +8,13 @@
 
 namespace musco {
 
-FiberLengthResidual::FiberLengthResidual(const std::vector<DeGrooteFregly2016Muscle>& muscles,
-                                         const MuscleLayout& layout,
-                                         const MuscleRedundancyData& data,
-                                         const std::vector<int>& columns,
-                                         const std::vector<MuscleParameterColumns>& parameters,
-                                         std::vector<FiberLengthTarget> targets,
-                                         int globalPointVariables)
-    : OcpFunction("fiber length tracking", globalPointVariables, static_cast<int>(targets.size())),
+FiberLengthResidual::FiberLengthResidual(
+    const std::string& trial, const std::vector<DeGrooteFregly2016Muscle>& muscles,
+    const MuscleLayout& layout, const MuscleRedundancyData& data, const std::vector<int>& columns,
+    const std::vector<MuscleParameterColumns>& parameters, std::vector<FiberLengthTarget> targets,
+    int globalPointVariables)
+    : OcpFunction(trial + ":fiber length tracking", globalPointVariables,
+                  static_cast<int>(targets.size())),
       data_(data) {
   SparsityPattern jacobian;
   LowerTriangleBuilder hessian;

@@ -24,8 +24,10 @@ struct FiberLengthTarget {
 
 class FiberLengthResidual : public OcpFunction {
  public:
-  /// Throws InputError when a target muscle has a rigid tendon.
-  FiberLengthResidual(const std::vector<DeGrooteFregly2016Muscle>& muscles,
+  /// Named "<trial>:fiber length tracking". Throws InputError when a target muscle has a rigid
+  /// tendon.
+  FiberLengthResidual(const std::string& trial,
+                      const std::vector<DeGrooteFregly2016Muscle>& muscles,
                       const MuscleLayout& layout, const MuscleRedundancyData& data,
                       const std::vector<int>& columns,
                       const std::vector<MuscleParameterColumns>& parameters,

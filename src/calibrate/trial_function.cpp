@@ -13,10 +13,10 @@ int globalInputs(int pointVariables, bool endpoint) {
 
 }  // namespace
 
-TrialFunction::TrialFunction(std::shared_ptr<const OcpFunction> inner, std::vector<int> columns,
-                             int globalPointVariables, bool endpoint, double scale,
-                             std::vector<double> trialTimes)
-    : OcpFunction(inner->getName(), globalInputs(globalPointVariables, endpoint),
+TrialFunction::TrialFunction(const std::string& trial, std::shared_ptr<const OcpFunction> inner,
+                             std::vector<int> columns, int globalPointVariables, bool endpoint,
+                             double scale, std::vector<double> trialTimes)
+    : OcpFunction(trial + ":" + inner->getName(), globalInputs(globalPointVariables, endpoint),
                   inner->numOutputs()),
       inner_(std::move(inner)),
       scale_(scale),

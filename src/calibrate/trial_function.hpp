@@ -18,12 +18,13 @@ namespace musco {
 
 class TrialFunction : public OcpFunction {
  public:
-  /// `columns`: c_i, one entry per input of a grid-point function of the trial (for an endpoint
+  /// Named "<trial>:<inner's name>" (the objective's terms name their trial). `columns`: c_i,
+  /// one entry per input of a grid-point function of the trial (for an endpoint
   /// function, per input of one of its two halves); `globalPointVariables`: the size of Z;
   /// `trialTimes`: the trial's grid times t_i(k). Throws musco::Error for a size mismatch or a
   /// column map that is not increasing.
-  TrialFunction(std::shared_ptr<const OcpFunction> inner, std::vector<int> columns,
-                int globalPointVariables, bool endpoint, double scale,
+  TrialFunction(const std::string& trial, std::shared_ptr<const OcpFunction> inner,
+                std::vector<int> columns, int globalPointVariables, bool endpoint, double scale,
                 std::vector<double> trialTimes);
 
   bool dependsOnTime() const override { return inner_->dependsOnTime(); }

@@ -126,9 +126,11 @@ int runCalibrate(CalibrateOptions& o) {
       assessIdentifiability(problem, solution.trajectory);
   const auto& muscles = problem.getTrial(0).problem->getMuscles();
 
-  fmt::print("musco calibrate: model '{}', {} trials, {} parameters of {} muscles\n",
-             cases.front()->spec.name, trials.size(), parameters.size(),
-             manifest.spec.muscles.size());
+  const auto plural = [](size_t n) { return n == 1 ? "" : "s"; };
+  fmt::print("musco calibrate: model '{}', {} trial{}, {} parameter{} of {} muscle{}\n",
+             cases.front()->spec.name, trials.size(), plural(trials.size()), parameters.size(),
+             plural(parameters.size()), manifest.spec.muscles.size(),
+             plural(manifest.spec.muscles.size()));
   fmt::print("transcription: {}, {} intervals per trial; {} variables, {} constraints\n",
              toString(cases.front()->transcriptionOptions.scheme), tr.getMesh().numIntervals,
              tr.numVariables(), tr.numConstraints());
