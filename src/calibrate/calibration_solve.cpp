@@ -15,33 +15,32 @@ CalibrationSolution solveCalibration(const CalibrationProblem& problem,
   TranscriptionOptions options = first.transcriptionOptions;
   options.numIntervals = first.transcription->getMesh().numIntervals;
   CalibrationSolution s;
-  s.transcription = createTranscription(problem.getOcp(), options);
-  const Transcription* transcription = s.transcription.get();
   IpoptOptions ipopt = ipoptOptionsOf(first.options);
   ipopt.onIteration = onIteration;
   Eigen::MatrixXd guess = problem.calcInitialGuess();
+  auto finish = [&](const Transcription& solved) {
+    s.trajectory = solved.unpackTrajectory(s.result.x.data());
+    s.estimates = problem.extractParameters(s.trajectory);
+    s.solveSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   if (fixedParameters) {
     MUSCO_ASSERT(fixedParameters->getOcp().numPointVariables() ==
                  problem.getOcp().numPointVariables());
-    const std::unique_ptr<Transcription> fixed =
-        createTranscription(fixedParameters->getOcp(), options);
-    const SolveResult first = solveWithIpopt(*fixed, fixed->packTrajectory(guess), ipopt);
-    s.phaseOneIterations = first.iterations;
-    if (!first.success) {  // the trials' own problems fail: report that solve
-      s.result = first;
-      s.trajectory = fixed->unpackTrajectory(first.x.data());
-      s.estimates = problem.extractParameters(s.trajectory);
-      s.transcription = createTranscription(fixedParameters->getOcp(), options);
-      s.solveSeconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::unique_ptr<Transcription> fixed = createTranscription(fixedParameters->getOcp(), options);
+    s.result = solveWithIpopt(*fixed, fixed->packTrajectory(guess), ipopt);
+    s.phaseOneIterations = s.result.iterations;
+    if (!s.result.success) {  // the trials' own problems fail: report that solve
+      finish(*fixed);
+      s.transcription = std::move(fixed);
       return s;
     }
-    guess = fixed->unpackTrajectory(first.x.data());
+    guess = fixed->unpackTrajectory(s.result.x.data());
   }
+  s.transcription = createTranscription(problem.getOcp(), options);
+  const Transcription* transcription = s.transcription.get();
   s.result = solveWithIpopt(*transcription, transcription->packTrajectory(guess), ipopt);
-  s.trajectory = transcription->unpackTrajectory(s.result.x.data());
-  s.estimates = problem.extractParameters(s.trajectory);
-  s.solveSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  finish(*transcription);
   return s;
 }
 

@@ -91,13 +91,11 @@ int runCalibrate(CalibrateOptions& o) {
 
   std::vector<std::unique_ptr<InverseCase>> cases;
   std::vector<CalibrationTrial> trials;
-  std::vector<std::string> names;
   for (CalibrationTrialOptions& t : manifest.trials) {
     t.inverse.progress = !o.quiet;
     progress("trial '{}': {:.4g}–{:.4g} s", t.name, *t.inverse.t0, *t.inverse.t1);
     cases.push_back(prepareInverse(t.inverse));
     trials.push_back({t.name, cases.back().get(), t.fiberLengths});
-    names.push_back(t.name);
   }
   if (std::none_of(cases.begin(), cases.end(),
                    [](const auto& c) { return c->problem->getEmg() != nullptr; }) &&
@@ -135,7 +133,8 @@ int runCalibrate(CalibrateOptions& o) {
              toString(cases.front()->transcriptionOptions.scheme), tr.getMesh().numIntervals,
              tr.numVariables(), tr.numConstraints());
   for (int i = 0; i < problem.numTrials(); ++i)
-    fmt::print("  trial {:<16} {:.4g}–{:.4g} s\n", names[i], cases[i]->t0, cases[i]->t1);
+    fmt::print("  trial {:<16} {:.4g}–{:.4g} s\n", problem.getTrialName(i), cases[i]->t0,
+               cases[i]->t1);
   fmt::print(
       "ipopt: {} ({}), {} iterations with the nominal parameters, then {} with them free; "
       "objective {:.10g}, {:.3f} s\n",
@@ -181,7 +180,8 @@ int runCalibrate(CalibrateOptions& o) {
       InverseSolution trial;
       trial.result = r;
       trial.trajectory = problem.extractTrial(solution.trajectory, i);
-      const std::string path = (fs::path(o.solutions) / (names[i] + ".sto")).string();
+      const std::string path =
+          (fs::path(o.solutions) / (problem.getTrialName(i) + ".sto")).string();
       writeTable(path, makeSolutionTable(*cases[i], trial));
       fmt::print("solution: {}\n", path);
     }
