@@ -15,7 +15,7 @@ CalibrationSolution solveCalibration(const CalibrationProblem& problem,
   TranscriptionOptions options = first.transcriptionOptions;
   options.numIntervals = first.transcription->getMesh().numIntervals;
   CalibrationSolution s;
-  IpoptOptions ipopt = ipoptOptionsOf(first.options);
+  IpoptOptions ipopt = muscleRedundancyIpoptOptionsOf(first.options);
   ipopt.onIteration = onIteration;
   Eigen::MatrixXd guess = problem.calcInitialGuess();
   auto finish = [&](const Transcription& solved) {

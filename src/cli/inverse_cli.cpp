@@ -57,6 +57,11 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
                   "Factor on the objective inside Ipopt [automatic: bounded variables / "
                   "objective at the initial guess, so --tolerance bounds the relative "
                   "objective error]");
+  cmd->add_option("--ipopt-option", in.ipoptOptions,
+                  "NAME=VALUE: set an Ipopt option (repeatable or comma separated; typed by "
+                  "Ipopt, after musco's own settings, which it overrides; for experts and "
+                  "benchmarks: docs/cli.md)")
+      ->delimiter(',');
   cmd->add_option(
          "--initial-guess", in.initialGuess,
          "bounds (activations 0.5, tendon forces in equilibrium) or static-optimization (per-point "

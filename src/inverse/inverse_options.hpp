@@ -63,6 +63,8 @@ struct InverseOptions {
   double maxTime = 0;
   /// Ipopt's obj_scaling_factor; unset: automatic (nlp/ipopt_solver.hpp).
   std::optional<double> objectiveScaling;
+  /// Expert Ipopt options, "NAME=VALUE" each (`--ipopt-option`), set after musco's own.
+  std::vector<std::string> ipoptOptions;
   std::string initialGuess =
       "bounds";  ///< "bounds" (midpoint activation 0.5) or "static-optimization"
   bool progress = true;

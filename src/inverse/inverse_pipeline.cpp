@@ -298,6 +298,33 @@ IpoptOptions ipoptOptionsOf(const InverseOptions& o) {
     ipopt.objectiveScaling = *o.objectiveScaling;
   }
   ipopt.progress = o.progress;
+  for (const std::string& entry : o.ipoptOptions) {
+    const size_t eq = entry.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError(fmt::format("--ipopt-option '{}': expected NAME=VALUE", entry));
+    ipopt.textOptions.emplace_back(entry.substr(0, eq), entry.substr(eq + 1));
+  }
+  return ipopt;
+}
+
+// μ0 = 0.01 instead of Ipopt's 0.1. The automatic objective scaling puts the scaled objective
+// at the guess at n_b/11 (nlp/ipopt_solver.hpp), while the barrier term there is ≈ 1.4·μ·n_b
+// (activations 0.5 in [0.01, 1]): at μ0 = 0.1 the barrier outweighs the effort it is to
+// minimise. Measured 2026-12-21 (tools/bench/inverse_bench.py, three interleaved batches of 3
+// runs, μ0 0.1 -> 0.01 through --ipopt-option; objectives against each case's 1e-8 optimum):
+//   case                       iterations  wall s        objective error
+//   rajagopal80 study          28 -> 23    1.49 -> 1.16  3.0e-6 -> 1.8e-6  (45 -> 32 LDLT)
+//   rajagopal80 Moco fbp       18 -> 15    0.96 -> 0.82  4.2e-5 -> 2.6e-5
+//   rajagopal80 Moco geometry  19 -> 20    1.05 -> 1.07  4.4e-5 -> 2.7e-5
+//   gait10dof18musc cycle      16 -> 15    0.40 -> 0.40  5.8e-5 -> 5.8e-5
+//   rajagopal18 preset         18 -> 19    0.19 -> 0.19  6.3e-5 -> 6.3e-5
+// (wall s: the median of the three batch medians.)
+// The counts move irregularly with μ0 (rajagopal80: 0.03 -> 20 iterations but error 7e-6,
+// 0.02 -> 25, 0.005 -> 27, 0.001 -> 30): 0.01 was the only value tried that is nowhere less
+// accurate and lowers the 80-muscle cases.
+IpoptOptions muscleRedundancyIpoptOptionsOf(const InverseOptions& o) {
+  IpoptOptions ipopt = ipoptOptionsOf(o);
+  ipopt.initialBarrier = kMuscleRedundancyInitialBarrier;
   return ipopt;
 }
 
@@ -311,7 +338,7 @@ InverseSolution solveInverse(const InverseCase& c, const IterationCallback& onIt
   else
     throw InputError("--initial-guess: expected 'bounds' or 'static-optimization', got '" +
                      c.options.initialGuess + "'");
-  IpoptOptions ipopt = ipoptOptionsOf(c.options);
+  IpoptOptions ipopt = muscleRedundancyIpoptOptionsOf(c.options);
   ipopt.onIteration = onIteration;
   InverseSolution s;
   s.result = solveWithIpopt(*c.transcription, c.transcription->packTrajectory(guess), ipopt);

@@ -55,6 +55,11 @@ struct InverseSolution {
 /// InputError for a non-positive objective scaling.
 IpoptOptions ipoptOptionsOf(const InverseOptions& options);
 
+/// ipoptOptionsOf() with the settings measured on the muscle redundancy problem (`musco inverse`,
+/// `musco calibrate`): the barrier starts at kMuscleRedundancyInitialBarrier.
+IpoptOptions muscleRedundancyIpoptOptionsOf(const InverseOptions& options);
+inline constexpr double kMuscleRedundancyInitialBarrier = 0.01;
+
 /// `onIteration` (optional) is called after every Ipopt iteration; returning false stops the
 /// solve at that iterate (SolveStatus::UserStop).
 InverseSolution solveInverse(const InverseCase& inverseCase,

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 #include "common/error.hpp"
 #include "nlp/deterministic_ordering.hpp"
@@ -66,6 +68,39 @@ void require(bool accepted, const std::string& name) {
   if (!accepted) throw Error(fmt::format("Ipopt rejected option '{}'", name));
 }
 
+/// Sets one `--ipopt-option NAME=VALUE` with the type Ipopt registered for NAME.
+void setTextOption(Ipopt::IpoptApplication& app, const std::string& name,
+                   const std::string& value) {
+  const std::string what = fmt::format("--ipopt-option {}={}", name, value);
+  if (name == "linear_solver" && value != "mumps")
+    throw InputError(what + ": only the mumps linear solver is available");
+  const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app.RegOptions()->GetOption(name);
+  if (!Ipopt::IsValid(option)) throw InputError(what + ": Ipopt has no option of that name");
+  Ipopt::OptionsList& list = *app.Options();
+  const char* begin = value.c_str();
+  char* end = nullptr;
+  bool accepted = false;
+  switch (option->Type()) {
+    case Ipopt::OT_Number: {
+      const double number = std::strtod(begin, &end);
+      if (value.empty() || *end != '\0') throw InputError(what + ": expected a number");
+      accepted = list.SetNumericValue(name, number);
+      break;
+    }
+    case Ipopt::OT_Integer: {
+      const long number = std::strtol(begin, &end, 10);
+      if (value.empty() || *end != '\0' || number < std::numeric_limits<Ipopt::Index>::min() ||
+          number > std::numeric_limits<Ipopt::Index>::max())
+        throw InputError(what + ": expected an integer");
+      accepted = list.SetIntegerValue(name, static_cast<Ipopt::Index>(number));
+      break;
+    }
+    default:
+      accepted = list.SetStringValue(name, value);
+  }
+  if (!accepted) throw InputError(what + ": Ipopt refused the value (its rule is printed above)");
+}
+
 }  // namespace
 
 double calcAutomaticObjectiveScaling(const Transcription& transcription,
@@ -108,6 +143,7 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
           : options.objectiveScaling;
   require(o->SetNumericValue("obj_scaling_factor", objectiveScaling), "obj_scaling_factor");
   require(o->SetIntegerValue("max_iter", options.maxIterations), "max_iter");
+  require(o->SetNumericValue("mu_init", options.initialBarrier), "mu_init");
   require(o->SetIntegerValue("print_level", options.printLevel), "print_level");
   // MUMPS fill-reducing order, measured on the benchmark cases (tools/bench/inverse_bench.py,
   // wall time end to end, medians of 5, three interleaved batches, 2-core machine at load ~1,
@@ -179,6 +215,7 @@ SolveResult solveWithIpopt(const Transcription& transcription, const Eigen::Vect
     require(o->SetIntegerValue(name, value), name);
   for (const auto& [name, value] : options.numericOptions)
     require(o->SetNumericValue(name, value), name);
+  for (const auto& [name, value] : options.textOptions) setTextOption(*app, name, value);
 
   SolveResult result;
   result.x = guess;

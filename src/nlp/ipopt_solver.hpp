@@ -51,6 +51,9 @@ struct IpoptOptions {
   static constexpr int kScotchPivotOrder = 3;
   int mumpsMemPercent = 10;                    // mumps_mem_percent
   std::string hessianApproximation = "exact";  // or "limited-memory"
+  /// mu_init, the barrier parameter of the first iterations: Ipopt's default here; the muscle
+  /// redundancy problems start lower (inverse/inverse_pipeline.cpp, with the measurements).
+  double initialBarrier = 0.1;
   /// obj_scaling_factor s; kAutomaticObjectiveScaling chooses s = n_b / |J(x0)| (below).
   double objectiveScaling = kAutomaticObjectiveScaling;
   static constexpr double kAutomaticObjectiveScaling = -1.0;
@@ -58,6 +61,10 @@ struct IpoptOptions {
   std::vector<std::pair<std::string, std::string>> stringOptions;
   std::vector<std::pair<std::string, int>> integerOptions;
   std::vector<std::pair<std::string, double>> numericOptions;
+  /// NAME, VALUE pairs as the user typed them (`--ipopt-option NAME=VALUE`), typed by Ipopt's own
+  /// option registry and set after everything above, so they override it. An unknown name, a
+  /// value of the wrong type or one Ipopt refuses is an InputError naming the option.
+  std::vector<std::pair<std::string, std::string>> textOptions;
 };
 
 /// The automatic objective scaling. Ipopt stops on the barrier problem of its last μ, which

@@ -123,12 +123,7 @@ std::unique_ptr<TrackCase> prepareTrack(const TrackOptions& o) {
 SolveSolution solveTrack(const TrackCase& c, bool progress, IterationCallback onIteration) {
   const auto start = std::chrono::steady_clock::now();
   const InverseOptions& o = c.options.problem;
-  IpoptOptions ipopt;
-  ipopt.tolerance = o.tolerance;
-  ipopt.constraintTolerance = o.constraintTolerance;
-  ipopt.maxIterations = o.maxIterations;
-  ipopt.maxWallTime = o.maxTime;
-  if (o.objectiveScaling) ipopt.objectiveScaling = *o.objectiveScaling;
+  IpoptOptions ipopt = ipoptOptionsOf(o);
   ipopt.hessianApproximation = c.options.hessian == "exact-analytic" ? "exact" : c.options.hessian;
   ipopt.progress = progress;
   ipopt.onIteration = std::move(onIteration);

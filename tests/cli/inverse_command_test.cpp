@@ -276,3 +276,42 @@ TEST(InverseCommand, ReserveRuleOptionNeedsReserves) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+int iterationsIn(const std::string& out) {
+  const std::size_t at = out.find(" iterations, objective");
+  if (at == std::string::npos) return -1;
+  const std::size_t start = out.rfind(' ', at - 1);
+  return std::stoi(out.substr(start + 1, at - start - 1));
+}
+
+// The inverse's own starting barrier (0.01, inverse/inverse_pipeline.cpp) and `--ipopt-option`
+// overriding it: the rajagopal80 study takes 23 iterations, 28 with Ipopt's μ0 = 0.1 (the
+// figures of docs/inverse.md); an option in a setup file's array applies as on the command line.
+TEST(InverseCommand, IpoptOptionsOverrideMuscosSettings) {
+  TempDir dir;
+  const std::string study =
+      example("rajagopal80_inverse.toml") + " --output " + dir.file("sol.sto") + " --quiet";
+  const MuscoRun own = runMusco("inverse " + study);
+  const MuscoRun ipopts = runMusco("inverse " + study + " --ipopt-option mu_init=0.1");
+  ASSERT_EQ(own.exitCode, 0) << own.err;
+  ASSERT_EQ(ipopts.exitCode, 0) << ipopts.err;
+  EXPECT_EQ(iterationsIn(own.out), 23) << own.out;
+  EXPECT_EQ(iterationsIn(ipopts.out), 28) << ipopts.out;
+
+  // The example's own keys, its relative paths made absolute, and the option array.
+  std::string setup = test::slurp(example("rajagopal18_inverse.toml"));
+  for (std::size_t at = setup.find("\"../"); at != std::string::npos; at = setup.find("\"../", at))
+    setup.replace(at, 4, "\"" + sourcePath(""));
+  dir.write("setup.toml", setup + "ipopt-option = [\"max_iter=2\", \"mu_init=0.1\"]\n");
+  const MuscoRun limited = runMusco("inverse " + dir.file("setup.toml") + " --output " +
+                                    dir.file("two.sto") + " --quiet");
+  EXPECT_EQ(limited.exitCode, 1) << limited.out << limited.err;
+  EXPECT_NE(limited.out.find("Maximum_Iterations_Exceeded"), std::string::npos) << limited.out;
+  EXPECT_EQ(iterationsIn(limited.out), 2) << limited.out;
+}
+
+}  // namespace
+}  // namespace musco

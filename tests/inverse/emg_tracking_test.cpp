@@ -241,61 +241,73 @@ TEST(EmgTracking, BoundModeKeepsTheExcitationsInTheBand) {
 }
 
 // The shortest window that shows it: 0.81–1.29 s (24 intervals, right heel strike to toe-off
-// and early swing). At Moco's weight W = 50 (the default) nine channels of ten correlate better
-// than least effort; the tenth (medial hamstrings on rajagopal80, vastus lateralis on
-// rajagopal80_fbp) has so small a scale factor that the excitation stays near its activity
-// floor. At W = 200 all ten do. Figures pinned to ±0.01.
+// and early swing), solved to 1e-8. At Moco's weight W = 50 (the default) nine channels of ten
+// correlate better than least effort on rajagopal80 (not the medial hamstrings, whose scale
+// factor is so small that the excitation stays near its activity floor) and all ten on
+// rajagopal80_fbp (gluteus maximus by 0.006 only). At W = 200 all ten do on both. Figures
+// pinned to ±0.01 (docs/emg.md).
+//
+// Why 1e-8: at the default tolerance 1e-3 a channel with a small scale factor sits in a nearly
+// flat valley of the tracking cost, and where Ipopt stops along it depends on its path: with
+// Ipopt's starting barrier 0.1 against musco's 0.01 (inverse/inverse_pipeline.cpp) vastus
+// lateralis' r on rajagopal80_fbp at W = 50 was −0.032 against 0.075, converged 0.507. At 1e-8
+// the two starting barriers agree to 0.001.
+InverseOptions converged(InverseOptions o) {
+  o.tolerance = o.constraintTolerance = 1e-8;
+  return o;
+}
+
 TEST(EmgTracking, Rajagopal80CorrelatesBetterThanLeastEffort) {
   const auto runs =
-      solveAgainstLeastEffort(shortRajagopal80(false, false), {50, 200}, "rajagopal80");
-  expectPinned(runs[0], {{"soleus", 0.5491, 0.959, 0.900},
-                         {"gastrocnemius", 0.9987, 0.969, 0.666},
-                         {"tibialis_anterior", 0.7143, 0.992, 0.782},
-                         {"medial_hamstrings", 0.1499, 0.382, 0.508},
-                         {"biceps_femoris", 0.0526, 0.592, 0.317},
-                         {"vastus_lateralis", 0.0916, 0.714, -0.135},
-                         {"vastus_medius", 0.0807, 0.274, -0.248},
-                         {"rectus_femoris", 0.3898, 0.967, 0.303},
-                         {"gluteus_maximus", 0.0289, 0.278, 0.017},
-                         {"gluteus_medius", 0.6943, 0.365, -0.126}});
-  expectPinned(runs[1], {{"soleus", 0.5553, 0.978, 0.900},
-                         {"gastrocnemius", 0.9961, 0.993, 0.666},
-                         {"tibialis_anterior", 0.8485, 0.996, 0.782},
-                         {"medial_hamstrings", 0.1747, 0.658, 0.508},
-                         {"biceps_femoris", 0.0760, 0.938, 0.317},
-                         {"vastus_lateralis", 0.1086, 0.877, -0.135},
-                         {"vastus_medius", 0.0952, 0.663, -0.248},
-                         {"rectus_femoris", 0.3712, 0.997, 0.303},
-                         {"gluteus_maximus", 0.0382, 0.642, 0.017},
-                         {"gluteus_medius", 0.8159, 0.795, -0.126}});
+      solveAgainstLeastEffort(converged(shortRajagopal80(false, false)), {50, 200}, "rajagopal80");
+  expectPinned(runs[0], {{"soleus", 0.5489, 0.959, 0.900},
+                         {"gastrocnemius", 1.0000, 0.970, 0.666},
+                         {"tibialis_anterior", 0.6616, 0.992, 0.773},
+                         {"medial_hamstrings", 0.1184, 0.467, 0.486},
+                         {"biceps_femoris", 0.0374, 0.553, 0.321},
+                         {"vastus_lateralis", 0.0846, 0.868, -0.126},
+                         {"vastus_medius", 0.0508, 0.533, -0.011},
+                         {"rectus_femoris", 0.3820, 0.964, 0.304},
+                         {"gluteus_maximus", 0.0202, -0.023, -0.030},
+                         {"gluteus_medius", 0.6451, 0.378, -0.123}});
+  expectPinned(runs[1], {{"soleus", 0.5538, 0.979, 0.900},
+                         {"gastrocnemius", 1.0000, 0.993, 0.666},
+                         {"tibialis_anterior", 0.8035, 0.995, 0.773},
+                         {"medial_hamstrings", 0.1016, 0.615, 0.486},
+                         {"biceps_femoris", 0.0384, 0.770, 0.321},
+                         {"vastus_lateralis", 0.0983, 0.945, -0.126},
+                         {"vastus_medius", 0.0535, 0.810, -0.011},
+                         {"rectus_femoris", 0.3569, 0.997, 0.304},
+                         {"gluteus_maximus", 0.0205, 0.320, -0.030},
+                         {"gluteus_medius", 0.6934, 0.820, -0.123}});
   EXPECT_EQ(channelsImproved(runs[0]), 9);
   EXPECT_EQ(channelsImproved(runs[1]), 10);
 }
 
 TEST(EmgTracking, Rajagopal80FbpCorrelatesBetterThanLeastEffort) {
-  const auto runs =
-      solveAgainstLeastEffort(shortRajagopal80(true, true), {50, 200}, "rajagopal80_fbp");
-  expectPinned(runs[0], {{"soleus", 0.7396, 0.982, 0.782},
-                         {"gastrocnemius", 0.3254, 0.970, 0.782},
-                         {"tibialis_anterior", 0.7711, 0.996, 0.721},
-                         {"medial_hamstrings", 0.1521, 0.583, 0.499},
-                         {"biceps_femoris", 0.0968, 0.928, 0.299},
-                         {"vastus_lateralis", 0.0607, -0.032, 0.057},
-                         {"vastus_medius", 0.0704, -0.007, -0.079},
-                         {"rectus_femoris", 0.2577, 0.969, 0.305},
-                         {"gluteus_maximus", 0.0286, 0.127, -0.063},
-                         {"gluteus_medius", 0.2319, 0.341, -0.045}});
-  expectPinned(runs[1], {{"soleus", 0.7428, 0.996, 0.782},
-                         {"gastrocnemius", 0.2511, 0.992, 0.782},
-                         {"tibialis_anterior", 0.8934, 0.999, 0.721},
-                         {"medial_hamstrings", 0.1931, 0.831, 0.499},
-                         {"biceps_femoris", 0.1865, 0.995, 0.299},
-                         {"vastus_lateralis", 0.0670, 0.414, 0.057},
-                         {"vastus_medius", 0.0852, 0.553, -0.079},
-                         {"rectus_femoris", 0.2475, 0.995, 0.305},
-                         {"gluteus_maximus", 0.0392, 0.654, -0.063},
-                         {"gluteus_medius", 0.3278, 0.779, -0.045}});
-  EXPECT_EQ(channelsImproved(runs[0]), 9);
+  const auto runs = solveAgainstLeastEffort(converged(shortRajagopal80(true, true)), {50, 200},
+                                            "rajagopal80_fbp");
+  expectPinned(runs[0], {{"soleus", 0.7407, 0.982, 0.781},
+                         {"gastrocnemius", 0.3230, 0.970, 0.782},
+                         {"tibialis_anterior", 0.7350, 0.996, 0.707},
+                         {"medial_hamstrings", 0.1170, 0.598, 0.488},
+                         {"biceps_femoris", 0.0608, 0.867, 0.310},
+                         {"vastus_lateralis", 0.0479, 0.508, 0.023},
+                         {"vastus_medius", 0.0504, 0.615, 0.061},
+                         {"rectus_femoris", 0.2465, 0.960, 0.309},
+                         {"gluteus_maximus", 0.0201, -0.072, -0.077},
+                         {"gluteus_medius", 0.1434, 0.268, -0.040}});
+  expectPinned(runs[1], {{"soleus", 0.7466, 0.996, 0.781},
+                         {"gastrocnemius", 0.2467, 0.993, 0.782},
+                         {"tibialis_anterior", 0.8806, 0.999, 0.707},
+                         {"medial_hamstrings", 0.1101, 0.794, 0.488},
+                         {"biceps_femoris", 0.1017, 0.985, 0.310},
+                         {"vastus_lateralis", 0.0484, 0.490, 0.023},
+                         {"vastus_medius", 0.0525, 0.722, 0.061},
+                         {"rectus_femoris", 0.2281, 0.993, 0.309},
+                         {"gluteus_maximus", 0.0202, 0.322, -0.077},
+                         {"gluteus_medius", 0.1073, 0.484, -0.040}});
+  EXPECT_EQ(channelsImproved(runs[0]), 10);
   EXPECT_EQ(channelsImproved(runs[1]), 10);
 }
 

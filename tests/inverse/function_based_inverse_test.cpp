@@ -111,10 +111,10 @@ TEST(FunctionBasedInverse, MocoExampleWithBothPathKinds) {
   // objective scaling of nlp/ipopt_solver.hpp, which stops closer to the optimum).
   EXPECT_NEAR(activations, 0.1078, 0.02 * 0.1078);
   EXPECT_NEAR(excitations, 0.1090, 0.02 * 0.1090);
-  EXPECT_EQ(g.result.iterations, 19);
-  EXPECT_EQ(p.result.iterations, 18);
-  EXPECT_NEAR(g.result.objective, 418.2392, 0.02 * 418.2392);
-  EXPECT_NEAR(p.result.objective, 427.4117, 0.02 * 427.4117);
+  EXPECT_EQ(g.result.iterations, 20);
+  EXPECT_EQ(p.result.iterations, 15);
+  EXPECT_NEAR(g.result.objective, 418.2320, 0.02 * 418.2320);
+  EXPECT_NEAR(p.result.objective, 427.4047, 0.02 * 427.4047);
 
   // Moco's polynomials for every muscle but gaslat_r and gaslat_l, which keep their
   // GeometryPaths: the solution is then within 0.0035 of the GeometryPath one. Those two paths

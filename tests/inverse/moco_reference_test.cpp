@@ -87,7 +87,7 @@ TEST(MocoReference, Rajagopal80StudyMatchesMocosObjective) {
       "rajagopal80 study (no filter): objective %.4f vs Moco %.2f (%+.2e relative), %d "
       "iterations, %d reserves\n",
       s.result.objective, mocoObjective, relative, s.result.iterations, reserves);
-  EXPECT_LT(std::abs(relative), 3e-6);  // issue: 0.1 %; measured −1.1e-6 (Moco prints 6 digits)
+  EXPECT_LT(std::abs(relative), 3e-6);  // issue: 0.1 %; measured −1.9e-6 (Moco prints 6 digits)
 }
 
 }  // namespace
@@ -98,17 +98,19 @@ namespace {
 
 // The README's figures for what the automatic objective scaling (nlp/ipopt_solver.hpp) mends:
 // without it (--objective-scaling 1) Ipopt stops on a barrier problem whose objective exceeds
-// the optimum by 0.8 % on the rajagopal18 preset, 2.6 % on the gait cycle and 2e-4 on the
-// rajagopal80 study; with it by 6.3e-5, 5.8e-5 and 3e-6 (optimum: the same problem at 1e-8).
+// the optimum by 3.0 % on the rajagopal18 preset, 1.5 % on the gait cycle and 1.2e-4 on the
+// rajagopal80 study; with it by 6.3e-5, 5.8e-5 and 1.8e-6 (optimum: the same problem at 1e-8).
+// (Measured with the inverse's starting barrier 0.01; with Ipopt's 0.1 the unscaled excesses
+// were 0.8 %, 2.6 % and 2e-4, the scaled ones 6.3e-5, 5.8e-5 and 3e-6.)
 TEST(MocoReference, ObjectiveScalingBoundsTheRelativeObjectiveError) {
   struct Case {
     const char* name;
     InverseOptions options;
     double unscaled, scaled;  // measured relative excess
   };
-  const Case cases[] = {{"rajagopal18 preset", test::rajagopal18Preset(), 8.2e-3, 6.3e-5},
-                        {"gait10dof18musc cycle", test::gait10dof18muscCycle(), 2.6e-2, 5.8e-5},
-                        {"rajagopal80 study", test::rajagopal80Study(), 2.0e-4, 3.0e-6}};
+  const Case cases[] = {{"rajagopal18 preset", test::rajagopal18Preset(), 3.0e-2, 6.3e-5},
+                        {"gait10dof18musc cycle", test::gait10dof18muscCycle(), 1.53e-2, 5.8e-5},
+                        {"rajagopal80 study", test::rajagopal80Study(), 1.23e-4, 1.84e-6}};
   for (const Case& c : cases) {
     auto objective = [&](std::optional<double> scaling, double tolerance) {
       InverseOptions o = c.options;

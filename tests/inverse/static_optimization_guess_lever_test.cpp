@@ -34,18 +34,18 @@ TEST(StaticOptimizationGuessLever, Rajagopal80StudyStopsEarlierOnlyByStoppingFar
       base.iterations, base.objective, base.objectiveScaling, so.iterations, so.objective,
       so.objectiveScaling, soScaled.iterations, soScaled.objective, optimum.iterations,
       optimum.objective);
-  // docs/scaling.md: 28 iterations, 5691.1677, scaling 73.5; 17, 5692.2673, scaling 1;
-  // 29, 5691.1677; the optimum 5691.1504 in 43.
-  EXPECT_NEAR(base.objective, 5691.1677, 0.005);
+  // docs/scaling.md (with the inverse's starting barrier 0.01): 23 iterations, 5691.1608,
+  // scaling 73.5; 18, 5691.8522, scaling 1; 29, 5691.1608; the optimum 5691.1503 in 42.
+  EXPECT_NEAR(base.objective, 5691.1608, 0.005);
   EXPECT_NEAR(base.objectiveScaling, 73.47, 0.05);
-  EXPECT_NEAR(base.iterations, 28, 2);
+  EXPECT_NEAR(base.iterations, 23, 2);
   EXPECT_NEAR(so.objectiveScaling, 1.0, 1e-12);
-  EXPECT_NEAR(so.iterations, 17, 2);
-  EXPECT_NEAR(so.objective, 5692.2673, 0.05);
+  EXPECT_NEAR(so.iterations, 18, 2);
+  EXPECT_NEAR(so.objective, 5691.8522, 0.05);
   EXPECT_NEAR(soScaled.iterations, 29, 2);
-  EXPECT_NEAR(soScaled.objective, 5691.1677, 0.005);
-  EXPECT_NEAR(optimum.objective, 5691.1504, 0.002);
-  EXPECT_NEAR(optimum.iterations, 43, 3);
+  EXPECT_NEAR(soScaled.objective, 5691.1608, 0.005);
+  EXPECT_NEAR(optimum.objective, 5691.1503, 0.002);
+  EXPECT_NEAR(optimum.iterations, 42, 3);
 }
 
 }  // namespace
