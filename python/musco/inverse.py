@@ -21,7 +21,7 @@ INVERSE_OPTIONS = (
     "allow_extra_columns", "weld", "tendon", "ignore_passive", "active_width_scale",
     "fiber_damping", "reserves", "reserves_all_coordinates", "reserve_bound", "reserves_weight",
     "minimize_activations", "tolerance", "constraint_tolerance", "max_iterations", "max_time",
-    "objective_scaling", "initial_guess", "emg", "emg_map", "emg_mode", "emg_weight", "emg_band",
+    "objective_scaling", "ipopt_option", "initial_guess", "emg", "emg_map", "emg_mode", "emg_weight", "emg_band",
     "emg_scale_bounds", "emg_filter",
 )
 _PATHS = ("model", "kinematics", "external_loads", "actuators", "function_based_paths", "emg")
@@ -112,7 +112,8 @@ def inverse(model, kinematics, *, progress=None, raise_on_failure=True, **option
     "implicit"), ``ignore_passive``, ``active_width_scale``, ``fiber_damping``, ``reserves``
     (optimal force, N·m or N), ``reserve_bound``, ``reserves_weight``, ``minimize_activations``,
     ``tolerance``, ``constraint_tolerance``, ``max_iterations``, ``max_time`` (s),
-    ``objective_scaling``, ``initial_guess`` ("bounds" | "static-optimization"), and
+    ``objective_scaling``, ``ipopt_option`` (a list of "NAME=VALUE" Ipopt options, set after
+    musco's own: docs/cli.md), ``initial_guess`` ("bounds" | "static-optimization"), and
     ``actuators``, ``function_based_paths`` (paths); EMG (docs/emg.md): ``emg`` (path),
     ``emg_map`` (dict channel → muscle or muscles, or "CHANNEL=M+M" entries), ``emg_mode``
     ("track" | "bound"), ``emg_weight``, ``emg_band``, ``emg_scale_bounds`` ([lower, upper]),

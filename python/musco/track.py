@@ -17,7 +17,8 @@ TRACK_OPTIONS = (
     "mesh_interval", "transcription", "filter", "allow_extra_columns", "weld", "tendon",
     "ignore_passive", "active_width_scale", "fiber_damping", "reserves",
     "reserves_all_coordinates", "reserve_bound", "minimize_activations", "tolerance",
-    "constraint_tolerance", "max_iterations", "max_time", "objective_scaling", "tracking_weight",
+    "constraint_tolerance", "max_iterations", "max_time", "objective_scaling", "ipopt_option",
+    "tracking_weight",
     "weights", "track_speeds", "control_weight", "implicit_derivative_weight", "dynamics",
     "hessian", "initial_guess",
 )

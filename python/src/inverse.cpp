@@ -54,6 +54,7 @@ cli::InverseProblemOptions inverseOptionsFrom(const py::dict& d) {
   take(d, "max_iterations", in.maxIterations);
   take(d, "max_time", o.maxTime);
   take(d, "objective_scaling", in.objectiveScaling);
+  take(d, "ipopt_option", in.ipoptOptions);
   take(d, "initial_guess", in.initialGuess);
   take(d, "emg", in.emg.file);
   take(d, "emg_map", in.emg.map);

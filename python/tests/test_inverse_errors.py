@@ -78,3 +78,14 @@ def test_a_solution_of_another_problem_is_an_input_error(tmp_path):
     rows = len(short.table)
     with pytest.raises(musco.InputError, match=f"short.sto: has {rows} rows but the problem's grid"):
         musco.verify(musco.Solution.read(tmp_path / "short.sto"), **setup)
+
+
+def test_ipopt_options_apply_and_bad_ones_are_input_errors():
+    setup = rajagopal18_setup()
+    with pytest.raises(musco.SolverError) as info:
+        musco.inverse(**setup, ipopt_option=["max_iter=2"])
+    assert info.value.solution.iterations == 2
+    with pytest.raises(musco.InputError, match="--ipopt-option mu_int=0.1: Ipopt has no option"):
+        musco.inverse(**setup, ipopt_option=["mu_int=0.1"])
+    with pytest.raises(musco.InputError, match="expected NAME=VALUE"):
+        musco.inverse(**setup, ipopt_option=["mu_init"])
