@@ -21,4 +21,9 @@ void warning(fmt::format_string<Args...> f, Args&&... args) {
   fmt::print(stderr, "warning: {}\n", fmt::format(f, std::forward<Args>(args)...));
 }
 
+/// A warning printed only the first time this exact text is warned in the process: for what a
+/// file says, which every load of the same file would repeat (`musco calibrate` loads the model
+/// once per trial, `--emg-compare` twice). Thread-safe.
+void warningOnce(const std::string& text);
+
 }  // namespace musco

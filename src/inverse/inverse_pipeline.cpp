@@ -191,7 +191,8 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
                                                             : ReserveRule::SkipActuatedCoordinates);
   }
   // Never a silent drop: what the reader or the edits left out (io/model_spec.hpp).
-  for (const std::string& s : c->spec.skipped) warning("{}: not modelled: {}", o.model, s);
+  for (const std::string& s : c->spec.skipped)
+    warningOnce(fmt::format("{}: not modelled: {}", o.model, s));
   const Table table = readTable(o.kinematics);
   KinematicsOptions kinematicsOptions;
   kinematicsOptions.lowpassCutoffHz = o.filterHz;

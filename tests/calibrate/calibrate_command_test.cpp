@@ -27,6 +27,12 @@ TEST(CalibrateCommand, WritesAModelThatDiffersOnlyInTheEstimates) {
       dir.file("calibrated.osim") + " --solutions " + dir.path().string() + " --quiet");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.err.find("no trial has EMG"), std::string::npos) << run.err;
+  // What the model file says is warned once, not once per trial (the manifest has two).
+  for (const char* what : {"not modelled: 39 Marker", "not modelled: display geometry"}) {
+    const std::size_t first = run.err.find(what);
+    EXPECT_NE(first, std::string::npos) << what << "\n" << run.err;
+    EXPECT_EQ(run.err.find(what, first + 1), std::string::npos) << what << "\n" << run.err;
+  }
   EXPECT_EQ(test::runMusco("info " + dir.file("calibrated.osim")).exitCode, 0);
 
   const std::vector<std::string> input =
