@@ -21,7 +21,7 @@ import sys
 import tempfile
 import time
 
-from bench_common import ROOT, print_machine
+from bench_common import add_run_arguments, ROOT, print_machine
 
 
 MANIFEST = os.path.join(ROOT, "examples", "bundled_trials_batch.toml")
@@ -49,8 +49,7 @@ def run_once(exe, jobs):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=3)
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
     print_machine()

@@ -50,6 +50,13 @@ def summary_times(out):
                     (float(x) for x in m.groups())))
 
 
+def add_run_arguments(parser, runs):
+    """The options every benchmark takes: --runs (repetitions per case, default `runs`) and
+    --exe (the musco binary, default build/musco)."""
+    parser.add_argument("--runs", type=int, default=runs)
+    parser.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+
+
 def print_machine():
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
                 if l.startswith("model name")), "unknown CPU")

@@ -20,7 +20,7 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from bench_common import ROOT, add_run_arguments, print_machine
 CASES = {
     # name: (setup file, extra options, Moco wall time in s or None)
     "rajagopal18-preset": ("examples/rajagopal18_inverse.toml", [], 18.7),
@@ -55,16 +55,12 @@ def run_once(exe, setup, extra):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=5)
     ap.add_argument("--case", action="append", choices=sorted(CASES))
     ap.add_argument("--option", action="append", default=[],
                     help="extra musco option for every case, e.g. --option=--objective-scaling=1")
     args = ap.parse_args()
-    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
-                if l.startswith("model name")), "unknown CPU")
-    print(f"machine: {os.cpu_count()} cores, {cpu}; load average "
-          f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}")
+    print_machine()
     print(f"medians of {args.runs} runs; times in seconds, memory in MB; extra options "
           f"{' '.join(args.option) or 'none'}")
     header = (f"{'case':<24}{'wall':>7}{'load':>7}{'pre':>7}{'solve':>7}{'write':>7}"

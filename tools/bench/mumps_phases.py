@@ -22,7 +22,7 @@ import sys
 import tempfile
 import time
 
-from bench_common import ROOT, print_machine
+from bench_common import add_run_arguments, ROOT, print_machine
 from inverse_bench import CASES
 
 
@@ -64,8 +64,7 @@ def run_once(exe, library, folder, setup, extra):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=5)
     ap.add_argument("--case", action="append", choices=sorted(CASES))
     ap.add_argument("--variant", action="append", default=[],
                     help="LABEL=--opt=value,--opt=value: extra musco options of one variant")

@@ -25,7 +25,7 @@ import statistics
 import sys
 import tempfile
 
-from bench_common import ROOT, print_machine, run_timed, summary_times
+from bench_common import add_run_arguments, ROOT, print_machine, run_timed, summary_times
 
 R80 = os.path.join(ROOT, "models", "rajagopal80_fbp", "subject_walk_scaled.osim")
 R80_DATA = os.path.join(ROOT, "data", "rajagopal80_fbp")
@@ -52,8 +52,7 @@ def cases(tmp, track_iterations):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=3)
     ap.add_argument("--track-iterations", type=int, default=8)
     args = ap.parse_args()
     print_machine()

@@ -24,7 +24,7 @@ import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from bench_common import ROOT, add_run_arguments
 sys.path.insert(0, os.path.join(ROOT, "build", "python"))
 import musco  # noqa: E402
 
@@ -54,8 +54,7 @@ def solve_cli(exe):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(parser, runs=5)
     parser.add_argument("--workers", type=int, default=os.cpu_count())
     args = parser.parse_args()
     print(f"cores {os.cpu_count()}, load average before {os.getloadavg()[0]:.2f}")

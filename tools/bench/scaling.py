@@ -57,7 +57,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 
 import repeated_cycles
-from bench_common import ROOT, print_machine, run_timed, summary_times
+from bench_common import add_run_arguments, ROOT, print_machine, run_timed, summary_times
 
 SETUP = os.path.join(ROOT, "examples", "rajagopal80_inverse.toml")
 GAIT_SETUP = os.path.join(ROOT, "examples", "gait10dof18musc_inverse.toml")
@@ -238,8 +238,7 @@ def plot(medians, path):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=3)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=3)
     ap.add_argument("--only", action="append", choices=SERIES)
     ap.add_argument("--time-limit", type=float, default=300.0)
     ap.add_argument("--json", default="")

@@ -16,7 +16,7 @@ import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from bench_common import ROOT, add_run_arguments
 SO = "data/gait10dof18musc/reference/static_optimization/"
 CASES = {
     "rajagopal80-study": ["--model", "models/rajagopal80/subject_walk_armless.osim",
@@ -49,8 +49,7 @@ def run_once(exe, args, threads):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=5)
     ap.add_argument("--threads", type=int, default=0, help="0: musco's default")
     args = ap.parse_args()
     print(f"machine: {os.cpu_count()} cores; load average "

@@ -22,7 +22,7 @@ import re
 import statistics
 import tempfile
 
-from bench_common import ROOT, print_machine, run_musco_once
+from bench_common import add_run_arguments, ROOT, print_machine, run_musco_once
 PROBLEMS = {"pendulum-swing-up": "examples/pendulum_swing_up_solve.toml",
             "double-pendulum-reach": "examples/double_pendulum_reach_solve.toml",
             "hanging-mass-min-time": "examples/hanging_mass_solve.toml"}
@@ -54,8 +54,7 @@ def run_once(exe, problem, tmp):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=5)
     ap.add_argument("--threads", type=int)
     ap.add_argument("--compare", action="append", default=[])
     ap.add_argument("--only", default="")

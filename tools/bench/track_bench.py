@@ -16,7 +16,7 @@ import os
 import statistics
 import tempfile
 
-from bench_common import ROOT, print_machine, run_musco_once
+from bench_common import add_run_arguments, ROOT, print_machine, run_musco_once
 CASES = {"torque-driven": "examples/gait10dof_torque_track.toml",
          "gait10dof18musc": "examples/gait10dof18musc_track.toml"}
 VARIANTS = [(dyn, hess) for dyn in ("explicit", "implicit")
@@ -30,8 +30,7 @@ def run_once(exe, setup, dynamics, hessian, tmp):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", type=int, default=5)
-    ap.add_argument("--exe", default=os.path.join(ROOT, "build", "musco"))
+    add_run_arguments(ap, runs=5)
     ap.add_argument("--only", default="")
     args = ap.parse_args()
     print_machine()
