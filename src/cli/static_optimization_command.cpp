@@ -155,7 +155,8 @@ void addStaticOptimizationCommand(CLI::App& app) {
   c->add_option("--filter", o->run.filter,
                 "Low-pass cut-off (Hz) applied to the whole coordinates table; -1: none")
       ->default_val(-1.0);
-  c->add_option("--weld", o->weld, "Joints to replace by welds (repeatable)");
+  c->add_option("--weld", o->weld, "Joints to replace by welds (repeatable or comma separated)")
+      ->delimiter(',');
   c->add_option("--reserves", o->reserves,
                 "Add a CoordinateActuator of this optimal force to every unconstrained "
                 "coordinate that has none yet (Moco's ModOpAddReserves)");

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "common/error.hpp"
+#include "common/log.hpp"
 #include "common/parallel_for.hpp"
 #include "model/actuator_unit_forces.hpp"
 #include "model/applied_loads.hpp"
@@ -55,6 +56,33 @@ struct Worker {
   double solverSeconds = 0.0;
   double constraintTolerance = 0.0;  ///< opensim-ipopt: Ipopt's, on the accelerations
 };
+
+/// A tendon not shorter than its muscle-tendon path leaves a rigid-tendon fiber no length: the
+/// rigid-tendon rule (muscle/rigid_tendon_force.hpp) puts the fiber at its minimum length, where
+/// the muscle produces almost no active force, and static optimization runs on without it. That
+/// is almost always a model error (a tendon_slack_length for another scale), so it is warned,
+/// naming the muscle, the frames and the first of them. `musco inverse` refuses such a muscle
+/// (DeGrooteFregly2016 has no force there).
+void warnAboutTendonsLongerThanPaths(const ModelSpec& spec, const std::vector<int>& muscles,
+                                     const std::vector<double>& times,
+                                     const Eigen::MatrixXd& pathLengths) {
+  for (std::size_t j = 0; j < muscles.size(); ++j) {
+    const MuscleSpec& muscle = spec.muscles[muscles[j]];
+    int frames = 0, first = -1;
+    for (Eigen::Index f = 0; f < pathLengths.rows(); ++f)
+      if (pathLengths(f, j) <= muscle.tendonSlackLength) {  // NaN (a frame not solved): false
+        if (first < 0) first = static_cast<int>(f);
+        ++frames;
+      }
+    if (frames > 0)
+      warning(
+          "{}: muscle '{}': tendon_slack_length {} m is not shorter than its path in {} of {} "
+          "frames (first at {} s, path {:.4g} m): its fiber is at its minimum length there and "
+          "produces almost no active force",
+          spec.file, muscle.name, muscle.tendonSlackLength, frames, pathLengths.rows(),
+          times[first], pathLengths(first, static_cast<Eigen::Index>(j)));
+  }
+}
 
 // M_r = C_bᵀ M C_b, the mass matrix of the balanced coordinates, from inverse dynamics (affine
 // in u̇: column k of M = τ(u̇ + e_k) − τ(u̇)). Leaves `ws` at the same q and u.
@@ -153,6 +181,9 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
   const bool limited = options.maxTime > 0;
   const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                     std::chrono::duration<double>(std::min(options.maxTime, 1e9)));
+  // Each frame's muscle-tendon path lengths, for the tendon check after the frames.
+  Eigen::MatrixXd pathLengths =
+      Eigen::MatrixXd::Constant(F, M, std::numeric_limits<double>::quiet_NaN());
   parallelFor(F, r.threads, [&](int f, int worker) {
     Worker& w = *workers[worker];
     const int row = rows[f];
@@ -182,6 +213,7 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
     w.lengths.resize(geometry.numMuscles());
     w.speeds.resize(geometry.numMuscles());
     geometry.calcFrame(kin, w.geometry, w.lengths, w.speeds, &w.arms);
+    for (int j = 0; j < M; ++j) pathLengths(f, j) = w.lengths[muscles[j]];
     calcActuatorUnitForces(spec, actuators, kin, w.unitForces);
     const Eigen::MatrixXd coupling = kin.coordinateCoupling();
     const Eigen::VectorXd net = coupling.transpose() * tau;
@@ -238,6 +270,8 @@ StaticOptimizationResult solveStaticOptimization(const SimbodyModel& model,
     r.multipliers.row(f) = w.lambda.transpose();
   });
   for (const auto& w : workers) r.solverSeconds += w->solverSeconds;
+  if (options.useMusclePhysiology)
+    warnAboutTendonsLongerThanPaths(spec, muscles, r.times, pathLengths);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

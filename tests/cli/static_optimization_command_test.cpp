@@ -132,3 +132,51 @@ TEST(StaticOptimizationCommand, TimeLimitLeavesTheRemainingFramesUnsolved) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+// Welds from a setup file's array (`weld = ["knee_r", "ankle_r"]`) as from repeated --weld:
+// the array arrives as one comma-separated value, which --weld splits (it was read as one joint
+// named "knee_r,ankle_r").
+TEST(StaticOptimizationCommand, WeldArrayInASetupFile) {
+  TempDir dir;
+  dir.write("setup.toml", "weld = [\"knee_r\", \"knee_l\"]\nallow-extra-columns = true\n");
+  std::string arguments = referenceArguments(dir);
+  arguments.insert(std::string("static-optimization").size(), " " + dir.file("setup.toml"));
+  const MuscoRun run = runMusco(arguments);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const std::string labels = labelsAndRows(dir.file("walk_activation.sto")).first;
+  EXPECT_EQ(labels.find("knee_angle_r_reserve"), std::string::npos) << labels;
+  EXPECT_EQ(labels.find("knee_angle_l_reserve"), std::string::npos) << labels;
+}
+
+// A tendon longer than its path runs, with a warning naming the muscle, the frames and the
+// first time (the model derived at test time from the reference model, soleus_r's
+// tendon_slack_length set to 1.5 m); without it, no such warning.
+TEST(StaticOptimizationCommand, TendonLongerThanItsPathIsWarned) {
+  TempDir dir;
+  const std::string d = test::sourcePath("data/gait10dof18musc/reference/static_optimization/");
+  std::string model = test::slurp(d + "subject01_adjusted_spring.osim");
+  const std::size_t muscle = model.find("name=\"soleus_r\"");
+  ASSERT_NE(muscle, std::string::npos);
+  const std::size_t open = model.find("<tendon_slack_length>", muscle);
+  const std::size_t close = model.find("</tendon_slack_length>", open);
+  ASSERT_NE(close, std::string::npos);
+  model.replace(open, close - open, "<tendon_slack_length>1.5");
+  dir.write("long_tendon.osim", model);
+  const MuscoRun clean = runMusco(referenceArguments(dir));
+  std::string arguments = referenceArguments(dir);
+  arguments.replace(arguments.find(d + "subject01_adjusted_spring.osim"),
+                    (d + "subject01_adjusted_spring.osim").size(), dir.file("long_tendon.osim"));
+  const MuscoRun run = runMusco(arguments);
+  EXPECT_NE(run.exitCode, 2) << run.err;
+  EXPECT_NE(run.err.find("muscle 'soleus_r': tendon_slack_length 1.5 m is not shorter than its "
+                         "path in 84 of 84 frames (first at 0.5 s"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(clean.err.find("is not shorter than its path"), std::string::npos) << clean.err;
+}
+
+}  // namespace
+}  // namespace musco
