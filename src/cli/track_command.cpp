@@ -208,7 +208,9 @@ void addTrackCommand(CLI::App& app) {
       ->default_val(1.0);
   cmd->add_option("--weight", o->weights,
                   "Per-state weight STATE=W (/jointset/<joint>/<coord>/value or /speed, or a "
-                  "coordinate's name for its value); repeatable, default 1");
+                  "coordinate's name for its value); repeatable or comma separated (a setup "
+                  "file's array or [weight] table), default 1")
+      ->delimiter(',');
   cmd->add_flag("--track-speeds", o->track.trackSpeeds,
                 "Also track the speeds, as the reference's spline derivatives");
   cmd->add_option("--control-weight", o->track.controlWeight,

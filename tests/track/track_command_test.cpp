@@ -277,3 +277,26 @@ TEST(TrackCommand, BadOptionsExit2AndWriteNothing) {
 
 }  // namespace
 }  // namespace musco
+
+namespace musco {
+namespace {
+
+// Per-state weights from a setup file's array arrive as one comma-separated value, which
+// --weight splits: the second entry is judged on its own (before, the two were read as one
+// state "hip_flexion_r=2,bogus_coordinate" of weight 1).
+TEST(TrackCommand, WeightArrayInASetupFileIsSplit) {
+  TempDir dir;
+  std::string setup = test::slurp(test::sourcePath("examples/gait10dof18musc_track.toml"));
+  for (std::size_t at = setup.find("\"../"); at != std::string::npos; at = setup.find("\"../", at))
+    setup.replace(at, 4, "\"" + test::sourcePath(""));
+  dir.write("setup.toml", setup + "weight = [\"hip_flexion_r=2\", \"bogus_coordinate=1\"]\n");
+  const MuscoRun run =
+      runMusco("track " + dir.file("setup.toml") + " --output " + dir.file("t.sto") + " --quiet");
+  EXPECT_EQ(run.exitCode, 2) << run.err;
+  EXPECT_NE(run.err.find("--weight: 'bogus_coordinate' is no tracked state"), std::string::npos)
+      << run.err;
+  EXPECT_FALSE(std::ifstream(dir.file("t.sto")).good());
+}
+
+}  // namespace
+}  // namespace musco
