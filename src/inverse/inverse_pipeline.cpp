@@ -322,7 +322,9 @@ IpoptOptions ipoptOptionsOf(const InverseOptions& o) {
 // (wall s: the median of the three batch medians.)
 // The counts move irregularly with μ0 (rajagopal80: 0.03 -> 20 iterations but error 7e-6,
 // 0.02 -> 25, 0.005 -> 27, 0.001 -> 30): 0.01 was the only value tried that is nowhere less
-// accurate and lowers the 80-muscle cases.
+// accurate and lowers the 80-muscle cases. It costs iterations on problems whose reserves carry
+// what the muscles do not cover (tools/bench/scaling.py's 18-muscle subset of rajagopal80:
+// 68 -> 100; its 320-muscle duplicate 53 -> 87): docs/scaling.md.
 IpoptOptions muscleRedundancyIpoptOptionsOf(const InverseOptions& o) {
   IpoptOptions ipopt = ipoptOptionsOf(o);
   ipopt.initialBarrier = kMuscleRedundancyInitialBarrier;
