@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -55,6 +56,20 @@ std::string unknownOptionMessage(CLI::App& app, const std::vector<std::string>& 
   return "";
 }
 
+/// A setup file's array reaches its option as one comma-separated value (setup_file.cpp), so
+/// every named option that takes several values must split on commas: `weld = ["a", "b"]` was
+/// once read as one joint named "a,b". Checked at every start, so a list option added without
+/// ->delimiter(',') fails every test that runs musco. Empty when all do.
+std::string listOptionWithoutCommas(CLI::App& app) {
+  for (CLI::App* command : app.get_subcommands({}))
+    for (const CLI::Option* o : command->get_options())
+      if (!o->get_lnames().empty() && o->get_items_expected_max() > 1 && o->get_delimiter() != ',')
+        return "option --" + o->get_lnames().front() + " of musco " + command->get_name() +
+               " takes several values but does not split them on commas (a setup file's "
+               "array could not give them)";
+  return "";
+}
+
 }  // namespace
 
 }  // namespace musco::cli
@@ -76,6 +91,10 @@ int main(int argc, char** argv) {
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [order, factory] : factories) factory(app);
   addWriteSetupOptions(app);
+  if (const std::string unsplit = listOptionWithoutCommas(app); !unsplit.empty()) {
+    std::fprintf(stderr, "musco: internal error: %s\n", unsplit.c_str());
+    return kInternal;
+  }
 
   std::string setupFile;
   std::vector<std::string> fromSetupFile;  // the `--key=value` arguments the file gave
