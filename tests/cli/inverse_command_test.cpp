@@ -302,9 +302,7 @@ TEST(InverseCommand, IpoptOptionsOverrideMuscosSettings) {
   EXPECT_EQ(iterationsIn(ipopts.out), 28) << ipopts.out;
 
   // The example's own keys, its relative paths made absolute, and the option array.
-  std::string setup = test::slurp(example("rajagopal18_inverse.toml"));
-  for (std::size_t at = setup.find("\"../"); at != std::string::npos; at = setup.find("\"../", at))
-    setup.replace(at, 4, "\"" + sourcePath(""));
+  const std::string setup = test::exampleWithAbsolutePaths("rajagopal18_inverse.toml");
   dir.write("setup.toml", setup + "ipopt-option = [\"max_iter=2\", \"mu_init=0.1\"]\n");
   const MuscoRun limited = runMusco("inverse " + dir.file("setup.toml") + " --output " +
                                     dir.file("two.sto") + " --quiet");

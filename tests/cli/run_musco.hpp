@@ -28,4 +28,13 @@ inline MuscoRun runMusco(const std::string& arguments) {
   return run;
 }
 
+/// The text of examples/NAME with its relative paths ("../models/…") made absolute, for a test's
+/// own setup file in a temporary folder.
+inline std::string exampleWithAbsolutePaths(const std::string& name) {
+  std::string setup = slurp(sourcePath("examples/" + name));
+  for (std::size_t at = setup.find("\"../"); at != std::string::npos; at = setup.find("\"../", at))
+    setup.replace(at, 4, "\"" + sourcePath(""));
+  return setup;
+}
+
 }  // namespace musco::test

@@ -286,9 +286,7 @@ namespace {
 // state "hip_flexion_r=2,bogus_coordinate" of weight 1).
 TEST(TrackCommand, WeightArrayInASetupFileIsSplit) {
   TempDir dir;
-  std::string setup = test::slurp(test::sourcePath("examples/gait10dof18musc_track.toml"));
-  for (std::size_t at = setup.find("\"../"); at != std::string::npos; at = setup.find("\"../", at))
-    setup.replace(at, 4, "\"" + test::sourcePath(""));
+  const std::string setup = test::exampleWithAbsolutePaths("gait10dof18musc_track.toml");
   dir.write("setup.toml", setup + "weight = [\"hip_flexion_r=2\", \"bogus_coordinate=1\"]\n");
   const MuscoRun run =
       runMusco("track " + dir.file("setup.toml") + " --output " + dir.file("t.sto") + " --quiet");
