@@ -60,8 +60,7 @@ int runStaticOptimizationCommand(const SoOptions& o) {
                                                             ? ReserveRule::AllCoordinates
                                                             : ReserveRule::SkipActuatedCoordinates),
                                     *o.reserves));
-  for (const std::string& s : spec.skipped)
-    warningOnce(fmt::format("{}: not modelled: {}", o.model, s));
+  warnNotModelled(spec);
   const StaticOptimizationResult r = runStaticOptimization(spec, readTable(o.kinematics), run);
 
   const std::string activationPath = o.outputPrefix + "_activation.sto";

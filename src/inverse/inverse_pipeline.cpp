@@ -191,8 +191,7 @@ std::unique_ptr<InverseCase> prepareInverse(const InverseOptions& o) {
                                                             : ReserveRule::SkipActuatedCoordinates);
   }
   // Never a silent drop: what the reader or the edits left out (io/model_spec.hpp).
-  for (const std::string& s : c->spec.skipped)
-    warningOnce(fmt::format("{}: not modelled: {}", o.model, s));
+  warnNotModelled(c->spec);
   const Table table = readTable(o.kinematics);
   KinematicsOptions kinematicsOptions;
   kinematicsOptions.lowpassCutoffHz = o.filterHz;
@@ -327,7 +326,7 @@ IpoptOptions ipoptOptionsOf(const InverseOptions& o) {
 // 68 -> 100; its 320-muscle duplicate 53 -> 87): docs/scaling.md.
 IpoptOptions muscleRedundancyIpoptOptionsOf(const InverseOptions& o) {
   IpoptOptions ipopt = ipoptOptionsOf(o);
-  ipopt.initialBarrier = kMuscleRedundancyInitialBarrier;
+  ipopt.initialBarrier = 0.01;
   return ipopt;
 }
 

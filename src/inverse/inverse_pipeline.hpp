@@ -56,9 +56,8 @@ struct InverseSolution {
 IpoptOptions ipoptOptionsOf(const InverseOptions& options);
 
 /// ipoptOptionsOf() with the settings measured on the muscle redundancy problem (`musco inverse`,
-/// `musco calibrate`): the barrier starts at kMuscleRedundancyInitialBarrier.
+/// `musco calibrate`): the barrier starts at 0.01 (inverse_pipeline.cpp, with the measurements).
 IpoptOptions muscleRedundancyIpoptOptionsOf(const InverseOptions& options);
-inline constexpr double kMuscleRedundancyInitialBarrier = 0.01;
 
 /// `onIteration` (optional) is called after every Ipopt iteration; returning false stops the
 /// solve at that iterate (SolveStatus::UserStop).

@@ -277,6 +277,10 @@ struct ModelSpec {
   std::vector<std::string> skipped;
 };
 
+/// Warns "FILE: not modelled: WHAT" for each of spec.skipped, once per process (warningOnce:
+/// the commands that load one model several times say it once).
+void warnNotModelled(const ModelSpec& spec);
+
 /// "/jointset/<joint>/<coordinate>" of ModelSpec coordinate `c` (OpenSim's component path, the
 /// prefix of the /value, /speed columns of Moco's tables).
 std::string coordinatePath(const ModelSpec& spec, int c);

@@ -87,8 +87,7 @@ std::unique_ptr<SolveModel> loadSolveModel(const ProblemFile& p) {
     m->notes.push_back(fmt::format("{} muscles removed (model.remove-muscles)", names.size()));
   }
   checkSupported(spec, p.model);
-  for (const std::string& s : spec.skipped)
-    warningOnce(fmt::format("{}: not modelled: {}", p.model, s));
+  warnNotModelled(spec);
 
   std::vector<bool> dependent(spec.coordinates.size(), false);
   for (const CouplerSpec& c : spec.couplers)
