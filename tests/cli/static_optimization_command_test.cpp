@@ -136,9 +136,9 @@ TEST(StaticOptimizationCommand, TimeLimitLeavesTheRemainingFramesUnsolved) {
 namespace musco {
 namespace {
 
-// Welds from a setup file's array (`weld = ["knee_r", "ankle_r"]`) as from repeated --weld:
+// Welds from a setup file's array (`weld = ["knee_r", "knee_l"]`) as from repeated --weld:
 // the array arrives as one comma-separated value, which --weld splits (it was read as one joint
-// named "knee_r,ankle_r").
+// named "knee_r,knee_l").
 TEST(StaticOptimizationCommand, WeldArrayInASetupFile) {
   TempDir dir;
   dir.write("setup.toml", "weld = [\"knee_r\", \"knee_l\"]\nallow-extra-columns = true\n");
