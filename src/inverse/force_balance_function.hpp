@@ -28,6 +28,11 @@ class ForceBalanceFunction : public OcpFunction {
   void calcJacobian(const PointContext& ctx, const double* z, double* jacobian) const override;
   void calcHessian(const PointContext&, const double*, const double*, double*) const override {}
   std::string getOutputName(int i) const override { return coordinateNames_[i]; }
+  /// The balance is linear in z with per-grid coefficients: an entry vanishes where its
+  /// coefficient is exactly zero (a moment arm or a rigid tendon's force slope of 0 there).
+  bool jacobianEntryVanishesAt(int grid, int entry) const override {
+    return coefficients_[static_cast<size_t>(grid) * numEntries_ + entry] == 0.0;
+  }
 
  private:
   std::vector<std::string> coordinateNames_;  // per output

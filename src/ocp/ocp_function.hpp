@@ -38,6 +38,14 @@ class OcpFunction {
   /// False when y does not depend on ctx.time (nor on the grid index as a proxy for time):
   /// required of every function of a problem whose final time is free. Default true.
   virtual bool dependsOnTime() const { return true; }
+  /// True when Jacobian entry `entry` (a getJacobianPattern() index) is zero at grid point
+  /// `grid` for every z: the transcription leaves it out of the NLP's pattern there, so the
+  /// KKT matrix carries no entry that is zero at every iteration. Default false.
+  virtual bool jacobianEntryVanishesAt(int grid, int entry) const {
+    (void)grid;
+    (void)entry;
+    return false;
+  }
   /// What output i is, for messages ("tfl_r", "pelvis_tilt"); default "row i".
   virtual std::string getOutputName(int i) const { return "row " + std::to_string(i); }
 

@@ -211,10 +211,18 @@ void Transcription::buildJacobian() {
     }
     if (slot.kind != SlotKind::Path && slot.kind != SlotKind::Endpoint) continue;
     const SparsityPattern& pattern = slot.function->getJacobianPattern();
-    for (size_t n = 0; n < pattern.size(); ++n)
+    for (size_t n = 0; n < pattern.size(); ++n) {
+      // An entry that is zero at this grid point whatever x is stays out of the pattern: MUMPS
+      // would otherwise order and factorize it at every iteration (the rajagopal80 study: the
+      // gastrocnemii's moment arms about the pelvis and hip coordinates are zero at 38 to 91 of
+      // the 99 grid points and a fraction of a millimetre at the others: 1482 force-balance
+      // entries, a quarter of each factorization's flops; docs/scaling.md).
+      if (slot.grid >= 0 && slot.function->jacobianEntryVanishesAt(slot.grid, static_cast<int>(n)))
+        continue;
       jacobianScatter_.push_back(
           {slot.jacobianOffset + static_cast<int>(n),
            entries(slot.row + pattern[n].row, globalVariable(slot, pattern[n].col)), 1.0});
+    }
   }
 
   // Dynamics Jacobian entries grouped by output row (state j).

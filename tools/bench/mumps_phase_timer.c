@@ -6,7 +6,10 @@
  *     <largest number of delayed pivots>
  * (MUMPS's own figures, INFOG(11), RINFOG(3), INFOG(9) and INFOG(13), from the last
  * factorization). Not part of musco: a measuring tool, so a phase's floor is measured, not
- * guessed. */
+ * guessed.
+ * With MUSCO_MUMPS_DUMP=FILE and MUSCO_MUMPS_DUMP_AT=K it also writes the matrix of the K-th
+ * factorization (1-based) and the MUMPS controls Ipopt set for it, for tools/bench/kkt_levers.py
+ * (kkt_dump.h: the format). */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <dmumps_c.h>
@@ -15,12 +18,23 @@
 #include <string.h>
 #include <time.h>
 
+#include "kkt_dump.h"
+
 enum { kAnalysis, kFactorization, kSolve, kPhases, kMaxCalls = 4096 };
 static const char* const kNames[kPhases] = {"analysis", "factorization", "solve"};
 static double g_times[kPhases][kMaxCalls];
 static int g_calls[kPhases];
 static int g_maxFront, g_entries, g_delayed;
 static double g_flops;
+
+static void maybeDump(const DMUMPS_STRUC_C* p, int factorization) {
+  const char* path = getenv("MUSCO_MUMPS_DUMP");
+  const char* at = getenv("MUSCO_MUMPS_DUMP_AT");
+  if (!path || !at || atoi(at) != factorization) return;
+  if (kktDumpWrite(path, p->n, p->nz > 0 ? (int64_t)p->nz : p->nnz, p->icntl, p->cntl, p->irn,
+                   p->jcn, p->a) != 0)
+    fprintf(stderr, "mumps_phase_timer: cannot write %s\n", path);
+}
 
 static double now(void) {
   struct timespec t;
@@ -32,6 +46,7 @@ void dmumps_c(DMUMPS_STRUC_C* p) {
   static void (*real)(DMUMPS_STRUC_C*) = NULL;
   if (!real) real = (void (*)(DMUMPS_STRUC_C*))dlsym(RTLD_NEXT, "dmumps_c");
   const int job = p->job;
+  if (job == 2) maybeDump(p, g_calls[kFactorization] + 1);
   const double start = now();
   real(p);
   const double seconds = now() - start;
@@ -60,9 +75,8 @@ __attribute__((destructor)) static void report(void) {
     double total = 0;
     for (int i = 0; i < n; ++i) total += g_times[k][i];
     qsort(g_times[k], n, sizeof(double), byValue);
-    const double median = n ? (n % 2 ? g_times[k][n / 2]
-                                     : 0.5 * (g_times[k][n / 2 - 1] + g_times[k][n / 2]))
-                            : 0;
+    const double median =
+        n ? (n % 2 ? g_times[k][n / 2] : 0.5 * (g_times[k][n / 2 - 1] + g_times[k][n / 2])) : 0;
     fprintf(out, "%s %d %.6f %.6f %d %.6g %d %d\n", kNames[k], n, total, median, g_maxFront,
             g_flops, g_entries, g_delayed);
   }
