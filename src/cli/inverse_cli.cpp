@@ -7,8 +7,10 @@
 
 namespace musco::cli {
 
-void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
+void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o,
+                              const std::string& solverGroup) {
   InverseOptions& in = o.inverse;
+  std::vector<CLI::Option*> solver;
   cmd->add_option("--model", in.model, "OpenSim model (.osim)")->required();
   cmd->add_option("--kinematics", in.kinematics, "Coordinates table (.mot/.sto)")->required();
   cmd->add_option("--external-loads", in.externalLoads, "ExternalLoads file (.xml)");
@@ -45,28 +47,34 @@ void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o) {
   cmd->add_option("--minimize-activations", in.minimizeActivations,
                   "Weight of an extra ∫Σa² dt cost term")
       ->default_val(0.0);
-  cmd->add_option("--tolerance", in.tolerance, "Ipopt convergence tolerance")->default_val(1e-3);
-  cmd->add_option("--constraint-tolerance", in.constraintTolerance,
-                  "Ipopt constraint violation tolerance")
-      ->default_val(1e-3);
-  cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")->default_val(3000);
-  cmd->add_option("--max-time", o.maxTime,
-                  "Wall-clock limit on the solve (s); when reached the last iterate is written "
-                  "with success=false and the exit code is 1 [none]");
-  cmd->add_option("--objective-scaling", in.objectiveScaling,
-                  "Factor on the objective inside Ipopt [automatic: bounded variables / "
-                  "objective at the initial guess, so --tolerance bounds the relative "
-                  "objective error]");
-  cmd->add_option("--ipopt-option", in.ipoptOptions,
-                  "NAME=VALUE: set an Ipopt option (repeatable or comma separated; typed by "
-                  "Ipopt, after musco's own settings, which it overrides; for experts and "
-                  "benchmarks: docs/cli.md)")
-      ->delimiter(',');
-  cmd->add_option(
-         "--initial-guess", in.initialGuess,
-         "bounds (activations 0.5, tendon forces in equilibrium) or static-optimization (per-point "
-         "least-effort activations, tendon forces in equilibrium)")
-      ->default_val("bounds");
+  solver.push_back(cmd->add_option("--tolerance", in.tolerance, "Ipopt convergence tolerance")
+                       ->default_val(1e-3));
+  solver.push_back(cmd->add_option("--constraint-tolerance", in.constraintTolerance,
+                                   "Ipopt constraint violation tolerance")
+                       ->default_val(1e-3));
+  solver.push_back(cmd->add_option("--max-iterations", in.maxIterations, "Ipopt iteration limit")
+                       ->default_val(3000));
+  solver.push_back(
+      cmd->add_option("--max-time", o.maxTime,
+                      "Wall-clock limit on the solve (s); when reached the last iterate is written "
+                      "with success=false and the exit code is 1 [none]"));
+  solver.push_back(cmd->add_option("--objective-scaling", in.objectiveScaling,
+                                   "Factor on the objective inside Ipopt [automatic: bounded "
+                                   "variables / objective at the initial guess, so --tolerance "
+                                   "bounds the relative objective error]"));
+  solver.push_back(cmd->add_option("--ipopt-option", in.ipoptOptions,
+                                   "NAME=VALUE: set an Ipopt option (repeatable or comma "
+                                   "separated; typed by Ipopt, after musco's own settings, which "
+                                   "it overrides; for experts and benchmarks: docs/cli.md)")
+                       ->delimiter(','));
+  solver.push_back(
+      cmd->add_option("--initial-guess", in.initialGuess,
+                      "bounds (activations 0.5, tendon forces in equilibrium) or "
+                      "static-optimization (per-point least-effort activations, tendon forces "
+                      "in equilibrium)")
+          ->default_val("bounds"));
+  if (!solverGroup.empty())
+    for (CLI::Option* option : solver) option->group(solverGroup);
   EmgOptions& emg = in.emg;
   cmd->add_option("--emg", emg.file,
                   "EMG envelopes (.sto/.mot, one column per channel, e.g. normalised to peak 1) "

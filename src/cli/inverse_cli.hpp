@@ -20,8 +20,12 @@ struct InverseProblemOptions {
   std::vector<double> emgScaleBounds{0.01, 1.0};
 };
 
-/// Adds --model, --kinematics, … --initial-guess to `cmd`, storing into `o`.
-void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o);
+/// Adds --model, --kinematics, … --initial-guess to `cmd`, storing into `o`. A command that
+/// reads the problem but solves nothing (`musco verify`) passes a `solverGroup` heading: the
+/// solver's options (tolerances, limits, scaling, --ipopt-option, --initial-guess) are listed
+/// under it in --help, still accepted so the inverse's setup file can be reused.
+void addInverseProblemOptions(CLI::App* cmd, InverseProblemOptions& o,
+                              const std::string& solverGroup = "");
 
 /// Converts the text options into `o.inverse` (InputError naming the option when invalid).
 void resolveInverseProblemOptions(InverseProblemOptions& o);

@@ -15,6 +15,7 @@
 #include "common/log.hpp"
 #include "io/atomic_file.hpp"
 #include "io/table_writer.hpp"
+#include "nlp/ipopt_solver.hpp"
 #include "solve/problem_file.hpp"
 #include "solve/solve_case.hpp"
 #include "solve/solve_solution.hpp"
@@ -24,6 +25,7 @@ namespace {
 
 struct SolveCommandOptions {
   std::string problem, output, report;
+  std::vector<std::string> ipoptOptions;
   bool quiet = false;
 };
 
@@ -31,6 +33,9 @@ int runSolve(const SolveCommandOptions& o) {
   setQuiet(o.quiet);
   ProblemFile file = readProblemFile(o.problem);
   if (!o.output.empty()) file.output = o.output;
+  for (const std::string& entry : o.ipoptOptions)  // after the file's: the command line wins
+    if (!splitIpoptOption(entry, file.ipoptOptions.emplace_back()))
+      throw InputError(fmt::format("--ipopt-option '{}': expected NAME=VALUE", entry));
   if (file.output.empty())
     throw InputError(o.problem, 0, "no output: give output.solution in the file or --output");
   checkOutputPath(file.output);
@@ -101,6 +106,11 @@ void addSolveCommand(CLI::App& app) {
   cmd->add_option("--report", o->report,
                   "Also write the HTML page of `musco report` (the solution and Ipopt's "
                   "convergence)");
+  cmd->add_option("--ipopt-option", o->ipoptOptions,
+                  "NAME=VALUE: set an Ipopt option after the problem file's [solver] "
+                  "ipopt-option entries and musco's own settings, which it overrides "
+                  "(repeatable or comma separated; docs/cli.md)")
+      ->delimiter(',');
   cmd->add_flag("--quiet", o->quiet, "No progress messages");
   cmd->callback([o] { setExitCode(runSolve(*o)); });
 }

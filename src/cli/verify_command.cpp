@@ -53,7 +53,9 @@ void addVerifyCommand(CLI::App& app) {
   cmd->add_option("--solution", o->solution,
                   "Solution table written by `musco inverse` (or by `musco solve`, with --problem)")
       ->required();
-  addInverseProblemOptions(cmd, o->problem);
+  addInverseProblemOptions(cmd, o->problem,
+                           "Solver options (read so that the inverse's setup file can be reused; "
+                           "verify solves nothing)");
   // Required for an inverse solution only: prepareInverse says so (exit 2) when they are missing.
   CLI::Option* model = cmd->get_option("--model")->required(false)->description(
       "OpenSim model (.osim); required for an inverse solution");

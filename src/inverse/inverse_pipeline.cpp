@@ -298,12 +298,9 @@ IpoptOptions ipoptOptionsOf(const InverseOptions& o) {
     ipopt.objectiveScaling = *o.objectiveScaling;
   }
   ipopt.progress = o.progress;
-  for (const std::string& entry : o.ipoptOptions) {
-    const size_t eq = entry.find('=');
-    if (eq == std::string::npos || eq == 0)
+  for (const std::string& entry : o.ipoptOptions)
+    if (!splitIpoptOption(entry, ipopt.textOptions.emplace_back()))
       throw InputError(fmt::format("--ipopt-option '{}': expected NAME=VALUE", entry));
-    ipopt.textOptions.emplace_back(entry.substr(0, eq), entry.substr(eq + 1));
-  }
   return ipopt;
 }
 

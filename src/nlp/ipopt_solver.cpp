@@ -68,14 +68,14 @@ void require(bool accepted, const std::string& name) {
   if (!accepted) throw Error(fmt::format("Ipopt rejected option '{}'", name));
 }
 
-/// Sets one `--ipopt-option NAME=VALUE` with the type Ipopt registered for NAME.
-void setTextOption(Ipopt::IpoptApplication& app, const std::string& name,
-                   const std::string& value) {
-  const std::string what = fmt::format("--ipopt-option {}={}", name, value);
+/// Sets NAME=VALUE with the type Ipopt registered for NAME; the reason when it cannot be set
+/// (empty: set).
+std::string applyTextOption(Ipopt::IpoptApplication& app, const std::string& name,
+                            const std::string& value) {
   if (name == "linear_solver" && value != "mumps")
-    throw InputError(what + ": only the mumps linear solver is available");
+    return "only the mumps linear solver is available";
   const Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = app.RegOptions()->GetOption(name);
-  if (!Ipopt::IsValid(option)) throw InputError(what + ": Ipopt has no option of that name");
+  if (!Ipopt::IsValid(option)) return "Ipopt has no option of that name";
   Ipopt::OptionsList& list = *app.Options();
   const char* begin = value.c_str();
   char* end = nullptr;
@@ -83,7 +83,7 @@ void setTextOption(Ipopt::IpoptApplication& app, const std::string& name,
   switch (option->Type()) {
     case Ipopt::OT_Number: {
       const double number = std::strtod(begin, &end);
-      if (value.empty() || *end != '\0') throw InputError(what + ": expected a number");
+      if (value.empty() || *end != '\0') return "expected a number";
       accepted = list.SetNumericValue(name, number);
       break;
     }
@@ -91,17 +91,38 @@ void setTextOption(Ipopt::IpoptApplication& app, const std::string& name,
       const long number = std::strtol(begin, &end, 10);
       if (value.empty() || *end != '\0' || number < std::numeric_limits<Ipopt::Index>::min() ||
           number > std::numeric_limits<Ipopt::Index>::max())
-        throw InputError(what + ": expected an integer");
+        return "expected an integer";
       accepted = list.SetIntegerValue(name, static_cast<Ipopt::Index>(number));
       break;
     }
     default:
       accepted = list.SetStringValue(name, value);
   }
-  if (!accepted) throw InputError(what + ": Ipopt refused the value (its rule is printed above)");
+  return accepted ? "" : "Ipopt refused the value (its rule is printed above)";
+}
+
+/// Sets one `--ipopt-option NAME=VALUE`; InputError naming it when it cannot be set.
+void setTextOption(Ipopt::IpoptApplication& app, const std::string& name,
+                   const std::string& value) {
+  const std::string reason = applyTextOption(app, name, value);
+  if (!reason.empty())
+    throw InputError(fmt::format("--ipopt-option {}={}: {}", name, value, reason));
 }
 
 }  // namespace
+
+std::string checkIpoptOption(const std::string& name, const std::string& value) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication();
+  app->Options()->SetStringValue("sb", "yes");
+  return applyTextOption(*app, name, value);
+}
+
+bool splitIpoptOption(const std::string& entry, std::pair<std::string, std::string>& out) {
+  const size_t eq = entry.find('=');
+  if (eq == std::string::npos || eq == 0) return false;
+  out = {entry.substr(0, eq), entry.substr(eq + 1)};
+  return true;
+}
 
 double calcAutomaticObjectiveScaling(const Transcription& transcription,
                                      const Eigen::VectorXd& guess) {

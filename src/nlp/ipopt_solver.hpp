@@ -67,6 +67,16 @@ struct IpoptOptions {
   std::vector<std::pair<std::string, std::string>> textOptions;
 };
 
+/// "NAME=VALUE" (an `--ipopt-option` or `ipopt-option` entry) split at its first '=' into
+/// IpoptOptions::textOptions' pair; false, leaving `out` alone, when there is no '=' or NAME is
+/// empty (the caller names where the entry came from).
+bool splitIpoptOption(const std::string& entry, std::pair<std::string, std::string>& out);
+
+/// Why Ipopt would not take NAME=VALUE (no such option, a value of the wrong type or outside
+/// its rule, a linear solver other than MUMPS), or empty when it would: for readers that check
+/// an option where it is written (a problem file's line) rather than when the solve starts.
+std::string checkIpoptOption(const std::string& name, const std::string& value);
+
 /// The automatic objective scaling. Ipopt stops on the barrier problem of its last μ, which
 /// never drops below μ_min = tol / (barrier_tol_factor + 1) = tol / 11. There every variable at a
 /// bound sits at x − x_L ≈ μ / z (z its bound multiplier: the cost's slope there), and the

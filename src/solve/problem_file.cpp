@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "common/error.hpp"
+#include "nlp/ipopt_solver.hpp"
 #include "solve/toml_table.hpp"
 
 namespace musco {
@@ -331,8 +332,17 @@ struct Reader {
              "expected 'limited-memory', 'exact' or 'exact-analytic', got '" + p.hessian + "'");
     p.transcription.threads = t.getInteger("threads").value_or(p.transcription.threads);
     if (p.transcription.threads < 0) t.fail("threads", "expected an integer >= 0 (0: default)");
+    for (const std::string& entry : t.getStringList("ipopt-option")) {
+      std::pair<std::string, std::string> option;
+      if (!splitIpoptOption(entry, option))
+        t.fail("ipopt-option", "expected NAME=VALUE entries, got '" + entry + "'");
+      const std::string reason = checkIpoptOption(option.first, option.second);
+      if (!reason.empty()) t.fail("ipopt-option", "'" + entry + "': " + reason);
+      p.ipoptOptions.push_back(std::move(option));
+    }
     t.checkNoUnknownKeys(
-        "tolerance, constraint-tolerance, max-iterations, max-time, hessian, threads");
+        "tolerance, constraint-tolerance, max-iterations, max-time, hessian, threads, "
+        "ipopt-option");
   }
 };
 

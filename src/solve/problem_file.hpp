@@ -131,6 +131,9 @@ struct ProblemFile {
   /// "limited-memory", "exact" (Simbody's terms by second differences) or "exact-analytic"
   /// (Ipopt's exact mode without them: DifferencedCurvature::Omitted).
   std::string hessian = "limited-memory";
+  /// [solver] ipopt-option: NAME, VALUE pairs set after musco's own Ipopt settings (each checked
+  /// against Ipopt's registry when the file is read); `musco solve --ipopt-option` appends.
+  std::vector<std::pair<std::string, std::string>> ipoptOptions;
   // [output]
   std::string output;
 };

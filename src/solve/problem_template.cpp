@@ -113,7 +113,9 @@ std::string problemFileTemplate(const std::string& modelFile) {
       "# \"limited-memory\", \"exact\" or \"exact-analytic\"\n"
       "hessian = {}\n"
       "# Threads evaluating the grid points (0: the hardware threads, at most 8)\n"
-      "threads = {}\n",
+      "threads = {}\n"
+      "# Ipopt options set after musco's own, NAME=VALUE (for experts and benchmarks)\n"
+      "# ipopt-option = [\"mu_init=0.01\"]\n",
       d.tolerance, d.constraintTolerance, d.maxIterations, quoted(d.hessian), tr.threads);
   t += "\n[output]\n"
        "# The solution table (.sto); --output overrides it\n"

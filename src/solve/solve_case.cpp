@@ -123,6 +123,7 @@ SolveSolution solveCase(const SolveCase& c, bool progress, const IterationCallba
   ipopt.maxIterations = c.problem.maxIterations;
   ipopt.maxWallTime = c.problem.maxTime;
   ipopt.hessianApproximation = c.problem.hessian == "exact-analytic" ? "exact" : c.problem.hessian;
+  ipopt.textOptions = c.problem.ipoptOptions;
   ipopt.progress = progress;
   ipopt.onIteration = onIteration;
   const Transcription& tr = *c.transcription;

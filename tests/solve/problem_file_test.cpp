@@ -69,6 +69,19 @@ TEST(SolveProblemFile, OtherMistakesNameTheirKey) {
                 {"key 'transcription.num-intervals'"});
   expectRefused(replaced(swingUpProblem(), "hessian = \"exact\"", "hessian = \"bfgs\""),
                 {"key 'solver.hessian'"});
+  // [solver] ipopt-option: NAME=VALUE entries Ipopt takes, checked where they are written.
+  expectRefused(swingUpProblem() + "ipopt-option = [\"mu_init\"]\n",
+                {"bad.toml:", "key 'solver.ipopt-option'", "expected NAME=VALUE", "'mu_init'"});
+  expectRefused(swingUpProblem() + "ipopt-option = \"mu_inti=0.1\"\n",
+                {"key 'solver.ipopt-option'", "'mu_inti=0.1'", "no option of that name"});
+  expectRefused(swingUpProblem() + "ipopt-option = [\"max_iter=2.5\"]\n",
+                {"key 'solver.ipopt-option'", "expected an integer"});
+  expectRefused(swingUpProblem() + "ipopt-option = [\"mu_init=-1\"]\n",
+                {"key 'solver.ipopt-option'", "Ipopt refused the value"});
+  expectRefused(swingUpProblem() + "ipopt-option = [\"linear_solver=ma27\"]\n",
+                {"key 'solver.ipopt-option'", "only the mumps linear solver"});
+  expectRefused(swingUpProblem() + "ipopt-option = [1]\n",
+                {"key 'solver.ipopt-option'", "expected a string or an array of strings"});
   expectRefused(swingUpProblem("final = 2",
                                "[goals.effort]\ntype = \"control-effort\"\n"
                                "weights = { \"/forceset/tau2\" = 1 }\n"),

@@ -361,6 +361,36 @@ TEST(SolveCommand, AFailedSolveWritesItsLastIterateAndExitsOne) {
   EXPECT_EQ(t.metadataValue("status").value_or(""), "Maximum_Iterations_Exceeded");
 }
 
+// [solver] ipopt-option sets Ipopt options after musco's own (here max_iter over
+// max-iterations), and `--ipopt-option` after the file's: the last one set wins.
+TEST(SolveCommand, IpoptOptionsOfTheFileAndTheCommandLineOverrideMuscosSettings) {
+  TempDir dir;
+  const std::string sol = dir.file("sol.sto");
+  const std::string problem =
+      dir.write("p.toml", swingUpProblem() + "ipopt-option = [\"max_iter=2\"]\n");
+  MuscoRun run = runMusco("solve " + problem + " --output " + sol + " --quiet");
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_NE(run.out.find("Maximum_Iterations_Exceeded (FAILED), 2 iterations"), std::string::npos)
+      << run.out;
+  run = runMusco("solve " + problem + " --output " + sol + " --quiet --ipopt-option max_iter=4");
+  EXPECT_EQ(run.exitCode, 1) << run.out << run.err;
+  EXPECT_NE(run.out.find("Maximum_Iterations_Exceeded (FAILED), 4 iterations"), std::string::npos)
+      << run.out;
+  // Without them the same problem converges (18 iterations, SolveCommand.TheBundledExampleSolves
+  // pins its objective).
+  run = runMusco("solve " + dir.write("q.toml", swingUpProblem()) + " --output " + sol +
+                 " --quiet");
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  // A bad command-line entry: exit 2, nothing written.
+  std::filesystem::remove(sol);
+  for (const char* bad : {"max_iter", "bogus_option=1", "max_iter=two"}) {
+    run = runMusco("solve " + problem + " --output " + sol + " --quiet --ipopt-option " + bad);
+    EXPECT_EQ(run.exitCode, 2) << bad << run.out << run.err;
+    EXPECT_NE(run.err.find("--ipopt-option"), std::string::npos) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(sol)) << bad;
+  }
+}
+
 /// The pendulum with a second point mass on an elbow pin below the bob; `locked`: the elbow's
 /// <locked> flag.
 std::string doublePendulum(bool locked) {
