@@ -67,15 +67,25 @@ void resolveColumns(const ExternalLoads& loads, ExternalForceSpec& force, const 
                     listLabels(loads.data)));
   }
   std::copy(found.begin(), found.end(), columns.begin());
-  // The reader keeps NaN cells; the columns a force reads must be finite.
+  // The reader keeps NaN cells; the columns a force reads must be finite, and of a size some
+  // measurement can have: no ground reaction force (N), free torque (N·m) or centre of pressure
+  // (m) comes near 10^6, while a corrupt 1e290 went through inverse dynamics as 4e288 N·m and
+  // kept Ipopt in restoration for its 3000 iterations (37 s) before failing.
+  constexpr double kMaxLoadMagnitude = 1e6;
   for (Eigen::Index j : columns)
-    for (Eigen::Index i = 0; i < loads.data.numRows(); ++i)
-      if (!std::isfinite(loads.data.data(i, j)))
-        throw InputError(
-            loads.dataFile, "column '" + loads.data.labels[static_cast<size_t>(j)] + "'",
-            fmt::format("value {} at time {:g}: expected a finite number (read by "
-                        "ExternalForce '{}', {} '{}')",
-                        loads.data.data(i, j), loads.data.time[i], force.name, what, identifier));
+    for (Eigen::Index i = 0; i < loads.data.numRows(); ++i) {
+      const double v = loads.data.data(i, j);
+      if (std::abs(v) <= kMaxLoadMagnitude) continue;
+      throw InputError(
+          loads.dataFile, "column '" + loads.data.labels[static_cast<size_t>(j)] + "'",
+          fmt::format("value {} at time {:g}: expected {} (read by ExternalForce '{}', {} '{}')", v,
+                      loads.data.time[i],
+                      std::isfinite(v) ? fmt::format("a magnitude of at most {:g} (N, N·m or m): "
+                                                     "a corrupt cell, or a table in other units",
+                                                     kMaxLoadMagnitude)
+                                       : std::string("a finite number"),
+                      force.name, what, identifier));
+    }
 }
 
 ExternalForceSpec readForce(const XmlContext& xml, const pugi::xml_node& node) {

@@ -99,6 +99,8 @@ std::vector<HostileCase> commandCases() {
                 true, {"a second ExternalForce named 'plate'"}),
       loadsCase("GrfNaN", "grf.mot", replaced(grf, "0.05\t1\t10.000", "0.05\t1\tnan"), false,
                 {"column 'f_vy'", "time 0.05"}),
+      loadsCase("GrfHuge", "grf.mot", replaced(grf, "0.05\t1\t10.000", "0.05\t1\t1e290"), false,
+                {"column 'f_vy'", "time 0.05", "1e+290", "at most 1e+06"}),
       loadsCase("GrfCut", "grf.mot", grf.substr(0, grf.find("0.10\t1")) + "0.10\t1\t1", true,
                 {"expected 7 values"}),
       {"ActuatorsOnMissingCoordinate",
