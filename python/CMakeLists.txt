@@ -19,9 +19,15 @@ pybind11_add_module(_musco MODULE NO_EXTRAS ${module_sources}
   ${PROJECT_SOURCE_DIR}/src/cli/inverse_cli.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/coordinates_options.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/muscle_geometry_tables.cpp
-  ${PROJECT_SOURCE_DIR}/src/cli/solve_failure.cpp)
+  ${PROJECT_SOURCE_DIR}/src/cli/solve_failure.cpp
+  # musco calibrate's manifest (its setup-file reading) and run.
+  ${PROJECT_SOURCE_DIR}/src/cli/calibration_manifest.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/calibration_run.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/setup_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/setup_writer.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/did_you_mean.cpp)
 target_include_directories(_musco PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(_musco PRIVATE CLI11::CLI11 musco_verify musco_track musco_solve musco_inverse
+target_link_libraries(_musco PRIVATE CLI11::CLI11 PkgConfig::TOMLPP musco_calibrate musco_verify musco_track musco_solve musco_inverse
   musco_static_optimization musco_io musco_signal musco_model musco_muscle musco_ocp
   musco_transcription musco_nlp musco_common Threads::Threads)
 # As for every executable (top-level CMakeLists.txt): libSimTKmath must come before libipopt in

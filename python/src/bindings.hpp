@@ -14,5 +14,6 @@ void bindAnalysis(pybind11::module_& m);
 void bindStaticOptimization(pybind11::module_& m);
 void bindSolve(pybind11::module_& m);
 void bindTrack(pybind11::module_& m);
+void bindCalibrate(pybind11::module_& m);
 
 }  // namespace musco::python

@@ -15,4 +15,5 @@ PYBIND11_MODULE(_musco, m) {
   musco::python::bindStaticOptimization(m);
   musco::python::bindSolve(m);
   musco::python::bindTrack(m);
+  musco::python::bindCalibrate(m);
 }
