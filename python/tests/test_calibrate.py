@@ -3,6 +3,7 @@ byte for byte, the same trial solutions; a bad manifest is an InputError naming 
 failed solve is a SolverError carrying the result, and writes nothing."""
 
 import subprocess
+import time
 
 import pytest
 
@@ -59,3 +60,27 @@ def test_a_failed_solve_raises_with_the_result_and_writes_nothing(source, tmp_pa
         failed.write(tmp_path / "cal.osim")
     assert not (tmp_path / "cal.osim").exists()
     assert not musco.calibrate(tmp_path / "short.toml", raise_on_failure=False).success
+
+
+def test_max_time_bounds_both_phases_together(source, tmp_path):
+    """--max-time (here 6 s) is the whole calibration's: phase 1 is held 3 s at its first
+    iteration and still succeeds; phase 2, held at its first iteration until 7 s have passed,
+    then stops on the wall clock. (With the limit per phase, phase 2 would have had 6 s of its
+    own and converged.)"""
+    text = (source / "examples" / "gait10dof18musc_calibrate.toml").read_text()
+    text = text.replace("tolerance = 1e-6", "tolerance = 1e-6\nmax-time = 6")
+    (tmp_path / "timed.toml").write_text(text.replace('"../', f'"{source}/').replace(
+        '"gait10dof18musc_reserves', f'"{source}/examples/gait10dof18musc_reserves'))
+    starts = []
+    begin = time.monotonic()
+
+    def hold(info):
+        if info["iteration"] != 0:
+            return
+        starts.append(time.monotonic() - begin)
+        time.sleep(3.0 if len(starts) == 1 else max(0.0, 7.0 - (time.monotonic() - begin)))
+
+    result = musco.calibrate(tmp_path / "timed.toml", progress=hold, raise_on_failure=False)
+    assert len(starts) == 2, "phase 1 did not finish within the limit"
+    assert not result.success
+    assert "Maximum_WallTime_Exceeded" in result.summary

@@ -1,5 +1,6 @@
 #include "calibrate/calibration_solve.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "common/error.hpp"
@@ -36,6 +37,13 @@ CalibrationSolution solveCalibration(const CalibrationProblem& problem,
       return s;
     }
     guess = fixed->unpackTrajectory(s.result.x.data());
+    // --max-time bounds the whole calibration, not each phase: phase 2 gets what is left (at
+    // least a microsecond, so that Ipopt stops at its first check with Maximum_WallTime_Exceeded).
+    if (ipopt.maxWallTime > 0) {
+      const double spent =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ipopt.maxWallTime = std::max(ipopt.maxWallTime - spent, 1e-6);
+    }
   }
   s.transcription = createTranscription(problem.getOcp(), options);
   const Transcription* transcription = s.transcription.get();

@@ -31,7 +31,8 @@ struct CalibrationSolution {
 };
 
 /// `fixedParameters`: `problem` with every θ bound closed at its nominal value (phase 1;
-/// null: a one-phase solve). The two must have the same variables.
+/// null: a one-phase solve). The two must have the same variables. The trials' max-time is the
+/// limit of both phases together.
 CalibrationSolution solveCalibration(const CalibrationProblem& problem,
                                      const CalibrationProblem* fixedParameters,
                                      const IterationCallback& onIteration = {});
