@@ -208,7 +208,7 @@ CalibrationProblem::CalibrationProblem(std::vector<CalibrationTrial> trials,
     for (const CalibrationParameter& p : parameters_)
       terms.push_back({p.column, 1.0 / (p.nominal * p.nominal), p.nominal});
     ocp_->addEndpointCost(
-        std::make_shared<SumOfSquares>("parameter regularization", 2 * n, std::move(terms)),
+        std::make_shared<SumOfSquares>("parameter_regularization", 2 * n, std::move(terms)),
         spec.regularization);
   }
   TranscriptionOptions mesh = getTrial(0).transcriptionOptions;

@@ -161,11 +161,25 @@ CalibrationRun runCalibration(CalibrationManifest manifest, bool showProgress,
   }
 
   for (int i = 0; i < problem.numTrials(); ++i) {
+    // Each trial's file carries its own objective terms under musco inverse's names (so it
+    // compares key for key with that trial's inverse solution), the whole calibration's
+    // objective beside them.
     InverseSolution trial;
     trial.result = r;
+    trial.result.objective = 0;
+    trial.result.objectiveTerms.clear();
+    const std::string prefix = problem.getTrialName(i) + ":";
+    for (const auto& [name, value] : r.objectiveTerms)
+      if (name.rfind(prefix, 0) == 0) {
+        trial.result.objectiveTerms.emplace_back(name.substr(prefix.size()), value);
+        trial.result.objective += value;
+      }
     trial.trajectory = problem.extractTrial(solution.trajectory, i);
+    Table table = makeSolutionTable(*cases[i], trial);
+    table.metadata.emplace_back("calibration_trial", problem.getTrialName(i));
+    table.metadata.emplace_back("calibration_objective", fmt::format("{}", r.objective));
     run.trialNames.push_back(problem.getTrialName(i));
-    run.trialSolutions.push_back(makeSolutionTable(*cases[i], trial));
+    run.trialSolutions.push_back(std::move(table));
   }
   if (!r.success) {
     run.failure =

@@ -25,7 +25,9 @@ struct CalibrationRun {
   /// The input model's text with only the estimated properties rewritten (empty on failure).
   std::string calibratedModel;
   std::string modelPath;  ///< the input model (every trial's)
-  /// Each trial's solution, musco inverse's layout, in the manifest's order.
+  /// Each trial's solution, musco inverse's layout, in the manifest's order: its header's
+  /// objective and objective_<term> lines are the trial's own terms (named as musco inverse
+  /// names them), calibration_trial its name, calibration_objective the whole problem's.
   std::vector<std::string> trialNames;
   std::vector<Table> trialSolutions;
   /// Why the solve failed (Ipopt's status, violated constraints, variables at bounds).

@@ -1,13 +1,14 @@
 // `musco calibrate` end to end on the bundled example manifest: the calibrated model loads in
 // `musco info`, differs from its input only on the estimated properties' lines, the estimates
-// table has one row per parameter, and the command warns that without EMG the estimates only
-// lower the effort.
+// table has one row per parameter, each trial's solution carries its own objective terms, and
+// the command warns that without EMG the estimates only lower the effort.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 
 #include "../cli/run_musco.hpp"
+#include "io/table_reader.hpp"
 
 namespace musco {
 namespace {
@@ -53,8 +54,33 @@ TEST(CalibrateCommand, WritesAModelThatDiffersOnlyInTheEstimates) {
   const std::vector<std::string> table = linesOf(test::slurp(dir.file("calibrated_estimates.tsv")));
   ASSERT_EQ(table.size(), 19u);  // header + 18 parameters
   EXPECT_EQ(table[0].substr(0, 26), "muscle\tparameter\tnominal\te");
-  for (const char* trial : {"first_half.sto", "second_half.sto"})
-    EXPECT_FALSE(test::slurp(dir.file(trial)).empty()) << trial;
+  // Each trial's header: its own terms under musco inverse's names, summing to its objective;
+  // the trials' objectives and the regularisation sum to the calibration's.
+  double trials = 0, calibration = 0;
+  for (const char* trial : {"first_half", "second_half"}) {
+    const Table t = readTable(dir.file(std::string(trial) + ".sto"));
+    EXPECT_EQ(t.metadataValue("calibration_trial").value_or(""), trial);
+    double terms = 0;
+    int count = 0;
+    for (const auto& [key, value] : t.metadata)
+      if (key.rfind("objective_", 0) == 0) {
+        EXPECT_EQ(key.find(':'), std::string::npos) << key;
+        terms += std::stod(value);
+        ++count;
+      }
+    EXPECT_EQ(count, 3) << trial;  // excitation, actuator effort, implicit derivatives
+    EXPECT_TRUE(t.metadataValue("objective_excitation_effort")) << trial;
+    const double objective = std::stod(t.metadataValue("objective").value_or("nan"));
+    EXPECT_NEAR(terms, objective, 1e-12 * objective) << trial;
+    trials += objective;
+    calibration = std::stod(t.metadataValue("calibration_objective").value_or("nan"));
+  }
+  const std::size_t at = run.out.find("objective_parameter_regularization");
+  ASSERT_NE(at, std::string::npos) << run.out;
+  const double regularization =
+      std::stod(run.out.substr(run.out.find_first_of("0123456789", at + 34)));
+  EXPECT_GT(regularization, 0);
+  EXPECT_NEAR(trials + regularization, calibration, 1e-9 * calibration);
 }
 
 }  // namespace
