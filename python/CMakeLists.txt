@@ -20,6 +20,10 @@ pybind11_add_module(_musco MODULE NO_EXTRAS ${module_sources}
   ${PROJECT_SOURCE_DIR}/src/cli/coordinates_options.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/muscle_geometry_tables.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/solve_failure.cpp
+  # musco track --verify's forward check.
+  ${PROJECT_SOURCE_DIR}/src/cli/solve_verification.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/track_forward_problem.cpp
+  ${PROJECT_SOURCE_DIR}/src/cli/verification.cpp
   # musco calibrate's manifest (its setup-file reading) and run.
   ${PROJECT_SOURCE_DIR}/src/cli/calibration_manifest.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/calibration_run.cpp

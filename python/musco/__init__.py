@@ -20,11 +20,11 @@ from .solve import solve
 from .static_optimization import StaticOptimizationResult, static_optimization
 from .track import track
 from .tables import format_table, read_table, write_table
-from .verify import VerifyReport, verify
+from .verify import DriftReport, VerifyReport, verify
 
 __version__ = _musco.__version__
 
 __all__ = [
-    "Calibration", "InputError", "Model", "calibrate", "MuscoError", "Solution", "SolverError", "format_table", "inverse",
+    "Calibration", "DriftReport", "InputError", "Model", "calibrate", "MuscoError", "Solution", "SolverError", "format_table", "inverse",
     "read_setup", "read_table", "solve", "static_optimization", "StaticOptimizationResult", "track", "verify", "VerifyReport", "write_table",
 ]

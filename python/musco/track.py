@@ -10,6 +10,7 @@ from . import _musco, tables
 from .errors import raise_if_failed
 from .inverse import _log_progress, _model_and_data_options, log
 from .solution import Solution
+from .verify import DriftReport
 
 # The keyword arguments of track(): the command line's long options, '-' as '_'.
 TRACK_OPTIONS = (
@@ -20,7 +21,7 @@ TRACK_OPTIONS = (
     "constraint_tolerance", "max_iterations", "max_time", "objective_scaling", "ipopt_option",
     "tracking_weight",
     "weights", "track_speeds", "control_weight", "implicit_derivative_weight", "dynamics",
-    "hessian", "initial_guess",
+    "hessian", "initial_guess", "verify", "drift_tolerance", "track_gains",
 )
 _PATHS = ("external_loads", "actuators", "function_based_paths")
 
@@ -42,6 +43,12 @@ def track(model, states_reference, *, progress=None, raise_on_failure=True, **op
     ``filter``, ``t0``, ``t1``, ``mesh_interval``, ``tolerance`` [0.01], ``constraint_tolerance``
     [0.01], and the muscle options of ``musco.inverse``. ``progress``, Ctrl-C, the GIL and the
     errors as for ``musco.inverse``.
+
+    ``verify=True`` (or ``track_gains=(KP, KD)``) also runs ``musco track --verify``'s forward
+    check: the whole model simulated from the solution's initial state with its controls (with
+    tracking gains, if given), each state's drift judged against ``drift_tolerance`` [0.02];
+    the result is ``solution.verification``, a ``musco.DriftReport`` (None otherwise). A failed
+    check does not raise: read ``.verification.passed``.
     """
     options = dict(options)
     options.setdefault("tolerance", 1e-2)  # MocoTrack's, as the command's defaults
@@ -53,6 +60,8 @@ def track(model, states_reference, *, progress=None, raise_on_failure=True, **op
         del options["remove_muscles"]
     if isinstance(options.get("weights"), dict):
         options["weights"] = [(str(k), float(v)) for k, v in options["weights"].items()]
+    if options.get("track_gains") is not None:
+        options["track_gains"] = tuple(float(g) for g in options["track_gains"])
     if options.get("initial_guess") not in (None, "bounds", "reference", "inverse"):
         options["initial_guess"] = os.fspath(options["initial_guess"])
 
@@ -74,5 +83,6 @@ def track(model, states_reference, *, progress=None, raise_on_failure=True, **op
         [(rms, worst, "rad" if rotational else "m") for _, rotational, rms, worst in
          raw["tracking_errors"]],
         index=[name for name, *_ in raw["tracking_errors"]], columns=["rms", "max", "unit"])
+    solution.verification = DriftReport(raw["verification"]) if "verification" in raw else None
     raise_if_failed(solution, raw["failure"], raise_on_failure)
     return solution

@@ -50,6 +50,33 @@ class VerifyReport:
         return f"<musco.VerifyReport {'pass' if self.passed else 'FAIL'}: {len(self.failures)} failure(s)>"
 
 
+class DriftReport:
+    """The forward check of a full-dynamics solution (``musco.track(..., verify=True)``, as
+    ``musco track --verify``): the whole model simulated from the solution's initial state with
+    its controls, each state's drift from the solution judged against ``drift_tolerance``.
+
+    - ``passed`` and ``failures`` (the verdict);
+    - ``report``: the JSON report as a dict (``json`` its text, the file ``--verify`` writes but
+      for its ``solution`` field, which names no file here); ``summary``: the command line's
+      summary text; ``.write(path)`` writes the JSON.
+    """
+
+    def __init__(self, raw):
+        self.json = raw["json"]
+        self.report = json.loads(raw["json"])
+        self.summary = raw["summary"]
+        self.passed = bool(raw["pass"])
+        self.failures = list(raw["failures"])
+
+    def write(self, path):
+        """Writes the JSON report."""
+        with open(path, "w") as f:
+            f.write(self.json)
+
+    def __repr__(self):
+        return f"<musco.DriftReport {'pass' if self.passed else 'FAIL'}: {len(self.failures)} failure(s)>"
+
+
 def verify(solution, *, forward=False, track_gains=None, **options):
     """Verifies an inverse solution (``musco.Solution``) by forward integration.
 

@@ -1,11 +1,17 @@
 // musco.track: `musco track` (track/track_case.hpp), the GIL released, progress and Ctrl-C as
 // for inverse (python_progress.hpp). Options: the inverse's (python_options.hpp) with the
-// states reference as `kinematics`, and the track command's own keys.
+// states reference as `kinematics`, and the track command's own keys; `verify`,
+// `drift_tolerance` and `track_gains` run `musco track --verify`'s forward check.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <utility>
+
 #include "bindings.hpp"
 #include "cli/solve_failure.hpp"
+#include "cli/solve_verification.hpp"
+#include "cli/track_forward_problem.hpp"
 #include "common/error.hpp"
 #include "python_options.hpp"
 #include "python_progress.hpp"
@@ -32,6 +38,19 @@ void bindTrack(py::module_& m) {
         take(d, "hessian", t.hessian);
         std::string dynamics = "explicit";
         take(d, "dynamics", dynamics);
+        // musco track --verify: the forward simulation of the solution, judged by its drift.
+        bool verify = false;
+        double driftTolerance = cli::kDefaultDriftTolerance;
+        std::optional<std::pair<double, double>> trackGains;
+        take(d, "verify", verify);
+        take(d, "drift_tolerance", driftTolerance);
+        if (d.contains("track_gains") && !d["track_gains"].is_none()) {
+          try {
+            trackGains = d["track_gains"].cast<std::pair<double, double>>();
+          } catch (const py::cast_error&) {
+            throw py::type_error("track_gains: expected (KP, KD), two numbers");
+          }
+        }
         if (d.contains("weights") && !d["weights"].is_none()) {
           try {
             t.weights = d["weights"].cast<std::vector<std::pair<std::string, double>>>();
@@ -45,6 +64,7 @@ void bindTrack(py::module_& m) {
         std::vector<std::string> notes;
         std::string failure;
         py::list errors;
+        std::optional<cli::SolutionVerification> verification;
         {
           py::gil_scoped_release release;
           cli::resolveInverseProblemOptions(io);
@@ -53,6 +73,9 @@ void bindTrack(py::module_& m) {
           t.problem = io.inverse;
           t.implicit = dynamics == "implicit";
           t.activationWeight = io.inverse.minimizeActivations;
+          if (verify || trackGains) cli::checkDriftTolerance(driftTolerance);
+          if (trackGains && !(trackGains->first >= 0 && trackGains->second >= 0))
+            throw InputError("track_gains: expected two non-negative numbers (KP, KD)");
           const auto c = prepareTrack(t);
           const SolveSolution s = solveTrack(*c, false, onIteration);
           table = makeTrackSolutionTable(*c, s);
@@ -63,6 +86,17 @@ void bindTrack(py::module_& m) {
                                                 t.problem.maxIterations, t.problem.maxTime) +
                       cli::describeViolatedConstraints(*c->problem.transcription, s.result.x,
                                                        t.problem.constraintTolerance);
+          if (verify || trackGains) {  // as `musco track --verify [--track-gains KP,KD]`
+            ForwardOptions options;
+            if (trackGains) {
+              options.track = true;
+              options.trackKp = trackGains->first;
+              options.trackKd = trackGains->second;
+            }
+            verification =
+                cli::verifySolutionForward(cli::makeTrackForwardProblem(*c, table, ""),
+                                           cli::trackProblemLabel(*c), "", options, driftTolerance);
+          }
           py::gil_scoped_acquire acquire;
           for (const TrackingError& e : calcTrackingErrors(*c, s.trajectory))
             errors.append(py::make_tuple(e.coordinate, e.rotational, e.rms, e.max));
@@ -74,6 +108,14 @@ void bindTrack(py::module_& m) {
         out["notes"] = notes;
         out["failure"] = failure;
         out["tracking_errors"] = errors;
+        if (verification) {
+          py::dict v;
+          v["json"] = verification->json;
+          v["summary"] = verification->summary;
+          v["pass"] = verification->verdict.pass;
+          v["failures"] = verification->verdict.failures;
+          out["verification"] = v;
+        }
         return out;
       },
       py::arg("options"), py::arg("callback") = py::none(),

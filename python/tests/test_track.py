@@ -41,3 +41,38 @@ def test_bad_option_is_an_input_error(source):
     with pytest.raises(TypeError):
         musco.track(lengths / "walk_gait1018_subject01.osim",
                     lengths / "walk_gait1018_state_reference.mot", tracking_wieght=3)
+
+
+def test_verify_runs_the_commands_forward_check(source, exe, tmp_path):
+    """verify=True gives `musco track --verify`'s report: the same JSON but for the solution
+    file it names (none here) and the simulation's wall-clock seconds. (Open loop, this
+    torque-driven gait falls before the end: both say so.)"""
+    import json
+
+    data = source / "data" / "gait10dof18musc"
+    lengths = data / "reference" / "muscle_lengths"
+    subprocess.run([exe, "track", str(source / "examples" / "gait10dof_torque_track.toml"),
+                    "--output", str(tmp_path / "cli.sto"), "--verify", str(tmp_path / "cli.json"),
+                    "--quiet"], capture_output=True)
+    solution = musco.track(
+        lengths / "walk_gait1018_subject01.osim", lengths / "walk_gait1018_state_reference.mot",
+        remove_muscles=True, reserves=100, external_loads=data / "subject01_walk_grf.xml",
+        filter=6, tracking_weight=10, track_speeds=True, t0=0.5, t1=1.0, tolerance=1e-4,
+        constraint_tolerance=1e-4, verify=True)
+    report = solution.verification
+    assert isinstance(report, musco.DriftReport)
+    cli = json.loads((tmp_path / "cli.json").read_text())
+    assert cli["solution"] == str(tmp_path / "cli.sto") and report.report["solution"] == ""
+    cli["solution"] = ""
+    for r in (cli, report.report):
+        assert r["forward"].pop("seconds") > 0
+    assert report.report == cli
+    assert report.passed == cli["pass"] and report.failures == cli["failures"]
+    assert "forward" in report.report and report.summary
+    report.write(tmp_path / "py.json")
+    assert json.loads((tmp_path / "py.json").read_text())["failures"] == report.failures
+    # Without verify there is no report; a bad tolerance is refused before solving.
+    with pytest.raises(musco.InputError, match="drift-tolerance"):
+        musco.track(lengths / "walk_gait1018_subject01.osim",
+                    lengths / "walk_gait1018_state_reference.mot", verify=True,
+                    drift_tolerance=-1)

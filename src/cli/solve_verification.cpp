@@ -33,15 +33,27 @@ void checkDriftTolerance(double driftTolerance) {
         fmt::format("--drift-tolerance must be a positive number, got {}", driftTolerance));
 }
 
+SolutionVerification verifySolutionForward(const ForwardProblem& problem,
+                                           const std::string& problemLabel,
+                                           const std::string& solutionFile, ForwardOptions options,
+                                           double driftTolerance) {
+  // The muscle replay's tolerances, not --forward's 1e-6: these models are small, and an
+  // open-loop swing-up ends on an unstable equilibrium that amplifies local errors ~10^4-fold.
+  options.tolerances = IntegratorTolerances{};
+  SolutionVerification v;
+  v.report = simulateForward(problem, options);
+  v.verdict = judgeDrift(v.report, driftTolerance);
+  v.json = toJson(v.verdict, v.report, problemLabel, solutionFile) + "\n";
+  v.summary = formatSummary(v.report);
+  return v;
+}
+
 int runSolutionVerification(const ForwardProblem& problem, const std::string& problemLabel,
                             const std::string& solutionFile, const std::string& jsonPath,
                             const ForwardCliOptions& forward, const std::string& plotsDir,
                             double driftTolerance) {
   if (!plotsDir.empty()) createPlotDirectory(plotsDir);
-  ForwardOptions options = makeForwardOptions(forward);
-  // The muscle replay's tolerances, not --forward's 1e-6: these models are small, and an
-  // open-loop swing-up ends on an unstable equilibrium that amplifies local errors ~10^4-fold.
-  options.tolerances = IntegratorTolerances{};
+  const ForwardOptions options = makeForwardOptions(forward);
   progress(
       "verifying: forward simulation of {} coordinates, {} actuators and {} muscles from the "
       "solution's initial state{}",
@@ -49,17 +61,17 @@ int runSolutionVerification(const ForwardProblem& problem, const std::string& pr
       options.track
           ? fmt::format(" with tracking gains KP {} KD {}", options.trackKp, options.trackKd)
           : std::string(" (open loop)"));
-  const ForwardReport report = simulateForward(problem, options);
-  const DriftVerdict verdict = judgeDrift(report, driftTolerance);
-  writeFileAtomically(jsonPath, toJson(verdict, report, problemLabel, solutionFile) + "\n");
+  const SolutionVerification v =
+      verifySolutionForward(problem, problemLabel, solutionFile, options, driftTolerance);
+  writeFileAtomically(jsonPath, v.json);
   std::string plot;
-  if (!plotsDir.empty()) plot = writeDriftPlot(plotsDir, report);
-  fmt::print("{}", formatSummary(report));
+  if (!plotsDir.empty()) plot = writeDriftPlot(plotsDir, v.report);
+  fmt::print("{}", v.summary);
   fmt::print("verification: {} (drift tolerance {:g}; report: {})\n",
-             verdict.pass ? "pass" : "FAIL", driftTolerance, jsonPath);
+             v.verdict.pass ? "pass" : "FAIL", driftTolerance, jsonPath);
   if (!plot.empty()) fmt::print("plots: {}\n", plot);
-  if (verdict.pass) return kSuccess;
-  for (const std::string& failure : verdict.failures) fmt::print(stderr, "error: {}\n", failure);
+  if (v.verdict.pass) return kSuccess;
+  for (const std::string& failure : v.verdict.failures) fmt::print(stderr, "error: {}\n", failure);
   return kFailed;
 }
 

@@ -7,7 +7,9 @@
 #include <string>
 
 #include "cli/verification.hpp"
+#include "verify/drift_verdict.hpp"
 #include "verify/forward_problem.hpp"
+#include "verify/forward_simulation.hpp"
 
 namespace musco::cli {
 
@@ -27,6 +29,19 @@ int runSolveVerification(const std::string& problemFile, const std::string& solu
 
 /// InputError unless the drift tolerance is positive and finite.
 void checkDriftTolerance(double driftTolerance);
+
+/// A full-dynamics solution's forward check, written nowhere: the forward simulation with
+/// `options` (the muscle replay's integrator tolerances), its verdict against the drift
+/// tolerance, the JSON report and the summary text the command prints before its verdict line.
+struct SolutionVerification {
+  ForwardReport report;
+  DriftVerdict verdict;
+  std::string json, summary;
+};
+SolutionVerification verifySolutionForward(const ForwardProblem& problem,
+                                           const std::string& problemLabel,
+                                           const std::string& solutionFile, ForwardOptions options,
+                                           double driftTolerance);
 
 /// The same check of any full-dynamics solution's forward problem (`musco track --verify`);
 /// `problemLabel` names the problem in the report.

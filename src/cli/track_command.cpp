@@ -14,6 +14,7 @@
 #include "cli/setup_writer.hpp"
 #include "cli/solve_failure.hpp"
 #include "cli/solve_verification.hpp"
+#include "cli/track_forward_problem.hpp"
 #include "common/error.hpp"
 #include "common/log.hpp"
 #include "inverse/inverse_pipeline.hpp"
@@ -21,7 +22,6 @@
 #include "io/table_writer.hpp"
 #include "track/track_case.hpp"
 #include "transcription/constraint_violations.hpp"
-#include "verify/solution_forward_problem.hpp"
 
 namespace musco::cli {
 namespace {
@@ -106,25 +106,11 @@ void printSummary(const TrackCase& c, const SolveSolution& s, const std::string&
   fmt::print("output: {}\n", output);
 }
 
-/// The solution's forward simulation (`--verify`): the track case's model, loads and muscles
-/// driven by the solution's controls (verify/solution_forward_problem.hpp).
+/// The solution's forward simulation (`--verify`): cli/track_forward_problem.hpp.
 int verifyTrack(const TrackCase& c, const Table& solution, const TrackCommandOptions& o) {
-  const MusculoskeletalModel& m = c.problem.dynamics->model();
-  SolutionModel view;
-  view.spec = m.spec;
-  view.model = m.model;
-  view.loads = m.loads;
-  view.coordinates = m.coordinates;
-  view.actuators = m.actuators;
-  const auto& controls = c.problem.ocp->getVariables(VariableKind::Control);
-  for (size_t a = 0; a < m.actuators.size(); ++a) view.controlNames.push_back(controls[a].name);
-  view.geometry = m.geometry;
-  view.muscles = &m.muscles;
-  view.muscleIndices = m.muscleIndices;
-  ForwardProblem problem;
-  fillSolutionForwardProblem(view, solution, o.output, c.inverse->options.scheme, problem);
-  return runSolutionVerification(problem, "musco track (" + c.inverse->options.model + ")",
-                                 o.output, o.verify, o.forward, o.plots, o.driftTolerance);
+  return runSolutionVerification(makeTrackForwardProblem(c, solution, o.output),
+                                 trackProblemLabel(c), o.output, o.verify, o.forward, o.plots,
+                                 o.driftTolerance);
 }
 
 int runTrack(TrackCommandOptions& o) {
