@@ -1,15 +1,22 @@
 // musco.solve: `musco solve PROBLEM.toml` (solve/solve_case.hpp), the GIL released, progress
-// and Ctrl-C as for inverse (python_progress.hpp).
+// and Ctrl-C as for inverse (python_progress.hpp); with `verify`, `musco verify --problem`'s
+// forward check of the solution (cli/solve_verification.hpp).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <utility>
+
 #include "bindings.hpp"
 #include "cli/solve_failure.hpp"
+#include "cli/solve_verification.hpp"
+#include "common/error.hpp"
 #include "python_progress.hpp"
 #include "solve/problem_file.hpp"
 #include "solve/solve_case.hpp"
 #include "solve/solve_solution.hpp"
 #include "table_conversion.hpp"
+#include "verify/solve_forward_problem.hpp"
 
 namespace py = pybind11;
 
@@ -18,8 +25,10 @@ namespace musco::python {
 void bindSolve(py::module_& m) {
   m.def(
       "solve_problem",
-      [](const std::string& path, const py::object& callback) {
+      [](const std::string& path, const py::object& callback, bool verify, double driftTolerance,
+         std::optional<std::pair<double, double>> trackGains) {
         PythonProgress progress(callback);
+        std::optional<cli::SolutionVerification> verification;
         const IterationCallback onIteration = progress.callback();
         Table table;
         SolveSolution s;
@@ -27,6 +36,10 @@ void bindSolve(py::module_& m) {
         std::string failure;
         {
           py::gil_scoped_release release;
+          const bool check = verify || trackGains;
+          if (check) cli::checkDriftTolerance(driftTolerance);
+          if (trackGains && !(trackGains->first >= 0 && trackGains->second >= 0))
+            throw InputError("track_gains: expected two non-negative numbers (KP, KD)");
           const ProblemFile file = readProblemFile(path);
           const auto prepared = prepareSolve(file);
           s = solveCase(*prepared, false, onIteration);
@@ -38,16 +51,37 @@ void bindSolve(py::module_& m) {
                                                 file.maxIterations, file.maxTime) +
                       cli::describeViolatedConstraints(*prepared->transcription, s.result.x,
                                                        file.constraintTolerance);
+          if (check) {  // as `musco verify --problem PROBLEM.toml --solution SOL.sto`
+            ForwardOptions options;
+            if (trackGains) {
+              options.track = true;
+              options.trackKp = trackGains->first;
+              options.trackKd = trackGains->second;
+            }
+            const auto forward = makeSolveForwardCase(path, "", table);
+            verification =
+                cli::verifySolutionForward(forward->problem, path, "", options, driftTolerance);
+          }
         }
         progress.rethrowIfStopped();
         py::dict d;
         d["table"] = tableToDict(table);
         d["notes"] = notes;
         d["failure"] = failure;
+        if (verification) {
+          py::dict v;
+          v["json"] = verification->json;
+          v["summary"] = verification->summary;
+          v["pass"] = verification->verdict.pass;
+          v["failures"] = verification->verdict.failures;
+          d["verification"] = v;
+        }
         return d;
       },
-      py::arg("path"), py::arg("callback") = py::none(),
-      "Reads a problem file, solves it and returns the solution table dict (musco solve).");
+      py::arg("path"), py::arg("callback") = py::none(), py::arg("verify") = false,
+      py::arg("drift_tolerance") = cli::kDefaultDriftTolerance, py::arg("track_gains") = py::none(),
+      "Reads a problem file, solves it and returns the solution table dict (musco solve); with "
+      "`verify` (or `track_gains`) also musco verify --problem's forward check.");
 }
 
 }  // namespace musco::python

@@ -26,3 +26,28 @@ def test_bad_problem_file_names_the_key(tmp_path):
     with pytest.raises(musco.InputError) as info:
         musco.solve(path)
     assert info.value.file.endswith(".toml") or info.value.file.endswith(".osim")
+
+
+def test_verify_runs_verify_problems_forward_check(source, exe, tmp_path):
+    """verify=True gives `musco verify --problem`'s report: the same JSON but for the solution
+    file it names (none here) and the simulation's wall-clock seconds."""
+    import json
+
+    problem = source / "examples" / "pendulum_swing_up_solve.toml"
+    subprocess.run([exe, "solve", str(problem), "--output", str(tmp_path / "cli.sto"), "--quiet"],
+                   check=True, capture_output=True)
+    subprocess.run([exe, "verify", "--problem", str(problem), "--solution",
+                    str(tmp_path / "cli.sto"), "--output", str(tmp_path / "cli.json")],
+                   check=True, capture_output=True)
+    solution = musco.solve(problem, verify=True)
+    report = solution.verification
+    assert isinstance(report, musco.DriftReport) and report.passed
+    cli = json.loads((tmp_path / "cli.json").read_text())
+    assert report.report["solution"] == ""
+    cli["solution"] = ""
+    for r in (cli, report.report):
+        assert r["forward"].pop("seconds") > 0
+    assert report.report == cli
+    assert musco.solve(problem).verification is None
+    with pytest.raises(musco.InputError, match="drift-tolerance"):
+        musco.solve(problem, verify=True, drift_tolerance=0)
