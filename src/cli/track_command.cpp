@@ -19,6 +19,7 @@
 #include "common/log.hpp"
 #include "inverse/inverse_pipeline.hpp"
 #include "io/atomic_file.hpp"
+#include "io/table_reader.hpp"
 #include "io/table_writer.hpp"
 #include "track/track_case.hpp"
 #include "transcription/constraint_violations.hpp"
@@ -32,7 +33,8 @@ struct TrackCommandOptions {
   InverseProblemOptions problem;
   TrackOptions track;
   std::string dynamics = "explicit", output, outputs, verify, plots, report;
-  std::string runOptions;  ///< for the report: every option as a setup file
+  std::string verifySolution;  ///< --verify-solution: replay this solution instead of solving
+  std::string runOptions;      ///< for the report: every option as a setup file
   ForwardCliOptions forward;
   double driftTolerance = kDefaultDriftTolerance;
   std::vector<std::string> weights;  ///< PATH=W
@@ -113,9 +115,42 @@ int verifyTrack(const TrackCase& c, const Table& solution, const TrackCommandOpt
                                  o.driftTolerance);
 }
 
+/// The text options into o.track (InputError naming the option when invalid).
+void resolveTrackOptions(TrackCommandOptions& o) {
+  resolveInverseProblemOptions(o.problem);
+  if (o.dynamics != "explicit" && o.dynamics != "implicit")
+    throw InputError("--dynamics: expected explicit or implicit, got '" + o.dynamics + "'");
+  o.track.problem = o.problem.inverse;
+  o.track.implicit = o.dynamics == "implicit";
+  o.track.activationWeight = o.problem.inverse.minimizeActivations;
+  o.track.weights = parseWeights(o.weights);
+}
+
+/// `--verify-solution SOL.sto --verify V.json`: a solution written earlier, replayed on the case
+/// the same options build (its initial guess is not computed: the bounds stand in for it).
+int verifyTrackSolution(TrackCommandOptions& o) {
+  if (o.verify.empty())
+    throw InputError("--verify-solution needs --verify FILE.json (where the report goes)");
+  if (!o.output.empty() || !o.outputs.empty() || !o.report.empty())
+    throw InputError(
+        "--verify-solution replays a solution and writes only --verify's report: leave out "
+        "--output, --outputs and --report");
+  checkOutputPath(o.verify);
+  checkDriftTolerance(o.driftTolerance);
+  const Table solution = readTable(o.verifySolution);
+  o.track.initialGuess = "bounds";
+  const auto prepared = prepareTrack(o.track);
+  o.output = o.verifySolution;  // the report names the solution it replayed
+  return verifyTrack(*prepared, solution, o);
+}
+
 int runTrack(TrackCommandOptions& o) {
   setQuiet(o.quiet);
   o.problem.inverse.progress = false;  // the inverse guess's own Ipopt log would interleave
+  if (!o.verifySolution.empty()) {
+    resolveTrackOptions(o);
+    return verifyTrackSolution(o);
+  }
   if (o.output.empty()) throw InputError("--output is required");
   checkOutputPath(o.output);
   if (!o.outputs.empty()) checkOutputPath(o.outputs);
@@ -124,13 +159,7 @@ int runTrack(TrackCommandOptions& o) {
     checkOutputPath(o.verify);
     checkDriftTolerance(o.driftTolerance);
   }
-  resolveInverseProblemOptions(o.problem);
-  if (o.dynamics != "explicit" && o.dynamics != "implicit")
-    throw InputError("--dynamics: expected explicit or implicit, got '" + o.dynamics + "'");
-  o.track.problem = o.problem.inverse;
-  o.track.implicit = o.dynamics == "implicit";
-  o.track.activationWeight = o.problem.inverse.minimizeActivations;
-  o.track.weights = parseWeights(o.weights);
+  resolveTrackOptions(o);
   const auto prepared = prepareTrack(o.track);
   const TrackCase& c = *prepared;
   for (const std::string& note : c.notes) progress("{}", note);
@@ -217,7 +246,8 @@ void addTrackCommand(CLI::App& app) {
                   "bounds, reference (the tracked states on the bounds guess), inverse (the "
                   "reference and `musco inverse`'s solution) or a solution file (.sto)")
       ->default_val("reference");
-  cmd->add_option("--output", o->output, "Solution table (.sto)")->required();
+  cmd->add_option("--output", o->output,
+                  "Solution table (.sto); required unless --verify-solution");
   cmd->add_option("--outputs", o->outputs,
                   "Table of derived quantities (.sto): muscle forces and fiber states, actuator "
                   "forces, tracking errors");
@@ -232,6 +262,10 @@ void addTrackCommand(CLI::App& app) {
       ->needs(verify);
   addForwardOptions(cmd, o->forward, verify);
   addPlotsOption(cmd, o->plots, verify);
+  cmd->add_option("--verify-solution", o->verifySolution,
+                  "Solve nothing: replay this solution table (written earlier by musco track with "
+                  "the same options) and write --verify's report")
+      ->needs(verify);
   cmd->add_option("--report", o->report,
                   "Also write the HTML page of `musco report` (the solution, its outputs, Ipopt's "
                   "convergence and, with --verify, the forward replay)");

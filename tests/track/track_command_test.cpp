@@ -298,3 +298,49 @@ TEST(TrackCommand, WeightArrayInASetupFileIsSplit) {
 
 }  // namespace
 }  // namespace musco
+
+#include <nlohmann/json.hpp>
+
+namespace musco {
+namespace {
+
+// --verify-solution replays a solution written earlier on the case the same options build:
+// the report equals the one --verify wrote after the solve (but for the simulation's wall
+// clock), without solving again; it needs --verify, writes nothing else, and a solution of
+// another problem is an input error naming its file.
+TEST(TrackCommand, VerifySolutionReplaysAWrittenSolution) {
+  TempDir dir;
+  const std::string sol = dir.file("sol.sto");
+  MuscoRun run = runMusco(torqueDriven() + " --output " + sol + " --verify " + dir.file("a.json"));
+  ASSERT_TRUE(exists(sol)) << run.out << run.err;
+  run = runMusco(torqueDriven() + " --verify-solution " + sol + " --verify " + dir.file("b.json"));
+  EXPECT_EQ(run.out.find("ipopt:"), std::string::npos) << run.out;  // nothing solved
+  auto report = [&](const char* name) {
+    nlohmann::json j = nlohmann::json::parse(test::slurp(dir.file(name)));
+    EXPECT_GT(j["forward"]["seconds"].get<double>(), 0) << name;
+    j["forward"].erase("seconds");
+    return j;
+  };
+  EXPECT_EQ(report("a.json"), report("b.json"));
+  EXPECT_EQ(dir.entries().size(), 3u);  // sol.sto, a.json, b.json
+
+  const std::string never = dir.file("never.json");
+  for (const std::string& bad :
+       {" --verify-solution " + sol,
+        " --verify-solution " + sol + " --verify " + never + " --output " + dir.file("x.sto")}) {
+    run = runMusco(torqueDriven() + bad);
+    EXPECT_EQ(run.exitCode, 2) << bad << "\n" << run.out << run.err;
+    EXPECT_FALSE(exists(never)) << bad;
+  }
+  // A solution of another problem: with the muscles kept, their states are not in the file.
+  std::string withMuscles = torqueDriven();
+  withMuscles.erase(withMuscles.find(" --remove-muscles"), std::string(" --remove-muscles").size());
+  run = runMusco(withMuscles + " --verify-solution " + sol + " --verify " + never);
+  EXPECT_EQ(run.exitCode, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find("sol.sto"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("/forceset/hamstrings_r"), std::string::npos) << run.err;
+  EXPECT_FALSE(exists(never));
+}
+
+}  // namespace
+}  // namespace musco
