@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -18,6 +19,18 @@ constexpr double kLegendRow = 18;
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 constexpr size_t kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
+
+/// The width a label takes at font-size 12 sans-serif, estimated on the generous side so it
+/// fits (DejaVu Sans, measured on the report's PNGs: ~6.1 px a lower-case letter, digit or
+/// underscore; upper case and m, w up to ~8 px). One count per UTF-8 character.
+double estimateTextWidth(const std::string& text) {
+  double width = 0;
+  for (unsigned char c : text) {
+    if ((c & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte
+    width += (std::isupper(c) || c == 'm' || c == 'w' || c >= 0x80) ? 8.0 : 6.4;
+  }
+  return width;
+}
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -118,6 +131,13 @@ std::string renderSvg(const PlotFigure& figure) {
 
   const double legendHeight = kLegendRow * static_cast<double>(figure.series.size()) + 10;
   const double height = kTop + std::max(kPlotHeight, legendHeight) + kBottom;
+  // Wide enough for the longest legend label (a track solution's actuators are named like
+  // reserve_jointset_ground_pelvis_pelvis_tilt, which a fixed 760 px cut to "…_pelv").
+  double labelWidth = 0;
+  for (const PlotSeries& s : figure.series)
+    labelWidth = std::max(labelWidth, estimateTextWidth(s.label));
+  const double width =
+      std::max(kWidth, std::ceil(kLeft + kPlotWidth + kLegendGap + 30 + labelWidth + 8));
   std::string svg = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
@@ -125,7 +145,7 @@ std::string renderSvg(const PlotFigure& figure) {
       "<title>{2}</title>\n"
       "<defs>\n<clipPath id=\"plot-area\"><rect x=\"{3}\" y=\"{4}\" width=\"{5}\" "
       "height=\"{6}\"/></clipPath>\n",
-      kWidth, height, escapeXml(figure.title), kLeft, kTop, kPlotWidth, kPlotHeight);
+      width, height, escapeXml(figure.title), kLeft, kTop, kPlotWidth, kPlotHeight);
   std::vector<std::string> colors;
   for (size_t i = 0; i < figure.series.size(); ++i) {
     const PlotSeries& s = figure.series[i];

@@ -8,7 +8,8 @@
 // 10^k, about six per axis). Each series is exactly one <polyline> (a marker series is a
 // polyline without stroke whose vertices carry a circle marker), so a reader or a test finds
 // series i as the i-th polyline. Points with a non-finite x or y are skipped; a series with no
-// finite point is an empty polyline, still listed in the legend. Text is XML-escaped.
+// finite point is an empty polyline, still listed in the legend. Text is XML-escaped. The
+// figure is 760 px wide, or wider when its longest legend label needs it (never cut).
 #include <string>
 #include <vector>
 

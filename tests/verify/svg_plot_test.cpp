@@ -85,6 +85,24 @@ TEST(SvgPlot, ParsesWithOnePolylinePerSeriesAndLabels) {
   EXPECT_TRUE(hasText(doc, "0.5")) << svg;
 }
 
+// The figure grows to its longest legend label (text from x = 590 px, ~6.1 px a character at
+// font-size 12, measured on the report's PNGs) and is 760 px when the labels fit.
+TEST(SvgPlot, WideEnoughForTheLongestLegendLabel) {
+  auto widthOf = [](const std::string& label) {
+    PlotFigure f;
+    f.series.push_back({label, {0, 1}, {0, 1}, PlotSeries::Style::Line, "", false});
+    pugi::xml_document doc;
+    const std::string svg = renderSvg(f);
+    EXPECT_TRUE(doc.load_string(svg.c_str()));
+    return doc.first_child().attribute("width").as_double();
+  };
+  EXPECT_EQ(widthOf("net (muscles + actuators)"), 760);
+  const std::string longest = "reserve_jointset_ground_pelvis_pelvis_tilt";
+  EXPECT_GE(widthOf(longest), 590 + 6.1 * static_cast<double>(longest.size()) + 5);
+  EXPECT_GT(widthOf("/jointset/ground_pelvis/pelvis_tilt/value|tracking_error (rad)"),
+            widthOf(longest));
+}
+
 TEST(SvgPlot, DegenerateDataStayFinite) {
   PlotFigure f;
   f.title = "t";
