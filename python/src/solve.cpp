@@ -11,6 +11,7 @@
 #include "cli/solve_failure.hpp"
 #include "cli/solve_verification.hpp"
 #include "common/error.hpp"
+#include "drift_report.hpp"
 #include "python_progress.hpp"
 #include "solve/problem_file.hpp"
 #include "solve/solve_case.hpp"
@@ -38,8 +39,7 @@ void bindSolve(py::module_& m) {
           py::gil_scoped_release release;
           const bool check = verify || trackGains;
           if (check) cli::checkDriftTolerance(driftTolerance);
-          if (trackGains && !(trackGains->first >= 0 && trackGains->second >= 0))
-            throw InputError("track_gains: expected two non-negative numbers (KP, KD)");
+          const ForwardOptions options = forwardOptionsOf(trackGains);
           const ProblemFile file = readProblemFile(path);
           const auto prepared = prepareSolve(file);
           s = solveCase(*prepared, false, onIteration);
@@ -52,12 +52,6 @@ void bindSolve(py::module_& m) {
                       cli::describeViolatedConstraints(*prepared->transcription, s.result.x,
                                                        file.constraintTolerance);
           if (check) {  // as `musco verify --problem PROBLEM.toml --solution SOL.sto`
-            ForwardOptions options;
-            if (trackGains) {
-              options.track = true;
-              options.trackKp = trackGains->first;
-              options.trackKd = trackGains->second;
-            }
             const auto forward = makeSolveForwardCase(path, "", table);
             verification =
                 cli::verifySolutionForward(forward->problem, path, "", options, driftTolerance);
@@ -68,14 +62,7 @@ void bindSolve(py::module_& m) {
         d["table"] = tableToDict(table);
         d["notes"] = notes;
         d["failure"] = failure;
-        if (verification) {
-          py::dict v;
-          v["json"] = verification->json;
-          v["summary"] = verification->summary;
-          v["pass"] = verification->verdict.pass;
-          v["failures"] = verification->verdict.failures;
-          d["verification"] = v;
-        }
+        if (verification) d["verification"] = driftReportDict(*verification);
         return d;
       },
       py::arg("path"), py::arg("callback") = py::none(), py::arg("verify") = false,

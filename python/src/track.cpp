@@ -13,6 +13,7 @@
 #include "cli/solve_verification.hpp"
 #include "cli/track_forward_problem.hpp"
 #include "common/error.hpp"
+#include "drift_report.hpp"
 #include "python_options.hpp"
 #include "python_progress.hpp"
 #include "table_conversion.hpp"
@@ -74,8 +75,7 @@ void bindTrack(py::module_& m) {
           t.implicit = dynamics == "implicit";
           t.activationWeight = io.inverse.minimizeActivations;
           if (verify || trackGains) cli::checkDriftTolerance(driftTolerance);
-          if (trackGains && !(trackGains->first >= 0 && trackGains->second >= 0))
-            throw InputError("track_gains: expected two non-negative numbers (KP, KD)");
+          const ForwardOptions forward = forwardOptionsOf(trackGains);
           const auto c = prepareTrack(t);
           const SolveSolution s = solveTrack(*c, false, onIteration);
           table = makeTrackSolutionTable(*c, s);
@@ -87,15 +87,9 @@ void bindTrack(py::module_& m) {
                       cli::describeViolatedConstraints(*c->problem.transcription, s.result.x,
                                                        t.problem.constraintTolerance);
           if (verify || trackGains) {  // as `musco track --verify [--track-gains KP,KD]`
-            ForwardOptions options;
-            if (trackGains) {
-              options.track = true;
-              options.trackKp = trackGains->first;
-              options.trackKd = trackGains->second;
-            }
             verification =
                 cli::verifySolutionForward(cli::makeTrackForwardProblem(*c, table, ""),
-                                           cli::trackProblemLabel(*c), "", options, driftTolerance);
+                                           cli::trackProblemLabel(*c), "", forward, driftTolerance);
           }
           py::gil_scoped_acquire acquire;
           for (const TrackingError& e : calcTrackingErrors(*c, s.trajectory))
@@ -108,14 +102,7 @@ void bindTrack(py::module_& m) {
         out["notes"] = notes;
         out["failure"] = failure;
         out["tracking_errors"] = errors;
-        if (verification) {
-          py::dict v;
-          v["json"] = verification->json;
-          v["summary"] = verification->summary;
-          v["pass"] = verification->verdict.pass;
-          v["failures"] = verification->verdict.failures;
-          out["verification"] = v;
-        }
+        if (verification) out["verification"] = driftReportDict(*verification);
         return out;
       },
       py::arg("options"), py::arg("callback") = py::none(),

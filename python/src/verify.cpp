@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include "common/error.hpp"
+#include "drift_report.hpp"
 #include "inverse/solution_tables.hpp"
 #include "prepared_case.hpp"
 #include "table_conversion.hpp"
@@ -38,14 +39,7 @@ void bindVerify(py::module_& m) {
           summary = formatSummary(report);
           // As cli/verification.cpp: --forward, or --track-gains KP,KD (which implies it).
           if (forward || trackGains) {
-            ForwardOptions options;
-            if (trackGains) {
-              if (!(trackGains->first >= 0 && trackGains->second >= 0))
-                throw InputError("track_gains: expected two non-negative numbers (KP, KD)");
-              options.track = true;
-              options.trackKp = trackGains->first;
-              options.trackKd = trackGains->second;
-            }
+            const ForwardOptions options = forwardOptionsOf(trackGains);
             const ForwardReport fr =
                 simulateForward(makeInverseForwardProblem(c, trajectory), options);
             json = addForwardJson(json, fr);
