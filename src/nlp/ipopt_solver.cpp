@@ -84,6 +84,9 @@ std::string applyTextOption(Ipopt::IpoptApplication& app, const std::string& nam
     case Ipopt::OT_Number: {
       const double number = std::strtod(begin, &end);
       if (value.empty() || *end != '\0') return "expected a number";
+      // Ipopt's bounds are comparisons, which inf passes (tol=1e999 stopped at once) and NaN
+      // fails with a message about the bound, not about the value.
+      if (!std::isfinite(number)) return "expected a finite number";
       accepted = list.SetNumericValue(name, number);
       break;
     }
