@@ -440,3 +440,39 @@ TEST(BatchCommand, BadManifestsAreRefusedNamingFileLineAndKey) {
 
 }  // namespace
 }  // namespace musco::test
+
+#include <nlohmann/json.hpp>
+
+namespace musco::test {
+namespace {
+
+// A track job's solution replayed by a second job (docs/track.md: `output = ""`,
+// `verify-solution = "@job/solution.sto"`): the replay waits for the solve, writes only its
+// report, and the report is the solve's own --verify report but for the wall clock and the
+// path of the solution it names.
+TEST(BatchCommand, ATrackJobsSolutionIsReplayedByAnother) {
+  TempDir dir;
+  const std::string setup = sourcePath("examples/gait10dof_torque_track.toml");
+  const std::string job = "command = \"track\"\nsetup = \"" + setup +
+                          "\"\nverify = \"verify.json\"\ntrack-gains = \"1000,100\"\n";
+  const std::string manifest = dir.write(
+      "batch.toml", "[[job]]\nname = \"tracked\"\n" + job + "\n[[job]]\nname = \"replay\"\n" + job +
+                        "output = \"\"\nverify-solution = \"@tracked/solution.sto\"\n");
+  const MuscoRun run = runMusco(batchArgs(manifest));
+  EXPECT_EQ(run.exitCode, 0) << run.out << run.err;
+  auto rows = summaryByJob(dir.file("results/summary.csv"));
+  EXPECT_EQ(rows["tracked"].status, "done");
+  EXPECT_EQ(rows["replay"].status, "done");
+  EXPECT_FALSE(fs::exists(dir.file("results/replay/solution.sto")));
+  auto report = [&](const std::string& job) {
+    nlohmann::json j = nlohmann::json::parse(slurp(dir.file("results/" + job + "/verify.json")));
+    EXPECT_TRUE(j["pass"].get<bool>()) << job;
+    j["forward"].erase("seconds");
+    j.erase("solution");
+    return j;
+  };
+  EXPECT_EQ(report("tracked"), report("replay"));
+}
+
+}  // namespace
+}  // namespace musco::test
