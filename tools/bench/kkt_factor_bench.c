@@ -2,12 +2,16 @@
  * set, for tools/bench/kkt_levers.py: what one factorization of a reshaped KKT system would cost
  * before any of musco is rewritten to produce it. For each file: one analysis (MUMPS job 1) and
  * R numerical factorizations (job 2) of the same values and R back-solves (job 3, a right-hand
- * side of ones), timed; prints
+ * side of ones), timed, after one untimed analysis and factorization of the same file: the
+ * first touch of fresh memory costs 11–14 µs a page on this kind of virtualised machine, which
+ * made the first file of a run look 25–35 % slower to analyse and 3x slower to factorize than
+ * the same matrix measured second (malloc's heap is kept, as musco's solver_heap does). Prints
  *   FILE n nz analysis_s factorization_median_s solve_median_s Mflop factor_entries
  *        largest_front negative_pivots delayed_pivots
  * (RINFOG(3), INFOG(9), INFOG(11), INFOG(12), INFOG(13)). Usage:
  *   kkt_factor_bench [-r R] [-o ORDER] FILE...     ORDER: ICNTL(7), default the dump's */
 #include <dmumps_c.h>
+#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -31,6 +35,53 @@ static double now(void) {
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
+/* One analysis and `repeats` factorizations and back-solves of `d`; the times go to the
+ * arrays (NULL: untimed). Returns MUMPS's INFOG(1) and leaves the instance in `m`. */
+static int run(const KktDump* d, int order, int repeats, DMUMPS_STRUC_C* m, double* analysis,
+               double* times, double* solves) {
+  memset(m, 0, sizeof *m);
+  m->sym = 2;
+  m->par = 1;
+  m->job = -1;
+  m->comm_fortran = -987654; /* USE_COMM_WORLD of the sequential library */
+  dmumps_c(m);
+  memcpy(m->icntl, d->icntl, sizeof d->icntl);
+  memcpy(m->cntl, d->cntl, sizeof d->cntl);
+  m->icntl[0] = m->icntl[1] = m->icntl[2] = -1; /* silent */
+  m->icntl[3] = 0;
+  if (order >= 0) m->icntl[6] = order;
+  m->n = d->n;
+  m->nz = (int)d->nz;
+  m->nnz = d->nz;
+  m->irn = d->irn;
+  m->jcn = d->jcn;
+  m->a = d->a;
+  double start = now();
+  m->job = 1;
+  dmumps_c(m);
+  if (analysis) *analysis = now() - start;
+  int status = m->infog[0];
+  for (int r = 0; r < repeats && status >= 0; ++r) {
+    start = now();
+    m->job = 2;
+    dmumps_c(m);
+    if (times) times[r] = now() - start;
+    status = m->infog[0];
+  }
+  double* rhs = malloc(sizeof(double) * d->n);
+  for (int r = 0; r < repeats && status >= 0; ++r) {
+    for (int i = 0; i < d->n; ++i) rhs[i] = 1.0;
+    m->rhs = rhs;
+    start = now();
+    m->job = 3;
+    dmumps_c(m);
+    if (solves) solves[r] = now() - start;
+    status = m->infog[0];
+  }
+  free(rhs);
+  return status;
+}
+
 static int bench(const char* path, int repeats, int order) {
   KktDump d;
   if (kktDumpRead(path, &d) != 0) {
@@ -38,47 +89,13 @@ static int bench(const char* path, int repeats, int order) {
     return 1;
   }
   DMUMPS_STRUC_C m;
-  memset(&m, 0, sizeof m);
-  m.sym = 2;
-  m.par = 1;
-  m.job = -1;
-  m.comm_fortran = -987654; /* USE_COMM_WORLD of the sequential library */
+  int status = run(&d, order, 1, &m, NULL, NULL, NULL); /* warm-up: the memory touched once */
+  m.job = -2;
   dmumps_c(&m);
-  memcpy(m.icntl, d.icntl, sizeof d.icntl);
-  memcpy(m.cntl, d.cntl, sizeof d.cntl);
-  m.icntl[0] = m.icntl[1] = m.icntl[2] = -1; /* silent */
-  m.icntl[3] = 0;
-  if (order >= 0) m.icntl[6] = order;
-  m.n = d.n;
-  m.nz = (int)d.nz;
-  m.nnz = d.nz;
-  m.irn = d.irn;
-  m.jcn = d.jcn;
-  m.a = d.a;
-  double start = now();
-  m.job = 1;
-  dmumps_c(&m);
-  const double analysis = now() - start;
+  double analysis = 0;
   double* times = malloc(sizeof(double) * repeats);
   double* solves = malloc(sizeof(double) * repeats);
-  double* rhs = malloc(sizeof(double) * d.n);
-  int status = m.infog[0];
-  for (int r = 0; r < repeats && status >= 0; ++r) {
-    start = now();
-    m.job = 2;
-    dmumps_c(&m);
-    times[r] = now() - start;
-    status = m.infog[0];
-  }
-  for (int r = 0; r < repeats && status >= 0; ++r) {
-    for (int i = 0; i < d.n; ++i) rhs[i] = 1.0;
-    m.rhs = rhs;
-    start = now();
-    m.job = 3;
-    dmumps_c(&m);
-    solves[r] = now() - start;
-    status = m.infog[0];
-  }
+  if (status >= 0) status = run(&d, order, repeats, &m, &analysis, times, solves);
   if (status < 0) {
     fprintf(stderr, "kkt_factor_bench: %s: MUMPS error INFOG(1) = %d, INFOG(2) = %d\n", path,
             status, m.infog[1]);
@@ -91,7 +108,6 @@ static int bench(const char* path, int repeats, int order) {
   dmumps_c(&m);
   free(times);
   free(solves);
-  free(rhs);
   free(d.irn);
   free(d.jcn);
   free(d.a);
@@ -99,6 +115,9 @@ static int bench(const char* path, int repeats, int order) {
 }
 
 int main(int argc, char** argv) {
+  /* Freed memory stays mapped, so that what the warm-up touched is reused (solver_heap.hpp). */
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   int repeats = 9, order = -1, failed = 0, i = 1;
   for (; i < argc && argv[i][0] == '-'; i += 2) {
     if (i + 1 >= argc) break;
