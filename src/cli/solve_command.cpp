@@ -33,9 +33,7 @@ int runSolve(const SolveCommandOptions& o) {
   setQuiet(o.quiet);
   ProblemFile file = readProblemFile(o.problem);
   if (!o.output.empty()) file.output = o.output;
-  for (const std::string& entry : o.ipoptOptions)  // after the file's: the command line wins
-    if (!splitIpoptOption(entry, file.ipoptOptions.emplace_back()))
-      throw InputError(fmt::format("--ipopt-option '{}': expected NAME=VALUE", entry));
+  appendIpoptOptions(o.ipoptOptions, file.ipoptOptions);  // after the file's: the command line wins
   if (file.output.empty())
     throw InputError(o.problem, 0, "no output: give output.solution in the file or --output");
   checkOutputPath(file.output);

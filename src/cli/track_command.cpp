@@ -109,9 +109,11 @@ void printSummary(const TrackCase& c, const SolveSolution& s, const std::string&
 }
 
 /// The solution's forward simulation (`--verify`): cli/track_forward_problem.hpp.
-int verifyTrack(const TrackCase& c, const Table& solution, const TrackCommandOptions& o) {
-  return runSolutionVerification(makeTrackForwardProblem(c, solution, o.output),
-                                 trackProblemLabel(c), o.output, o.verify, o.forward, o.plots,
+/// `solutionFile`: the file the solution is (or was) written to, which the report names.
+int verifyTrack(const TrackCase& c, const Table& solution, const std::string& solutionFile,
+                const TrackCommandOptions& o) {
+  return runSolutionVerification(makeTrackForwardProblem(c, solution, solutionFile),
+                                 trackProblemLabel(c), solutionFile, o.verify, o.forward, o.plots,
                                  o.driftTolerance);
 }
 
@@ -140,8 +142,7 @@ int verifyTrackSolution(TrackCommandOptions& o) {
   const Table solution = readTable(o.verifySolution);
   o.track.initialGuess = "bounds";
   const auto prepared = prepareTrack(o.track);
-  o.output = o.verifySolution;  // the report names the solution it replayed
-  return verifyTrack(*prepared, solution, o);
+  return verifyTrack(*prepared, solution, o.verifySolution, o);
 }
 
 int runTrack(TrackCommandOptions& o) {
@@ -194,7 +195,7 @@ int runTrack(TrackCommandOptions& o) {
     std::fprintf(stderr, "error: %s\n", message.c_str());
     return writeReport(kFailed);
   }
-  if (!o.verify.empty()) return writeReport(verifyTrack(c, table, o));
+  if (!o.verify.empty()) return writeReport(verifyTrack(c, table, o.output, o));
   return writeReport(kSuccess);
 }
 

@@ -298,9 +298,7 @@ IpoptOptions ipoptOptionsOf(const InverseOptions& o) {
     ipopt.objectiveScaling = *o.objectiveScaling;
   }
   ipopt.progress = o.progress;
-  for (const std::string& entry : o.ipoptOptions)
-    if (!splitIpoptOption(entry, ipopt.textOptions.emplace_back()))
-      throw InputError(fmt::format("--ipopt-option '{}': expected NAME=VALUE", entry));
+  appendIpoptOptions(o.ipoptOptions, ipopt.textOptions);
   return ipopt;
 }
 

@@ -127,6 +127,16 @@ bool splitIpoptOption(const std::string& entry, std::pair<std::string, std::stri
   return true;
 }
 
+void appendIpoptOptions(const std::vector<std::string>& entries,
+                        std::vector<std::pair<std::string, std::string>>& out) {
+  for (const std::string& entry : entries) {
+    std::pair<std::string, std::string> option;
+    if (!splitIpoptOption(entry, option))
+      throw InputError(fmt::format("--ipopt-option '{}': expected NAME=VALUE", entry));
+    out.push_back(std::move(option));
+  }
+}
+
 double calcAutomaticObjectiveScaling(const Transcription& transcription,
                                      const Eigen::VectorXd& guess) {
   const int n = transcription.numVariables();

@@ -72,6 +72,11 @@ struct IpoptOptions {
 /// empty (the caller names where the entry came from).
 bool splitIpoptOption(const std::string& entry, std::pair<std::string, std::string>& out);
 
+/// Every `--ipopt-option` entry split into `out` (appended, in order); InputError
+/// "--ipopt-option 'ENTRY': expected NAME=VALUE" for the first that is not.
+void appendIpoptOptions(const std::vector<std::string>& entries,
+                        std::vector<std::pair<std::string, std::string>>& out);
+
 /// Why Ipopt would not take NAME=VALUE (no such option, a value of the wrong type or outside
 /// its rule, a linear solver other than MUMPS), or empty when it would: for readers that check
 /// an option where it is written (a problem file's line) rather than when the solve starts.

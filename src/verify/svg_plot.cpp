@@ -15,6 +15,8 @@ namespace {
 constexpr double kWidth = 760, kPlotHeight = 340;
 constexpr double kLeft = 80, kTop = 40, kPlotWidth = 460, kBottom = 60, kLegendGap = 20;
 constexpr double kLegendRow = 18;
+// The legend, right of the plot area: its symbols from kLegendX, its labels from kLegendTextX.
+constexpr double kLegendX = kLeft + kPlotWidth + kLegendGap, kLegendTextX = kLegendX + 30;
 
 const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                 "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
@@ -136,8 +138,7 @@ std::string renderSvg(const PlotFigure& figure) {
   double labelWidth = 0;
   for (const PlotSeries& s : figure.series)
     labelWidth = std::max(labelWidth, estimateTextWidth(s.label));
-  const double width =
-      std::max(kWidth, std::ceil(kLeft + kPlotWidth + kLegendGap + 30 + labelWidth + 8));
+  const double width = std::max(kWidth, std::ceil(kLegendTextX + labelWidth + 8));
   std::string svg = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
@@ -215,7 +216,7 @@ std::string renderSvg(const PlotFigure& figure) {
 
   // Legend, right of the plot area.
   svg += "<g class=\"legend\">\n";
-  const double lx = kLeft + kPlotWidth + kLegendGap;
+  const double lx = kLegendX;
   for (size_t i = 0; i < figure.series.size(); ++i) {
     const PlotSeries& s = figure.series[i];
     const double ly = kTop + 10 + kLegendRow * static_cast<double>(i);
@@ -228,7 +229,8 @@ std::string renderSvg(const PlotFigure& figure) {
           "<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"{3}\" "
           "stroke-width=\"1.5\"{4}/>",
           lx, lx + 24, ly, escapeXml(colors[i]), s.dashed ? " stroke-dasharray=\"6 4\"" : "");
-    svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", lx + 30, ly + 4, escapeXml(s.label));
+    svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", kLegendTextX, ly + 4,
+                       escapeXml(s.label));
   }
   svg += "</g>\n</svg>\n";
   return svg;
